@@ -399,14 +399,14 @@
   </link>
   <link name="r_foot">
     <inertial>
-      <mass value="1.754" />
-      <origin xyz="0.00671407286203 0 -0.067" rpy="0 0 0" />
-      <inertia ixx="0.00151197691963" ixy="0" ixz="0" iyy="0.00182358431775" iyz="0" izz="0.00247662941395" />
+      <mass value="1.751" />
+      <origin xyz="0.00659711343518 0 -0.067" rpy="0 0 0" />
+      <inertia ixx="0.00150703127272" ixy="0" ixz="0" iyy="0.0018232759172" iyz="0" izz="0.00247280404561" />
     </inertial>
     <visual name="box">
-      <origin xyz="0.015544325 0.00112168 -0.0546137" rpy="0 0 0" />
+      <origin xyz="0.015181975 0.00112168 -0.0546137" rpy="0 0 0" />
       <geometry>
-        <box size="0.19749525 0.130097 0.0534742" />
+        <box size="0.19677055 0.130097 0.0534742" />
       </geometry>
     </visual>
     <visual name="mesh">
@@ -416,31 +416,31 @@
       </geometry>
     </visual>
     <collision name="sole">
-      <origin xyz="0.015544325 0.00112168 -0.0546137" rpy="0 0 0" />
+      <origin xyz="0.014819625 0.0003235 -0.054233" rpy="0 0 0" />
       <geometry>
-        <box size="0.19749525 0.130097 0.0534742" />
+        <box size="0.19749525 0.130097 0.053474" />
       </geometry>
     </collision>
     <collision name="sole_contact_0">
-      <origin xyz="-0.0782034 -0.0589267 -0.0713508" rpy="0 0 0" />
+      <origin xyz="-0.078928 -0.059725 -0.07097" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_1">
-      <origin xyz="-0.0782034 0.0611701 -0.0713508" rpy="0 0 0" />
+      <origin xyz="-0.078928 0.060372 -0.07097" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_2">
-      <origin xyz="0.10929205 -0.0589267 -0.0713508" rpy="0 0 0" />
+      <origin xyz="0.10856725 -0.059725 -0.07097" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_3">
-      <origin xyz="0.10929205 0.0611701 -0.0713508" rpy="0 0 0" />
+      <origin xyz="0.10856725 0.060372 -0.07097" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -449,42 +449,42 @@
   <!-- r_toe: front 25 % of r_foot, added by hallux-add-toes -->
   <link name="r_toe">
     <inertial>
-      <mass value="0.296" />
-      <origin xyz="0.032915875 -0.00112168 -0.0123863" rpy="0 0 0" />
-      <inertia ixx="0.000488023080374" ixy="0" ixz="0" iyy="0.000177434964551" iyz="0" izz="0.000524389868354" />
+      <mass value="0.299" />
+      <origin xyz="0.032915875 -0.0003235 -0.012767" rpy="0 0 0" />
+      <inertia ixx="0.000492968727285" ixy="0" ixz="0" iyy="0.000179232758936" iyz="0" izz="0.000529704630533" />
     </inertial>
     <visual name="box">
-      <origin xyz="0.032915875 0 0" rpy="0 0 0" />
+      <origin xyz="0.033278225 0.00079818 -0.0003807" rpy="0 0 0" />
       <geometry>
-        <box size="0.06583175 0.130097 0.0534742" />
+        <box size="0.06655645 0.130097 0.0534742" />
       </geometry>
     </visual>
     <collision name="sole">
       <origin xyz="0.032915875 0 0" rpy="0 0 0" />
       <geometry>
-        <box size="0.06583175 0.130097 0.0534742" />
+        <box size="0.06583175 0.130097 0.053474" />
       </geometry>
     </collision>
     <collision name="sole_contact_0">
-      <origin xyz="0.0049997 -0.06004838 -0.0167371" rpy="0 0 0" />
+      <origin xyz="0.005 -0.0600485 -0.016737" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_1">
-      <origin xyz="0.0049997 0.06004842 -0.0167371" rpy="0 0 0" />
+      <origin xyz="0.005 0.0600485 -0.016737" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_2">
-      <origin xyz="0.06083205 -0.06004838 -0.0167371" rpy="0 0 0" />
+      <origin xyz="0.06083175 -0.0600485 -0.016737" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_3">
-      <origin xyz="0.06083205 0.06004842 -0.0167371" rpy="0 0 0" />
+      <origin xyz="0.06083175 0.0600485 -0.016737" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
@@ -886,7 +886,7 @@
     <limit effort="90" velocity="12" lower="-0.8" upper="0.8" />
   </joint>
   <joint name="r_leg_toe" type="revolute">
-    <origin xyz="0.11429195 0.00112168 -0.0546137" rpy="0 0 0" />
+    <origin xyz="0.11356725 0.0003235 -0.054233" rpy="0 0 0" />
     <axis xyz="0 1 0" />
     <parent link="r_foot" />
     <child link="r_toe" />

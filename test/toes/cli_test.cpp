@@ -16,12 +16,12 @@ namespace {
 const std::string kFlat = std::string(HALLUX_SOURCE_DIR) + "/plant/models/atlas_v3_flat.urdf";
 const std::string kOut = std::string(HALLUX_BINARY_DIR) + "/test/toes/cli_test_out.urdf";
 
-struct Run {
+struct Result {
   int code;
   std::string out, err;
 };
 
-Run run(std::vector<std::string> args) {
+Result run(std::vector<std::string> args) {
   std::ostringstream out, err;
   const int code = hallux::toes::runAddToes(args, out, err);
   return {code, out.str(), err.str()};
@@ -32,7 +32,7 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 }  // namespace
 
 TEST(ToesCli, HelpListsTheOptions) {
-  const Run r = run({"--help"});
+  const Result r = run({"--help"});
   EXPECT_EQ(r.code, 0);
   for (const char* o : {"--in", "--out", "--foot", "--toe-fraction", "--flexion-deg", "--extension-deg", "--damping"}) {
     EXPECT_TRUE(has(r.out, o)) << o;
@@ -41,7 +41,7 @@ TEST(ToesCli, HelpListsTheOptions) {
 
 TEST(ToesCli, WritesTheModelAndReportsTheSplit) {
   std::remove(kOut.c_str());
-  const Run r = run({"--in", kFlat, "--out", kOut});
+  const Result r = run({"--in", kFlat, "--out", kOut});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "l_toe")) << r.out;
   EXPECT_TRUE(has(r.out, "r_leg_toe")) << r.out;
@@ -52,28 +52,28 @@ TEST(ToesCli, WritesTheModelAndReportsTheSplit) {
 }
 
 TEST(ToesCli, MissingInputFile) {
-  const Run r = run({"--in", "/nonexistent/flat.urdf", "--out", kOut});
+  const Result r = run({"--in", "/nonexistent/flat.urdf", "--out", kOut});
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(has(r.err, "/nonexistent/flat.urdf")) << r.err;
   EXPECT_TRUE(has(r.err, "--in")) << r.err;
 }
 
 TEST(ToesCli, FootNotFound) {
-  const Run r = run({"--in", kFlat, "--out", kOut, "--foot", "left_paw"});
+  const Result r = run({"--in", kFlat, "--out", kOut, "--foot", "left_paw"});
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(has(r.err, "'left_paw' not found")) << r.err;
   EXPECT_TRUE(has(r.err, "--foot")) << r.err;
 }
 
 TEST(ToesCli, FootWithoutSoleBox) {
-  const Run r = run({"--in", kFlat, "--out", kOut, "--foot", "pelvis"});
+  const Result r = run({"--in", kFlat, "--out", kOut, "--foot", "pelvis"});
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(has(r.err, "'pelvis' has no <collision name=\"sole\">")) << r.err;
 }
 
 TEST(ToesCli, BadFraction) {
   for (const char* f : {"0", "1", "1.5", "-0.2", "abc", "0.25x"}) {
-    const Run r = run({"--in", kFlat, "--out", kOut, "--toe-fraction", f});
+    const Result r = run({"--in", kFlat, "--out", kOut, "--toe-fraction", f});
     EXPECT_EQ(r.code, 2) << f;
     EXPECT_TRUE(has(r.err, "--toe-fraction")) << f << ": " << r.err;
   }
@@ -95,7 +95,7 @@ TEST(ToesCli, UsageErrors) {
 TEST(ToesCli, MalformedXml) {
   const std::string bad = std::string(HALLUX_BINARY_DIR) + "/test/toes/malformed.urdf";
   std::ofstream(bad) << "<robot name=\"x\"><link name=\"a\"></robot>";
-  const Run r = run({"--in", bad, "--out", kOut});
+  const Result r = run({"--in", bad, "--out", kOut});
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(has(r.err, "not well-formed")) << r.err;
 }
@@ -103,7 +103,7 @@ TEST(ToesCli, MalformedXml) {
 TEST(ToesCli, NoFootInModel) {
   const std::string none = std::string(HALLUX_BINARY_DIR) + "/test/toes/no_feet.urdf";
   std::ofstream(none) << "<robot name=\"x\"><link name=\"a\"/></robot>";
-  const Run r = run({"--in", none, "--out", kOut});
+  const Result r = run({"--in", none, "--out", kOut});
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(has(r.err, "no link has a <collision name=\"sole\"> box")) << r.err;
 }
