@@ -5,6 +5,7 @@ find_package(urdfdom REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # lcm.pc requires glib-2.0 (libglib2.0-dev); OSMesa has no CMake config.
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)

@@ -372,31 +372,31 @@
       </geometry>
     </visual>
     <collision name="sole">
-      <origin xyz="0.0484602 0.00112168 -0.0546137" rpy="0 0 0" />
+      <origin xyz="0.0477355 0.0003235 -0.054233" rpy="0 0 0" />
       <geometry>
-        <box size="0.263327 0.130097 0.0534742" />
+        <box size="0.263327 0.130097 0.053474" />
       </geometry>
     </collision>
     <collision name="sole_contact_0">
-      <origin xyz="-0.0782034 -0.0589267 -0.0713508" rpy="0 0 0" />
+      <origin xyz="-0.078928 -0.059725 -0.07097" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_1">
-      <origin xyz="-0.0782034 0.0611701 -0.0713508" rpy="0 0 0" />
+      <origin xyz="-0.078928 0.060372 -0.07097" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_2">
-      <origin xyz="0.175124 -0.0589267 -0.0713508" rpy="0 0 0" />
+      <origin xyz="0.174399 -0.059725 -0.07097" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>
     </collision>
     <collision name="sole_contact_3">
-      <origin xyz="0.175124 0.0611701 -0.0713508" rpy="0 0 0" />
+      <origin xyz="0.174399 0.060372 -0.07097" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.01" />
       </geometry>

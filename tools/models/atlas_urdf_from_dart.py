@@ -10,8 +10,9 @@ damping of the 28 actuated joints.  What it changes (see plant/models/README.md)
   * camera links (sensors, 0.1 kg each) are dropped;
   * every link gets a box visual from its STL mesh bounding box, plus the mesh
     reference for renderers that can load it;
-  * the feet get a box collision (the sole) and four contact spheres at its
-    corners, inset from the edges.
+  * the feet get a box collision (the sole: the left foot mesh's bounding box,
+    mirrored for the right foot) and four contact spheres at its corners,
+    inset from the edges.
 Run once by a maintainer; the output is committed.  Pure standard library so it
 runs anywhere python3 does.
 """
@@ -102,6 +103,12 @@ def main():
         ET.SubElement(ET.SubElement(mesh_visual, "geometry"), "mesh",
                       filename=f"package://atlas_description/meshes_v3/{name}.stl")
         if name.endswith("_foot"):
+            # The two foot meshes differ by up to 1 mm; mirror the left sole so
+            # the model stands symmetrically (no lateral creep from mesh noise).
+            flo, fhi = stl_bbox(mesh_dir / "l_foot.stl")
+            if name.startswith("r_"):
+                flo, fhi = [flo[0], -fhi[1], flo[2]], [fhi[0], -flo[1], fhi[2]]
+            lo, hi = flo, fhi
             add_box(out, "collision", lo, hi, name="sole")
             add_sole_contacts(out, lo, hi)
 

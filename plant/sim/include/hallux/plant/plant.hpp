@@ -1,0 +1,69 @@
+#pragma once
+// The simulated robot, advanced one control tick at a time with the joint
+// torques held for the tick (zero-order hold, as a 1 kHz servo would).
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "hallux/model/robot_pose.hpp"
+#include "hallux/plant/simbody_robot.hpp"
+
+namespace hallux {
+class robot_state_t;
+}
+
+namespace hallux::plant {
+using model::RobotPose;
+
+using Wrench = Eigen::Matrix<double, 6, 1>;  // fx fy fz mx my mz; world axes, moment about world origin
+
+struct FootWrenches {
+  Wrench foot[2] = {Wrench::Zero(), Wrench::Zero()};  // sole excluding the toe link
+  Wrench toe[2] = {Wrench::Zero(), Wrench::Zero()};   // toe link only
+};
+
+class Plant {
+ public:
+  Plant(const model::RobotModel& model, const PlantOptions& options);
+
+  const model::RobotModel& model() const { return robot_.model(); }
+  const PlantOptions& options() const { return robot_.options(); }
+
+  // Back to tick 0 at `pose` with zero velocity.
+  void reset(const RobotPose& pose);
+  // Integrate one tick with joint torques `tau` (one per model joint; toe
+  // entries are ignored: the toe torque is the spring's).
+  void step(const Eigen::VectorXd& tau);
+  // External force (world axes, N) at `point` (link frame) for `duration` s.
+  void push(int link, const Eigen::Vector3d& force, const Eigen::Vector3d& point, double duration);
+
+  long long tick() const { return tick_; }
+  double time() const;
+  RobotPose pose() const;
+  Eigen::VectorXd joint_velocities() const;
+  Eigen::VectorXd joint_torques() const;  // last applied, toe: spring torque
+  Eigen::Isometry3d link_pose(int link) const;
+  Eigen::Vector3d centre_of_mass() const;
+  Eigen::Vector3d centre_of_mass_velocity() const;
+  FootWrenches foot_wrenches() const;
+  double total_energy() const;  // kinetic + gravitational + spring potential
+  // Everything a controller sees, as the message hallux-plant publishes.
+  void fill_state(robot_state_t& msg) const;
+
+ private:
+  const SimTK::State& state() const;
+  void apply_forces(const Eigen::VectorXd& tau);
+
+  SimbodyRobot robot_;
+  std::unique_ptr<SimTK::Integrator> integrator_;
+  SimTK::State default_state_;
+  long long tick_ = 0;
+  Eigen::VectorXd applied_tau_;
+  struct Push {
+    int link = -1;
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), point = Eigen::Vector3d::Zero();
+    long long end_tick = 0;
+  } push_;
+};
+
+}  // namespace hallux::plant

@@ -1,0 +1,33 @@
+#pragma once
+// Physical and numerical settings of the simulated world.  Defaults are the
+// values that held Atlas standing in our trials (see ../shared/NOTES-stack.md
+// in the team repo and README.md); each is a command-line option of hallux-plant.
+
+#include <string>
+
+namespace hallux::plant {
+
+struct ContactOptions {
+  double stiffness = 1e8;              // Pa, plane-strain modulus (Hertz sphere on plane)
+  double dissipation = 1.0;            // s/m, Hunt-Crossley
+  double static_friction = 0.9;
+  double dynamic_friction = 0.8;
+  double viscous_friction = 0.0;
+  double transition_velocity = 0.1;    // m/s, Stribeck regularisation; lower = stiffer, slower
+  double contact_threshold = 5.0;      // N, vertical force above which a contact flag is set
+};
+
+struct PlantOptions {
+  std::string model_path;              // URDF
+  double gravity = 9.81;               // m/s^2
+  double integrator_step = 0.5e-3;     // s, fixed-step semi-explicit Euler (1 ms goes unstable)
+  double tick = 1e-3;                  // s, one control tick
+  double toe_stiffness = 50.0;         // N m/rad; a guess until hallux-fit-toe fits it
+  double toe_damping = 0.5;            // N m s/rad; a guess
+  double limit_stiffness = 2000.0;     // N m/rad, joint-limit stop
+  double limit_dissipation = 1.0;      // s/rad, joint-limit stop (Hunt-Crossley)
+  bool joint_damping_from_urdf = true; // viscous damping of the URDF <dynamics> tags
+  ContactOptions contact;
+};
+
+}  // namespace hallux::plant

@@ -1,0 +1,203 @@
+#include "hallux/plant/plant.hpp"
+
+#include <stdexcept>
+
+#include "hallux/robot_state_t.hpp"
+
+namespace hallux::plant {
+namespace {
+
+SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+}  // namespace
+
+Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
+    : robot_(model, options), applied_tau_(Eigen::VectorXd::Zero(model.num_joints())) {
+  default_state_ = robot_.initial_state();
+  // Fixed-step semi-explicit Euler: 43 us/step and steady with compliant
+  // contact at 0.5 ms; error-controlled integrators were 1.5-2.5x slower.
+  auto* integ = new SimTK::SemiExplicitEulerIntegrator(robot_.system(), options.integrator_step);
+  integrator_.reset(integ);
+  RobotPose zero;
+  zero.q = Eigen::VectorXd::Zero(model.num_joints());
+  reset(zero);
+}
+
+const SimTK::State& Plant::state() const { return integrator_->getState(); }
+
+double Plant::time() const { return static_cast<double>(tick_) * options().tick; }
+
+void Plant::reset(const RobotPose& pose) {
+  if (pose.q.size() != model().num_joints())
+    throw std::invalid_argument("Plant::reset: pose has " + std::to_string(pose.q.size()) +
+                                " joint angles, the model has " + std::to_string(model().num_joints()));
+  SimTK::State s = default_state_;
+  const Eigen::Quaterniond qb(pose.base.linear());
+  robot_.body(0).setQToFitTransform(
+      s, SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
+                          to_vec3(pose.base.translation())));
+  for (int j = 0; j < model().num_joints(); ++j) robot_.joint_body(j).setOneQ(s, 0, pose.q[j]);
+  s.updU() = 0;
+  s.setTime(0);
+  tick_ = 0;
+  push_ = Push{};
+  applied_tau_.setZero();
+  integrator_->initialize(s);
+}
+
+void Plant::push(int link, const Eigen::Vector3d& force, const Eigen::Vector3d& point, double duration) {
+  if (link < 0 || link >= static_cast<int>(model().links.size()))
+    throw std::invalid_argument("Plant::push: no link with index " + std::to_string(link));
+  push_.link = link;
+  push_.force = force;
+  push_.point = point;
+  push_.end_tick = tick_ + static_cast<long long>(duration / options().tick + 0.5);
+}
+
+void Plant::apply_forces(const Eigen::VectorXd& tau) {
+  SimTK::State& s = integrator_->updAdvancedState();
+  SimTK::Vector f(robot_.system().getMatterSubsystem().getNumMobilities(), 0.0);
+  for (int j = 0; j < model().num_joints(); ++j) {
+    if (model().joints[j].is_toe) continue;
+    f[robot_.joint_body(j).getFirstUIndex(s)] = tau[j];
+  }
+  robot_.discrete_forces().setAllMobilityForces(s, f);
+  robot_.discrete_forces().clearAllBodyForces(s);
+  if (push_.link >= 0 && tick_ < push_.end_tick) {
+    robot_.discrete_forces().addForceToBodyPoint(s, robot_.body(push_.link), to_vec3(push_.point),
+                                                 to_vec3(push_.force));
+  }
+  integrator_->reinitialize(SimTK::Stage::Dynamics, false);
+}
+
+void Plant::step(const Eigen::VectorXd& tau) {
+  if (tau.size() != model().num_joints())
+    throw std::invalid_argument("Plant::step: " + std::to_string(tau.size()) + " torques for " +
+                                std::to_string(model().num_joints()) + " joints");
+  if (!tau.allFinite()) throw std::invalid_argument("Plant::step: non-finite torque");
+  applied_tau_ = tau;
+  apply_forces(tau);
+  const double t_next = static_cast<double>(tick_ + 1) * options().tick;
+  // Right after a reinitialise the first stepTo may return without advancing.
+  while (integrator_->getTime() < t_next - 1e-12) integrator_->stepTo(t_next);
+  ++tick_;
+}
+
+RobotPose Plant::pose() const {
+  const SimTK::State& s = state();
+  RobotPose p;
+  p.base = link_pose(0);
+  p.q.resize(model().num_joints());
+  for (int j = 0; j < model().num_joints(); ++j) p.q[j] = robot_.joint_body(j).getOneQ(s, 0);
+  return p;
+}
+
+Eigen::VectorXd Plant::joint_velocities() const {
+  Eigen::VectorXd qd(model().num_joints());
+  for (int j = 0; j < model().num_joints(); ++j) qd[j] = robot_.joint_body(j).getOneU(state(), 0);
+  return qd;
+}
+
+Eigen::VectorXd Plant::joint_torques() const {
+  Eigen::VectorXd tau = applied_tau_;
+  for (int side = 0; side < 2; ++side) {
+    const int j = model().toe_joint[side];
+    if (j < 0) continue;
+    const SimTK::MobilizedBody& mb = robot_.joint_body(j);
+    tau[j] = -options().toe_stiffness * mb.getOneQ(state(), 0) - options().toe_damping * mb.getOneU(state(), 0);
+  }
+  return tau;
+}
+
+Eigen::Isometry3d Plant::link_pose(int link) const {
+  const SimTK::Transform& X = robot_.body(link).getBodyTransform(state());
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) T.linear()(r, c) = X.R()[r][c];
+  T.translation() = to_eigen(X.p());
+  return T;
+}
+
+Eigen::Vector3d Plant::centre_of_mass() const {
+  return to_eigen(robot_.matter().calcSystemMassCenterLocationInGround(state()));
+}
+
+Eigen::Vector3d Plant::centre_of_mass_velocity() const {
+  return to_eigen(robot_.matter().calcSystemMassCenterVelocityInGround(state()));
+}
+
+FootWrenches Plant::foot_wrenches() const {
+  const SimTK::State& s = state();
+  robot_.system().realize(s, SimTK::Stage::Dynamics);
+  FootWrenches out;
+  const SimTK::ContactSnapshot& contacts = robot_.tracker().getActiveContacts(s);
+  const int n = robot_.contact().getNumContactForces(s);
+  for (int i = 0; i < n; ++i) {
+    const SimTK::ContactForce& cf = robot_.contact().getContactForce(s, i);
+    const SimTK::Contact& c = contacts.getContactById(cf.getContactId());
+    // The force in ContactForce acts on surface 2, at the contact point.
+    SurfaceOwner owner = robot_.surface_owner(c.getSurface2());
+    double sign = 1.0;
+    if (owner.foot < 0) {
+      owner = robot_.surface_owner(c.getSurface1());
+      sign = -1.0;
+    }
+    if (owner.foot < 0) continue;
+    const Eigen::Vector3d p = to_eigen(cf.getContactPoint());
+    const SimTK::SpatialVec& F = cf.getForceOnSurface2();  // (moment about contact point, force)
+    const Eigen::Vector3d force = sign * to_eigen(F[1]);
+    const Eigen::Vector3d moment = sign * to_eigen(F[0]) + p.cross(force);
+    Wrench& w = owner.on_toe ? out.toe[owner.foot] : out.foot[owner.foot];
+    w.head<3>() += force;
+    w.tail<3>() += moment;
+  }
+  return out;
+}
+
+double Plant::total_energy() const {
+  const SimTK::State& s = state();
+  robot_.system().realize(s, SimTK::Stage::Dynamics);
+  return robot_.system().calcEnergy(s);
+}
+
+void Plant::fill_state(robot_state_t& msg) const {
+  const SimTK::State& s = state();
+  const int n = model().num_joints();
+  msg.tick = tick_;
+  msg.utime = static_cast<int64_t>(tick_) * static_cast<int64_t>(options().tick * 1e6 + 0.5);
+  msg.model_name = model().name;
+  msg.num_joints = n;
+  msg.joint_name = model().joint_names();
+  const RobotPose p = pose();
+  const Eigen::VectorXd qd = joint_velocities();
+  const Eigen::VectorXd tau = joint_torques();
+  msg.q.assign(p.q.data(), p.q.data() + n);
+  msg.qd.assign(qd.data(), qd.data() + n);
+  msg.tau.assign(tau.data(), tau.data() + n);
+  const Eigen::Quaterniond qb(p.base.linear());
+  const double quat[4] = {qb.w(), qb.x(), qb.y(), qb.z()};
+  const SimTK::MobilizedBody& base = robot_.body(0);
+  const SimTK::Vec3 w = base.getBodyAngularVelocity(s), v = base.getBodyOriginVelocity(s);
+  const Eigen::Vector3d com = centre_of_mass(), comd = centre_of_mass_velocity();
+  for (int k = 0; k < 3; ++k) {
+    msg.base_position[k] = p.base.translation()[k];
+    msg.base_angular_velocity[k] = w[k];
+    msg.base_linear_velocity[k] = v[k];
+    msg.com[k] = com[k];
+    msg.com_velocity[k] = comd[k];
+  }
+  for (int k = 0; k < 4; ++k) msg.base_orientation[k] = quat[k];
+  const FootWrenches fw = foot_wrenches();
+  const double threshold = options().contact.contact_threshold;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < 6; ++k) {
+      msg.foot_wrench[side][k] = fw.foot[side][k];
+      msg.toe_wrench[side][k] = fw.toe[side][k];
+    }
+    msg.foot_contact[side] = fw.foot[side][2] > threshold;
+    msg.toe_contact[side] = fw.toe[side][2] > threshold;
+  }
+}
+
+}  // namespace hallux::plant

@@ -1,0 +1,120 @@
+#include "hallux/plant/simbody_robot.hpp"
+
+namespace hallux::plant {
+namespace {
+
+SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+
+SimTK::Transform to_transform(const Eigen::Isometry3d& T) {
+  const Eigen::Matrix3d& R = T.linear();
+  SimTK::Mat33 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m(r, c) = R(r, c);
+  return SimTK::Transform(SimTK::Rotation(m, true), to_vec3(T.translation()));
+}
+
+SimTK::MassProperties to_mass_properties(const model::Inertial& in) {
+  SimTK::Mat33 I;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) I(r, c) = in.inertia(r, c);
+  // Simbody wants the inertia about the body origin; the URDF gives it about the CoM.
+  const SimTK::Vec3 com = to_vec3(in.com);
+  const SimTK::Inertia about_origin = SimTK::Inertia(I).shiftFromMassCenter(-com, in.mass);
+  return SimTK::MassProperties(in.mass, com, about_origin);
+}
+
+SimTK::ContactMaterial to_material(const ContactOptions& c) {
+  return SimTK::ContactMaterial(c.stiffness, c.dissipation, c.static_friction, c.dynamic_friction,
+                                c.viscous_friction);
+}
+
+}  // namespace
+
+SimbodyRobot::SimbodyRobot(const model::RobotModel& model, const PlantOptions& options)
+    : model_(model),
+      options_(options),
+      matter_(system_),
+      forces_(system_),
+      tracker_(system_),
+      contact_(system_, tracker_),
+      discrete_(forces_, matter_) {
+  add_bodies();
+  add_forces();
+}
+
+void SimbodyRobot::add_bodies() {
+  using namespace SimTK;
+  const ContactMaterial material = to_material(options_.contact);
+  // Ground: HalfSpace fills x > 0 of its frame; turn it so the solid is z < 0.
+  matter_.Ground().updBody().addContactSurface(
+      Transform(Rotation(Pi / 2, YAxis)), ContactSurface(ContactGeometry::HalfSpace(), material));
+
+  const ContactCliqueId robot_clique = ContactSurface::createNewContactClique();
+  bodies_.resize(model_.links.size());
+  auto make_body = [&](int link_index) {
+    Body::Rigid body(to_mass_properties(model_.links[link_index].inertial));
+    for (const model::ContactPoint& c : model_.contacts) {
+      if (c.link != link_index) continue;
+      ContactSurface surface(ContactGeometry::Sphere(c.radius), material);
+      surface.joinClique(robot_clique);  // no robot self-contact
+      const int ordinal = body.addContactSurface(Transform(to_vec3(c.centre)), surface);
+      contact_surfaces_.emplace_back(MobilizedBodyIndex(), ordinal);
+      contact_owners_.push_back({c.foot, c.on_toe});
+    }
+    return body;
+  };
+  auto claim_surfaces = [&](size_t from, MobilizedBodyIndex index) {
+    for (size_t i = from; i < contact_surfaces_.size(); ++i) contact_surfaces_[i].first = index;
+  };
+
+  size_t first = contact_surfaces_.size();
+  bodies_[0] = MobilizedBody::Free(matter_.Ground(), Transform(), make_body(0), Transform());
+  claim_surfaces(first, bodies_[0].getMobilizedBodyIndex());
+  for (const model::Joint& j : model_.joints) {
+    // A Pin turns about its frames' z axes; R carries z onto the URDF axis.
+    const Rotation R(UnitVec3(to_vec3(j.axis)), ZAxis);
+    first = contact_surfaces_.size();
+    bodies_[j.child_link] =
+        MobilizedBody::Pin(bodies_[j.parent_link], to_transform(j.origin) * Transform(R),
+                           make_body(j.child_link), Transform(R));
+    claim_surfaces(first, bodies_[j.child_link].getMobilizedBodyIndex());
+  }
+}
+
+void SimbodyRobot::add_forces() {
+  using namespace SimTK;
+  Force::Gravity(forces_, matter_, -ZAxis, options_.gravity);
+  contact_.setTransitionVelocity(options_.contact.transition_velocity);
+  for (int i = 0; i < model_.num_joints(); ++i) {
+    const model::Joint& j = model_.joints[i];
+    const MobilizedBody& mb = joint_body(i);
+    if (j.upper - j.lower < 1e9)
+      Force::MobilityLinearStop(forces_, mb, MobilizerQIndex(0), options_.limit_stiffness,
+                                options_.limit_dissipation, j.lower, j.upper);
+    if (j.is_toe) {
+      // The toe is a passive torsional spring-damper at rest with the foot flat.
+      Force::MobilityLinearSpring(forces_, mb, MobilizerQIndex(0), options_.toe_stiffness, 0.0);
+      Force::MobilityLinearDamper(forces_, mb, MobilizerUIndex(0), options_.toe_damping);
+    } else if (options_.joint_damping_from_urdf && j.damping > 0.0) {
+      Force::MobilityLinearDamper(forces_, mb, MobilizerUIndex(0), j.damping);
+    }
+  }
+}
+
+SimTK::State SimbodyRobot::initial_state() {
+  SimTK::State s = system_.realizeTopology();
+  owner_by_index_.assign(tracker_.getNumSurfaces(), SurfaceOwner{});
+  for (size_t i = 0; i < contact_surfaces_.size(); ++i) {
+    const auto index =
+        tracker_.getContactSurfaceIndex(contact_surfaces_[i].first, contact_surfaces_[i].second);
+    owner_by_index_[index] = contact_owners_[i];
+  }
+  return s;
+}
+
+SurfaceOwner SimbodyRobot::surface_owner(SimTK::ContactSurfaceIndex index) const {
+  if (index < 0 || index >= static_cast<int>(owner_by_index_.size())) return {};
+  return owner_by_index_[index];
+}
+
+}  // namespace hallux::plant

@@ -1,0 +1,65 @@
+// The robot under joint-space PD stands still on the compliant ground.
+#include <gtest/gtest.h>
+
+#include "plant_test_support.hpp"
+
+namespace hallux {
+namespace {
+
+struct Standing : ::testing::TestWithParam<std::string> {};
+
+TEST_P(Standing, HoldsFiveSecondsWithoutDriftOrSlip) {
+  const model::RobotModel model = model::load_urdf(test::model_path(GetParam()));
+  plant::PlantOptions options;
+  plant::Plant plant(model, options);
+  const auto standing = model::solve_standing_pose(model, {});
+  const Eigen::VectorXd ff = model::static_standing_torques(model, standing.pose, options.gravity);
+  plant.reset(standing.pose);
+
+  // Let the contact settle (sub-millimetre penetration), then measure.
+  for (int k = 0; k < 500; ++k) plant.step(test::hold_torques(plant, standing.pose.q, ff));
+  const double z0 = plant.link_pose(0).translation().z();
+  const Eigen::Vector3d foot0[2] = {plant.link_pose(model.foot_link[0]).translation(),
+                                    plant.link_pose(model.foot_link[1]).translation()};
+  double worst_drift = 0.0, worst_slip = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    plant.step(test::hold_torques(plant, standing.pose.q, ff));
+    worst_drift = std::max(worst_drift, std::abs(plant.link_pose(0).translation().z() - z0));
+    for (int s = 0; s < 2; ++s) {
+      const Eigen::Vector3d d = plant.link_pose(model.foot_link[s]).translation() - foot0[s];
+      worst_slip = std::max(worst_slip, d.head<2>().norm());
+    }
+  }
+  RecordProperty("pelvis_drift_m", std::to_string(worst_drift));
+  RecordProperty("foot_slip_m", std::to_string(worst_slip));
+  EXPECT_LT(worst_drift, 0.01) << "pelvis height drift over 5 s";
+  EXPECT_LT(worst_slip, 0.005) << "foot slip over 5 s";
+  EXPECT_GT(plant.link_pose(0).translation().z(), 0.8);
+}
+
+TEST_P(Standing, VerticalContactForcesCarryTheWeight) {
+  const model::RobotModel model = model::load_urdf(test::model_path(GetParam()));
+  plant::PlantOptions options;
+  plant::Plant plant(model, options);
+  const auto standing = model::solve_standing_pose(model, {});
+  const Eigen::VectorXd ff = model::static_standing_torques(model, standing.pose, options.gravity);
+  plant.reset(standing.pose);
+  for (int k = 0; k < 2000; ++k) plant.step(test::hold_torques(plant, standing.pose.q, ff));
+  // average over 0.5 s so the residual contact ringing does not decide the test
+  double fz = 0.0;
+  const int n = 500;
+  for (int k = 0; k < n; ++k) {
+    plant.step(test::hold_torques(plant, standing.pose.q, ff));
+    const plant::FootWrenches w = plant.foot_wrenches();
+    fz += w.foot[0][2] + w.foot[1][2] + w.toe[0][2] + w.toe[1][2];
+  }
+  fz /= n;
+  const double weight = model.total_mass() * options.gravity;
+  EXPECT_NEAR(fz, weight, 0.02 * weight);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf"),
+                         [](const auto& param_info) { return param_info.param.substr(0, param_info.param.find('.')); });
+
+}  // namespace
+}  // namespace hallux
