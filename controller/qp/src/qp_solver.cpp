@@ -27,7 +27,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool is_finite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return m.allFinite(); }
+// One vectorised pass; a sum of absolute values is finite iff every entry is
+// (short of overflowing 1e308, which is no sane QP data either).
+bool is_finite(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  return std::isfinite(m.cwiseAbs().sum());
+}
 
 }  // namespace
 
@@ -101,12 +105,12 @@ bool QpSolver::validate(const QpProblem& p, QpResult& result) {
   }
   me_ = static_cast<int>(p.A_eq.rows());
   mi_ = static_cast<int>(p.C_ineq.rows());
-  if (!is_finite(p.H) || !p.g.allFinite()) {
+  if (!is_finite(p.H) || !is_finite(p.g)) {
     fail(result, QpStatus::InvalidInput, "NaN or Inf in H or g");
     return false;
   }
-  if ((me_ > 0 && (!is_finite(p.A_eq) || !p.b_eq.allFinite())) ||
-      (mi_ > 0 && (!is_finite(p.C_ineq) || !p.d_ineq.allFinite()))) {
+  if ((me_ > 0 && (!is_finite(p.A_eq) || !is_finite(p.b_eq))) ||
+      (mi_ > 0 && (!is_finite(p.C_ineq) || !is_finite(p.d_ineq)))) {
     fail(result, QpStatus::InvalidInput, "NaN or Inf in the constraint rows");
     return false;
   }
@@ -124,8 +128,13 @@ bool QpSolver::validate(const QpProblem& p, QpResult& result) {
   }
   // Only the lower triangle goes into the factorisation; an asymmetric H
   // would silently be solved as a different problem.
-  const double scale = std::max(1.0, p.H.cwiseAbs().maxCoeff());
-  if (!((p.H - p.H.transpose()).cwiseAbs().maxCoeff() <= 1e-10 * scale)) {
+  // |H_ij| <= max_k H_kk for any positive definite H: the diagonal scales.
+  double scale = 1.0;
+  for (int j = 0; j < n_; ++j) scale = std::max(scale, std::abs(p.H(j, j)));
+  double asymmetry = 0.0;
+  for (int c = 0; c < n_; ++c)
+    for (int r = c + 1; r < n_; ++r) asymmetry = std::max(asymmetry, std::abs(p.H(r, c) - p.H(c, r)));
+  if (!(asymmetry <= 1e-10 * scale)) {
     fail(result, QpStatus::InvalidInput, "H is not symmetric");
     return false;
   }
