@@ -185,10 +185,28 @@ TEST(QpSolver, RandomControllerSizedProblemsSatisfyKkt) {
   EXPECT_GT(total_active_bounds, 60 * 5);
 }
 
+TEST(QpSolver, RandomProblemsOfManyShapesSatisfyKkt) {
+  for (unsigned seed = 1; seed <= 400; ++seed) {
+    synthetic::RandomSpec spec;
+    spec.n = 10 + static_cast<int>(seed % 90);
+    spec.me = std::min(static_cast<int>(seed % 7), spec.n / 2);
+    spec.mi = static_cast<int>((seed / 7) % 25);
+    spec.n_lower = static_cast<int>((seed * 13) % (spec.n + 1));
+    spec.n_upper = static_cast<int>((seed * 7) % (spec.n + 1));
+    spec.seed = seed;
+    const QpProblem p = synthetic::random_feasible_problem(spec);
+    QpSolver solver;
+    QpResult r;
+    solver.solve(p, r);
+    expect_kkt(p, r, ("shape seed " + std::to_string(seed)).c_str());
+  }
+}
+
 TEST(QpSolver, ControllerProblemsSatisfyKkt) {
-  for (int basis : {4, 8}) {
+  for (int basis : {4, 8, -8}) {
     synthetic::ControllerSpec spec;
-    spec.basis_per_contact = basis;
+    spec.basis_per_contact = std::abs(basis);
+    if (basis < 0) spec.rho_min = 0.5;  // minimum normal load per edge
     synthetic::ControllerProblems gen(spec);
     QpProblem p;
     QpSolver solver;
