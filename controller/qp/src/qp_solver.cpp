@@ -250,7 +250,7 @@ void QpSolver::solve_on_active_set(const QpProblem& p) {
 
 // Removes active constraint k.  Deleting column k of R leaves an upper
 // Hessenberg tail, restored by plane rotations that act on the rows of R and
-// on the matching columns of J, which keeps L^-1 N_A = Q [R; 0].  The last
+// on the matching columns of J, which keeps U^-1 N_A = Q [R; 0].  The last
 // column of J1 becomes part of the null-space basis.
 void QpSolver::drop_active(int k) {
   const int q = q_;
