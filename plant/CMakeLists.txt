@@ -1,2 +1,4 @@
 add_subdirectory(model)
 add_subdirectory(sim)
+add_subdirectory(node)
+add_subdirectory(app)

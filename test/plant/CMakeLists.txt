@@ -1,1 +1,2 @@
-hallux_gtest(plant_tests SOURCES standing_test.cpp LIBS hallux_plant LABELS plant)
+hallux_gtest(plant_tests SOURCES standing_test.cpp model_test.cpp physics_test.cpp
+             LIBS hallux_plant PkgConfig::TINYXML2 LABELS plant)

@@ -17,7 +17,7 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
   default_state_ = robot_.initial_state();
   // Fixed-step semi-explicit Euler: 43 us/step and steady with compliant
   // contact at 0.5 ms; error-controlled integrators were 1.5-2.5x slower.
-  auto* integ = new SimTK::SemiExplicitEulerIntegrator(robot_.system(), options.integrator_step);
+  auto* integ = new SimTK::SemiExplicitEulerIntegrator(robot_.system(), integrator_step());
   integrator_.reset(integ);
   RobotPose zero;
   zero.q = Eigen::VectorXd::Zero(model.num_joints());
@@ -26,9 +26,19 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
 
 const SimTK::State& Plant::state() const { return integrator_->getState(); }
 
+double Plant::integrator_step() const {
+  if (options().integrator_step > 0.0) return options().integrator_step;
+  return model().has_toes() ? 0.25e-3 : 0.5e-3;
+}
+
 double Plant::time() const { return static_cast<double>(tick_) * options().tick; }
 
-void Plant::reset(const RobotPose& pose) {
+void Plant::reset(const RobotPose& pose) { reset(pose, Eigen::VectorXd::Zero(model().num_joints())); }
+
+void Plant::reset(const RobotPose& pose, const Eigen::VectorXd& qd) {
+  if (qd.size() != model().num_joints())
+    throw std::invalid_argument("Plant::reset: " + std::to_string(qd.size()) + " joint velocities for " +
+                                std::to_string(model().num_joints()) + " joints");
   if (pose.q.size() != model().num_joints())
     throw std::invalid_argument("Plant::reset: pose has " + std::to_string(pose.q.size()) +
                                 " joint angles, the model has " + std::to_string(model().num_joints()));
@@ -39,6 +49,7 @@ void Plant::reset(const RobotPose& pose) {
                           to_vec3(pose.base.translation())));
   for (int j = 0; j < model().num_joints(); ++j) robot_.joint_body(j).setOneQ(s, 0, pose.q[j]);
   s.updU() = 0;
+  for (int j = 0; j < model().num_joints(); ++j) robot_.joint_body(j).setOneU(s, 0, qd[j]);
   s.setTime(0);
   tick_ = 0;
   push_ = Push{};
@@ -106,6 +117,19 @@ Eigen::VectorXd Plant::joint_torques() const {
     if (j < 0) continue;
     const SimTK::MobilizedBody& mb = robot_.joint_body(j);
     tau[j] = -options().toe_stiffness * mb.getOneQ(state(), 0) - options().toe_damping * mb.getOneU(state(), 0);
+  }
+  return tau;
+}
+
+Eigen::VectorXd Plant::passive_joint_torques() const {
+  const SimTK::State& s = state();
+  robot_.system().realize(s, SimTK::Stage::Dynamics);
+  const SimTK::Vector& f = robot_.system().getMobilityForces(s, SimTK::Stage::Dynamics);
+  const SimTK::Vector& applied = robot_.discrete_forces().getAllMobilityForces(s);
+  Eigen::VectorXd tau(model().num_joints());
+  for (int j = 0; j < model().num_joints(); ++j) {
+    const SimTK::UIndex u = robot_.joint_body(j).getFirstUIndex(s);
+    tau[j] = f[u] - (applied.size() > 0 ? applied[u] : 0.0);
   }
   return tau;
 }

@@ -29,8 +29,9 @@ class Plant {
   const model::RobotModel& model() const { return robot_.model(); }
   const PlantOptions& options() const { return robot_.options(); }
 
-  // Back to tick 0 at `pose` with zero velocity.
+  // Back to tick 0 at `pose`, at rest or with joint velocities `qd`.
   void reset(const RobotPose& pose);
+  void reset(const RobotPose& pose, const Eigen::VectorXd& qd);
   // Integrate one tick with joint torques `tau` (one per model joint; toe
   // entries are ignored: the toe torque is the spring's).
   void step(const Eigen::VectorXd& tau);
@@ -38,10 +39,14 @@ class Plant {
   void push(int link, const Eigen::Vector3d& force, const Eigen::Vector3d& point, double duration);
 
   long long tick() const { return tick_; }
+  double integrator_step() const;  // s, resolved from the options
   double time() const;
   RobotPose pose() const;
   Eigen::VectorXd joint_velocities() const;
   Eigen::VectorXd joint_torques() const;  // last applied, toe: spring torque
+  // Torques of the plant's own joint elements (toe springs, dampers, limit
+  // stops), one per model joint, as Simbody applies them now.
+  Eigen::VectorXd passive_joint_torques() const;
   Eigen::Isometry3d link_pose(int link) const;
   Eigen::Vector3d centre_of_mass() const;
   Eigen::Vector3d centre_of_mass_velocity() const;

@@ -20,10 +20,13 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;              // URDF
   double gravity = 9.81;               // m/s^2
-  double integrator_step = 0.5e-3;     // s, fixed-step semi-explicit Euler (1 ms goes unstable)
+  // s, fixed-step semi-explicit Euler; 0 = automatic: 0.5 ms for flat feet
+  // (1 ms goes unstable), 0.25 ms with toes (the 0.3 kg toe link chatters on
+  // the friction regularisation at 0.5 ms).
+  double integrator_step = 0.0;
   double tick = 1e-3;                  // s, one control tick
-  double toe_stiffness = 50.0;         // N m/rad; a guess until hallux-fit-toe fits it
-  double toe_damping = 0.5;            // N m s/rad; a guess
+  double toe_stiffness = 300.0;        // N m/rad; a guess until hallux-fit-toe fits it
+  double toe_damping = 0.5;            // N m s/rad; a guess (explicit stability needs < ~1)
   double limit_stiffness = 2000.0;     // N m/rad, joint-limit stop
   double limit_dissipation = 1.0;      // s/rad, joint-limit stop (Hunt-Crossley)
   bool joint_damping_from_urdf = true; // viscous damping of the URDF <dynamics> tags

@@ -1,0 +1,79 @@
+// hallux-plant: the simulated Atlas on the LCM bus.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <csignal>
+#include <cstdio>
+
+#include "hallux/model/model_files.hpp"
+#include "hallux/model/standing_pose.hpp"
+#include "hallux/plant/plant_node.hpp"
+
+namespace {
+hallux::plant::PlantNode* g_node = nullptr;
+void on_signal(int) {
+  if (g_node) g_node->request_stop();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hallux;
+  CLI::App app{
+      "hallux-plant: Simbody simulation of Atlas v3 on an LCM bus.\n"
+      "Publishes ROBOT_STATE every 1 ms tick and integrates tick k once JOINT_COMMAND for tick k\n"
+      "arrives (lockstep), or against the wall clock with the newest command held (realtime).\n"
+      "Exit codes: 0 finished or stopped, 1 error, 2 no command from a peer, 3 the robot fell."};
+  std::string model_name = "toe", lcm_url, mode = "lockstep";
+  plant::PlantOptions popt;
+  plant::PlantNodeOptions nopt;
+  model::StandingPoseOptions pose_opt;
+  app.add_option("--model", model_name, "flat, toe, or a URDF path")->capture_default_str();
+  app.add_option("--lcm-url", lcm_url, "LCM provider URL (default: $LCM_DEFAULT_URL or LCM's default)");
+  app.add_option("--mode", mode, "lockstep (deterministic) or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))->capture_default_str();
+  app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")->capture_default_str();
+  app.add_option("--toe-stiffness", popt.toe_stiffness, "toe spring, N m/rad")->capture_default_str();
+  app.add_option("--toe-damping", popt.toe_damping, "toe damper, N m s/rad")->capture_default_str();
+  app.add_option("--integrator-step", popt.integrator_step, "s; 0 = automatic (0.5 ms flat, 0.25 ms toes)")
+      ->capture_default_str();
+  app.add_option("--friction", popt.contact.static_friction, "static friction coefficient")->capture_default_str();
+  app.add_option("--stance-width", pose_opt.stance_width, "initial stance, m between sole centres")
+      ->capture_default_str();
+  app.add_option("--pelvis-height", pose_opt.root_height, "initial pelvis height, m")->capture_default_str();
+  app.add_option("--peer-timeout", nopt.peer_timeout, "wall s without a command before ending the run")
+      ->capture_default_str();
+  app.add_option("--fall-height", nopt.fall_height, "pelvis height, m, below which the robot has fallen")
+      ->capture_default_str();
+  app.add_option("--state-every", nopt.state_every, "realtime: publish state every n ticks")->capture_default_str();
+  app.add_flag("--quiet", nopt.quiet, "no progress lines");
+  CLI11_PARSE(app, argc, argv);
+  nopt.realtime = mode == "realtime";
+  popt.contact.dynamic_friction = std::min(popt.contact.dynamic_friction, popt.contact.static_friction);
+
+  try {
+    popt.model_path = model::resolve_model(model_name);
+    const model::RobotModel robot = model::load_urdf(popt.model_path);
+    const model::StandingPoseResult standing = model::solve_standing_pose(robot, pose_opt);
+    plant::Plant plant(robot, popt);
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      std::fprintf(stderr, "hallux-plant: cannot open LCM at '%s': for udpm, loopback needs multicast "
+                           "(see README, 'Multicast troubleshooting')\n", lcm_url.c_str());
+      return 1;
+    }
+    plant::PlantNode node(lcm, plant, standing.pose, nopt);
+    g_node = &node;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    if (!nopt.quiet)
+      std::fprintf(stderr, "hallux-plant: %s (%d joints, %.2f kg), %s, step %.2f ms, duration %.1f s\n",
+                   popt.model_path.c_str(), robot.num_joints(), robot.total_mass(), mode.c_str(),
+                   plant.integrator_step() * 1e3, nopt.duration);
+    const plant::RunEnd end = node.run();
+    g_node = nullptr;
+    return static_cast<int>(end);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hallux-plant: %s\n", e.what());
+    return 1;
+  }
+}

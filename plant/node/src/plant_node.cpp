@@ -1,0 +1,245 @@
+#include "hallux/plant/plant_node.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "hallux/robot_state_t.hpp"
+#include "hallux/status_t.hpp"
+
+namespace hallux::plant {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", s);
+  return buf;
+}
+
+}  // namespace
+
+const char* to_string(RunEnd end) {
+  switch (end) {
+    case RunEnd::Finished: return "finished";
+    case RunEnd::Error: return "error";
+    case RunEnd::PeerSilent: return "peer silent";
+    case RunEnd::Fell: return "fell";
+    case RunEnd::Stopped: return "stopped";
+  }
+  return "?";
+}
+
+PlantNode::PlantNode(lcm::LCM& lcm, Plant& plant, const RobotPose& initial,
+                     const PlantNodeOptions& options)
+    : lcm_(lcm), plant_(plant), initial_(initial), options_(options), checker_(plant.model()) {
+  command_sub_ = lcm_.subscribe(options_.command_channel, &PlantNode::on_command, this);
+  control_sub_ = lcm_.subscribe(options_.control_channel, &PlantNode::on_control, this);
+  plant_.reset(initial_);
+}
+
+PlantNode::~PlantNode() {
+  lcm_.unsubscribe(command_sub_);
+  lcm_.unsubscribe(control_sub_);
+}
+
+void PlantNode::publish_status(int8_t level, const std::string& code, const std::string& message) {
+  status_t s;
+  s.utime = static_cast<int64_t>(plant_.time() * 1e6 + 0.5);
+  s.tick = plant_.tick();
+  s.process = "hallux-plant";
+  s.level = level;
+  s.code = code;
+  s.message = message;
+  s.solve_time_us = 0.0;
+  s.deadline_misses = static_cast<int32_t>(deadline_misses_);
+  lcm_.publish(options_.status_channel, &s);
+  if (level >= status_t::ERROR) last_error_ = message;
+  if (level >= status_t::WARN) std::fprintf(stderr, "hallux-plant: %s\n", message.c_str());
+}
+
+void PlantNode::on_command(const lcm::ReceiveBuffer*, const std::string&, const joint_command_t* cmd) {
+  // Lockstep takes only the command for the current tick: older ones are
+  // stale duplicates, newer ones cannot exist yet.
+  if (!options_.realtime && cmd->tick != plant_.tick()) return;
+  const std::string error = checker_.check(*cmd);
+  if (!error.empty()) {
+    ++rejected_;
+    // One line per distinct problem is enough to find it; the count says how often.
+    if (error != last_error_ || rejected_ % 1000 == 1)
+      publish_status(status_t::ERROR, "bad_command", error + " (command rejected, tick " +
+                                                        std::to_string(cmd->tick) + ")");
+    return;
+  }
+  command_ = *cmd;
+  have_command_ = true;
+}
+
+void PlantNode::on_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* msg) {
+  switch (msg->command) {
+    case sim_control_t::RESET:
+      plant_.reset(initial_);
+      have_command_ = false;
+      break;
+    case sim_control_t::PAUSE: paused_ = true; break;
+    case sim_control_t::RESUME: paused_ = false; break;
+    case sim_control_t::STOP: stop_from_bus_ = true; break;
+    case sim_control_t::PUSH: {
+      const int link = plant_.model().find_link(msg->body);
+      if (link < 0) {
+        publish_status(status_t::ERROR, "bad_push",
+                       "SIM_CONTROL push names unknown body '" + msg->body + "': use a URDF link name");
+        return;
+      }
+      if (!(msg->duration > 0.0)) {
+        publish_status(status_t::ERROR, "bad_push", "SIM_CONTROL push needs a duration > 0 s");
+        return;
+      }
+      plant_.push(link, Eigen::Vector3d(msg->force[0], msg->force[1], msg->force[2]),
+                  Eigen::Vector3d(msg->point[0], msg->point[1], msg->point[2]), msg->duration);
+      break;
+    }
+    default:
+      publish_status(status_t::WARN, "bad_control",
+                     "SIM_CONTROL command " + std::to_string(msg->command) + " is unknown; ignored");
+  }
+}
+
+void PlantNode::publish_state() {
+  robot_state_t msg;
+  plant_.fill_state(msg);
+  lcm_.publish(options_.state_channel, &msg);
+}
+
+bool PlantNode::step_with_command() {
+  const RobotPose pose = plant_.pose();
+  const Eigen::VectorXd tau = checker_.torques(command_, pose.q, plant_.joint_velocities());
+  try {
+    plant_.step(tau);
+  } catch (const std::exception& e) {
+    publish_status(status_t::FATAL, "integrator",
+                   std::string("integration failed at t=") + std::to_string(plant_.time()) + " s: " +
+                       e.what() + " (lower --integrator-step or the command's gains)");
+    return false;
+  }
+  return true;
+}
+
+RunEnd PlantNode::check_end() const {
+  if (stop_requested_ || stop_from_bus_) return RunEnd::Stopped;
+  if (plant_.link_pose(0).translation().z() < options_.fall_height) return RunEnd::Fell;
+  if (options_.duration > 0 && plant_.time() >= options_.duration - 1e-9) return RunEnd::Finished;
+  return RunEnd::Error;  // "not ended"
+}
+
+RunEnd PlantNode::run() {
+  const auto wall_start = Clock::now();
+  const RunEnd end = options_.realtime ? run_realtime() : run_lockstep();
+  const double wall = seconds_since(wall_start);
+  char line[256];
+  if (end == RunEnd::Fell) {
+    std::snprintf(line, sizeof line, "fell at t=%.3f s (root height %.3f m below %.2f m)", plant_.time(),
+                  plant_.link_pose(0).translation().z(), options_.fall_height);
+    publish_status(status_t::FATAL, "fell", line);
+  }
+  std::snprintf(line, sizeof line,
+                "%s at t=%.3f s after %.2f s wall (%.1fx real time), %lld commands rejected, %lld deadline misses",
+                to_string(end), plant_.time(), wall, plant_.time() / std::max(wall, 1e-9), rejected_,
+                deadline_misses_);
+  const bool ok = end == RunEnd::Finished || end == RunEnd::Stopped;
+  publish_status(ok ? status_t::OK : status_t::FATAL, "end", line);  // prints when not ok
+  if (ok && !options_.quiet) std::fprintf(stderr, "hallux-plant: %s\n", line);
+  return end;
+}
+
+RunEnd PlantNode::run_lockstep() {
+  double next_progress = 1.0;
+  while (true) {
+    const RunEnd end = check_end();
+    if (end != RunEnd::Error) return end;
+    publish_state();
+    have_command_ = false;
+    auto waiting_since = Clock::now(), last_send = waiting_since;
+    while (!have_command_ || paused_) {
+      if (stop_requested_ || stop_from_bus_) return RunEnd::Stopped;
+      lcm_.handleTimeout(static_cast<int>(options_.resend_after * 1000));
+      if (paused_) waiting_since = Clock::now();
+      if (have_command_ && !paused_) break;
+      if (seconds_since(waiting_since) > options_.peer_timeout) {
+        publish_status(status_t::FATAL, "peer_silent",
+                       "no valid JOINT_COMMAND for tick " + std::to_string(plant_.tick()) + " in " +
+                           seconds_text(options_.peer_timeout) +
+                           ": is the controller running on the same --lcm-url?" +
+                           (last_error_.empty() ? "" : " Last rejection: " + last_error_));
+        return RunEnd::PeerSilent;
+      }
+      if (seconds_since(last_send) > options_.resend_after) {  // the peer may have missed it
+        publish_state();
+        last_send = Clock::now();
+      }
+    }
+    if (!step_with_command()) return RunEnd::Error;
+    if (!options_.quiet && plant_.time() >= next_progress) {
+      std::fprintf(stderr, "hallux-plant: t=%.1f s\n", plant_.time());
+      next_progress += 1.0;
+    }
+  }
+}
+
+RunEnd PlantNode::run_realtime() {
+  // Wait for the first command so a controller that starts late is not
+  // handed a robot already on the floor; then the wall clock drives.
+  publish_state();
+  auto waiting_since = Clock::now();
+  while (!have_command_) {
+    if (stop_requested_ || stop_from_bus_) return RunEnd::Stopped;
+    lcm_.handleTimeout(static_cast<int>(options_.resend_after * 1000));
+    if (have_command_) break;
+    if (seconds_since(waiting_since) > options_.peer_timeout) {
+      publish_status(status_t::FATAL, "peer_silent",
+                     "no valid JOINT_COMMAND in " + seconds_text(options_.peer_timeout) +
+                         ": is the controller running on the same --lcm-url?");
+      return RunEnd::PeerSilent;
+    }
+    publish_state();
+  }
+  const auto start = Clock::now();
+  auto last_command_wall = Clock::now();
+  long long last_command_tick = command_.tick;
+  const auto tick = std::chrono::duration<double>(plant_.options().tick);
+  while (true) {
+    const RunEnd end = check_end();
+    if (end != RunEnd::Error) return end;
+    const auto deadline = start + std::chrono::duration_cast<Clock::duration>(tick * (plant_.tick() + 1));
+    // Take every message that arrives before this tick's deadline (zero-order
+    // hold of the newest command).
+    while (Clock::now() < deadline) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      if (left.count() <= 0) {  // under a millisecond: take what is queued, then wait
+        while (lcm_.handleTimeout(0) > 0) {
+        }
+        std::this_thread::sleep_until(deadline);
+        break;
+      }
+      lcm_.handleTimeout(static_cast<int>(left.count()));
+    }
+    if (Clock::now() > deadline + tick) ++deadline_misses_;
+    if (command_.tick != last_command_tick) {
+      last_command_tick = command_.tick;
+      last_command_wall = Clock::now();
+    } else if (seconds_since(last_command_wall) > options_.peer_timeout) {
+      publish_status(status_t::FATAL, "peer_silent",
+                     "no new JOINT_COMMAND for " + seconds_text(options_.peer_timeout));
+      return RunEnd::PeerSilent;
+    }
+    if (!paused_ && !step_with_command()) return RunEnd::Error;
+    if (plant_.tick() % options_.state_every == 0) publish_state();
+  }
+}
+
+}  // namespace hallux::plant

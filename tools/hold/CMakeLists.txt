@@ -1,0 +1,8 @@
+add_library(hallux_hold STATIC hold_node.cpp)
+target_include_directories(hallux_hold PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hallux_hold PUBLIC hallux_model hallux_lcmtypes)
+hallux_warnings(hallux_hold)
+add_executable(hallux-hold main.cpp)
+target_link_libraries(hallux-hold PRIVATE hallux_hold CLI11::CLI11)
+hallux_warnings(hallux-hold)
+set_target_properties(hallux-hold PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

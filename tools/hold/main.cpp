@@ -1,0 +1,57 @@
+// hallux-hold: holds the robot's first posture in joint space (until the
+// whole-body controller exists, and as a baseline).
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include "hallux/model/model_files.hpp"
+#include "hold_node.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hallux;
+  CLI::App app{"hallux-hold: answers each ROBOT_STATE with a JOINT_COMMAND holding the first posture seen\n"
+               "(joint PD plus static standing torques). Ends when the plant announces the end of its run,\n"
+               "on SIGINT/SIGTERM, or after --idle-timeout s without state."};
+  std::string model_name = "toe", lcm_url;
+  double idle_timeout = 10.0;
+  tools::HoldGains gains;
+  app.add_option("--model", model_name, "flat, toe, or a URDF path (must match the plant's)")->capture_default_str();
+  app.add_option("--lcm-url", lcm_url, "LCM provider URL");
+  app.add_option("--kp-leg", gains.kp_leg, "N m/rad, legs and back")->capture_default_str();
+  app.add_option("--kd-leg", gains.kd_leg, "N m s/rad, legs and back")->capture_default_str();
+  app.add_option("--kp-arm", gains.kp_arm, "N m/rad, arms and neck")->capture_default_str();
+  app.add_option("--kd-arm", gains.kd_arm, "N m s/rad, arms and neck")->capture_default_str();
+  app.add_option("--idle-timeout", idle_timeout, "s without ROBOT_STATE before exiting")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const model::RobotModel robot = model::load_urdf(model::resolve_model(model_name));
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      std::fprintf(stderr, "hallux-hold: cannot open LCM at '%s'\n", lcm_url.c_str());
+      return 1;
+    }
+    tools::HoldNode node(lcm, robot, gains);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    double idle = 0.0;
+    while (!g_stop && !node.plant_ended()) {
+      const long long before = node.commands_sent();
+      lcm.handleTimeout(100);
+      idle = node.commands_sent() == before ? idle + 0.1 : 0.0;
+      if (node.commands_sent() > 0 && idle > idle_timeout) break;  // the plant has ended
+    }
+    std::fprintf(stderr, "hallux-hold: %lld commands sent\n", node.commands_sent());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hallux-hold: %s\n", e.what());
+    return 1;
+  }
+}
