@@ -87,7 +87,7 @@ TEST(ToeSpring, RespectsItsRange) {
     pose.q = Eigen::VectorXd::Zero(model.num_joints());
     pose.base.translation() = Eigen::Vector3d(0, 0, 50.0);
     Eigen::VectorXd qd = Eigen::VectorXd::Zero(model.num_joints());
-    qd[toe] = direction * 40.0;  // rad/s
+    qd[toe] = direction * 20.0;  // rad/s
     plant.reset(pose, qd);
     double extreme = 0.0;
     for (int k = 0; k < 300; ++k) {

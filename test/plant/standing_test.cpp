@@ -58,7 +58,7 @@ TEST_P(Standing, VerticalContactForcesCarryTheWeight) {
   EXPECT_NEAR(fz, weight, 0.02 * weight);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf"),
+INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf", "atlas_v3_toe.urdf"),
                          [](const auto& param_info) { return param_info.param.substr(0, param_info.param.find('.')); });
 
 }  // namespace
