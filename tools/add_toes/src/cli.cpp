@@ -28,6 +28,7 @@ options:
   --flexion-deg D       upper limit, toe tip down (default 45)
   --extension-deg D     lower limit is -D, toe tip up (default 70)
   --damping B           <dynamics damping> in N m s/rad (default 0.1)
+  --robot-name NAME     <robot name> of the output (default: the input's name + "_toe")
   --effort T            <limit effort> in N m (default 0: passive joint)
   --velocity W          <limit velocity> in rad/s (default 12)
   -h, --help            this text
@@ -71,6 +72,7 @@ int runAddToes(const std::vector<std::string>& args, std::ostream& out, std::ost
       else if (a == "--flexion-deg") options.flexion_deg = parseNumber(a, v);
       else if (a == "--extension-deg") options.extension_deg = parseNumber(a, v);
       else if (a == "--damping") options.damping = parseNumber(a, v);
+      else if (a == "--robot-name") options.robot_name = v;
       else if (a == "--effort") options.effort = parseNumber(a, v);
       else if (a == "--velocity") options.velocity = parseNumber(a, v);
       else throw UsageError{"unknown option \"" + a + "\""};

@@ -375,6 +375,10 @@ std::vector<FootReport> addToes(XMLDocument& doc, const ToeOptions& options) {
   }
   std::vector<FootReport> reports;
   for (const std::string& foot : feet) reports.push_back(splitFoot(robot, foot, options));
+  const char* old_name = robot.Attribute("name");
+  const std::string name =
+      options.robot_name.empty() ? std::string(old_name ? old_name : "robot") + "_toe" : options.robot_name;
+  robot.SetAttribute("name", name.c_str());
   return reports;
 }
 

@@ -28,6 +28,9 @@ struct ToeOptions {
   double damping = 0.1;           // N m s / rad, written to <dynamics>
   double effort = 0.0;            // N m; 0 = passive joint
   double velocity = 12.0;         // rad/s, as the Atlas v3 leg joints
+  // <robot name> of the output; empty: the input's name + "_toe", so a
+  // ROBOT_STATE's model_name tells the two models apart.
+  std::string robot_name;
 };
 
 // Names the tool gives a foot's toe link and joint.  A trailing "foot" is
