@@ -1,0 +1,66 @@
+// hallux-bench-plant: real-time factor and per-tick cost of the Simbody plant
+// standing under the joint hold (the target: >= 10x real time).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "bench.hpp"
+
+namespace {
+
+void print_in_process(const std::string& model, const hallux::bench::InProcessResult& r) {
+  std::printf("%-5s in-process: %.2fx real time (%.2f sim s in %.3f wall s), substep %.3f ms\n", model.c_str(),
+              r.sim_seconds / r.wall_seconds, r.sim_seconds, r.wall_seconds, r.integrator_step * 1e3);
+  std::printf("%-5s   step        us/tick p50 %7.1f  p99 %7.1f  mean %7.1f  max %7.1f\n", model.c_str(),
+              r.step.p50, r.step.p99, r.step.mean, r.step.max);
+  std::printf("%-5s   fill_state  us/tick p50 %7.1f  p99 %7.1f  mean %7.1f  max %7.1f\n", model.c_str(),
+              r.fill_state.p50, r.fill_state.p99, r.fill_state.mean, r.fill_state.max);
+  std::printf("%-5s   standing check: foot slip %.3f mm, pelvis drift %.3f mm\n", model.c_str(),
+              r.worst_slip * 1e3, r.worst_drift * 1e3);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hallux;
+  CLI::App app{"hallux-bench-plant: runs the plant standing under the joint hold (hallux-hold's law and\n"
+               "gains) in-process without LCM and prints the real-time factor, microseconds per 1 ms tick\n"
+               "(p50/p99) of Plant::step and of fill_state, and the integrator substep. --node also runs\n"
+               "PlantNode (lockstep) + HoldNode over memq:// and prints that loop's real-time factor."};
+  std::string model = "both";
+  bench::BenchOptions o;
+  bool node = false, node_only = false;
+  app.add_option("--model", model, "flat, toe, both, or a URDF path")->capture_default_str();
+  app.add_option("--seconds", o.seconds, "simulated seconds timed")->capture_default_str();
+  app.add_option("--settle", o.settle, "simulated seconds run before timing")->capture_default_str();
+  app.add_option("--integrator-step", o.plant.integrator_step, "s; 0 = the plant's automatic choice")
+      ->capture_default_str();
+  app.add_option("--transition-velocity", o.plant.contact.transition_velocity, "m/s, friction regularisation")
+      ->capture_default_str();
+  app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");
+  app.add_flag("--node-only", node_only, "run only the memq loop");
+  CLI11_PARSE(app, argc, argv);
+  if (!(o.seconds > 0.0)) {
+    std::fprintf(stderr, "hallux-bench-plant: --seconds must be > 0\n");
+    return 1;
+  }
+  const std::vector<std::string> models =
+      model == "both" ? std::vector<std::string>{"flat", "toe"} : std::vector<std::string>{model};
+  try {
+    for (const std::string& m : models) {
+      o.model = m;
+      if (!node_only) print_in_process(m, bench::run_in_process(o));
+      if (node || node_only) {
+        const bench::NodeResult r = bench::run_node_loop(o);
+        std::printf("%-5s memq PlantNode+HoldNode: %.2fx real time (%.2f sim s in %.3f wall s)%s\n", m.c_str(),
+                    r.sim_seconds / r.wall_seconds, r.sim_seconds, r.wall_seconds,
+                    r.finished ? "" : "  [did not finish]");
+      }
+      std::fflush(stdout);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hallux-bench-plant: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
