@@ -217,7 +217,9 @@ RunEnd PlantNode::run_realtime() {
     if (end != RunEnd::Error) return end;
     const auto deadline = start + std::chrono::duration_cast<Clock::duration>(tick * (plant_.tick() + 1));
     // Take every message that arrives before this tick's deadline (zero-order
-    // hold of the newest command).
+    // hold of the newest command); when behind, at least what is queued.
+    while (lcm_.handleTimeout(0) > 0) {
+    }
     while (Clock::now() < deadline) {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
       if (left.count() <= 0) {  // under a millisecond: take what is queued, then wait
