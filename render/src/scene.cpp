@@ -1,0 +1,160 @@
+#include "hallux/render/scene.hpp"
+
+#include <GL/gl.h>
+
+#include <cmath>
+
+namespace hallux::render {
+namespace {
+// Key light direction (towards the light), world: high, in front and to the
+// robot's right, so the side view is lit and the shadow falls behind-left.
+const Eigen::Vector3d kKeyLight = Eigen::Vector3d(0.35, -0.45, 1.0).normalized();
+const Eigen::Vector3d kFillLight = Eigen::Vector3d(-0.6, 0.5, 0.4).normalized();
+
+void set_colour(const Rgb& c, float fade = 0.0f) {
+  const Rgb& s = palette::kSky;
+  glColor3f(c.r + fade * (s.r - c.r), c.g + fade * (s.g - c.g), c.b + fade * (s.b - c.b));
+}
+}  // namespace
+
+void begin_frame(const Camera& camera) {
+  glClearColor(palette::kSky.r, palette::kSky.g, palette::kSky.b, 1.0f);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glViewport(0, 0, camera.width, camera.height);
+
+  glMatrixMode(GL_PROJECTION);
+  const Eigen::Matrix4d P = camera.projection_matrix();
+  glLoadMatrixd(P.data());
+  glMatrixMode(GL_MODELVIEW);
+  const Eigen::Matrix4d V = camera.view_matrix();
+  glLoadMatrixd(V.data());
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);  // meshes' winding is not trusted; two-sided lighting instead
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_NORMALIZE);   // mesh scale and the arrow's matrices are not all rigid
+
+  glEnable(GL_LIGHTING);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  const GLfloat ambient[] = {0.30f, 0.30f, 0.30f, 1.0f};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  // Light positions are transformed by the current modelview (the view
+  // matrix), so these are world directions.
+  const GLfloat key_pos[] = {float(kKeyLight.x()), float(kKeyLight.y()), float(kKeyLight.z()), 0.0f};
+  const GLfloat key_col[] = {0.75f, 0.75f, 0.72f, 1.0f};
+  const GLfloat spec[] = {0.25f, 0.25f, 0.25f, 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, key_pos);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, key_col);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, spec);
+  glEnable(GL_LIGHT0);
+  const GLfloat fill_pos[] = {float(kFillLight.x()), float(kFillLight.y()), float(kFillLight.z()), 0.0f};
+  const GLfloat fill_col[] = {0.30f, 0.30f, 0.33f, 1.0f};
+  const GLfloat no_spec[] = {0, 0, 0, 1};
+  glLightfv(GL_LIGHT1, GL_POSITION, fill_pos);
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, fill_col);
+  glLightfv(GL_LIGHT1, GL_SPECULAR, no_spec);
+  glEnable(GL_LIGHT1);
+
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  const GLfloat mat_spec[] = {0.3f, 0.3f, 0.3f, 1.0f};
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, mat_spec);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 24.0f);
+}
+
+void draw_ground(const Eigen::Vector3d& centre, double half_extent, double spacing) {
+  // Snap to the grid so lines stay fixed in the world as the camera follows.
+  const double cx = std::round(centre.x() / spacing) * spacing;
+  const double cy = std::round(centre.y() / spacing) * spacing;
+  const double x0 = cx - half_extent, x1 = cx + half_extent;
+  const double y0 = cy - half_extent, y1 = cy + half_extent;
+
+  glDisable(GL_LIGHTING);
+  // Push the floor back a little in depth so lines, shadow and markers drawn
+  // on z = 0 win the depth test without z-fighting.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(2.0f, 2.0f);
+  set_colour(palette::kGround);
+  glBegin(GL_QUADS);
+  glVertex3d(x0, y0, 0);
+  glVertex3d(x1, y0, 0);
+  glVertex3d(x1, y1, 0);
+  glVertex3d(x0, y1, 0);
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_FILL);
+
+  set_colour(palette::kGrid);
+  glLineWidth(1.0f);
+  glBegin(GL_LINES);
+  const int n = static_cast<int>(std::round(2.0 * half_extent / spacing));
+  for (int i = 0; i <= n; ++i) {
+    const double x = x0 + i * spacing, y = y0 + i * spacing;
+    glVertex3d(x, y0, 0);
+    glVertex3d(x, y1, 0);
+    glVertex3d(x0, y, 0);
+    glVertex3d(x1, y, 0);
+  }
+  glEnd();
+  glEnable(GL_LIGHTING);
+}
+
+void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables,
+                const RobotPose& pose) {
+  glEnable(GL_LIGHTING);
+  for (size_t i = 0; i < model.links.size(); ++i) {
+    const int link = static_cast<int>(i);
+    const bool toe = link == model.toe_link[0] || link == model.toe_link[1];
+    set_colour(toe ? palette::kToe : palette::kBody, pose.fade);
+    drawables.draw_link(link, pose.links[i]);
+  }
+}
+
+void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables,
+                 const RobotPose& pose) {
+  // Projection onto the plane z = 0 along the key light: p' = p - (p_z / l_z) l.
+  const Eigen::Vector3d& l = kKeyLight;
+  Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
+  S(0, 2) = -l.x() / l.z();
+  S(1, 2) = -l.y() / l.z();
+  S(2, 2) = 0.0;
+  glDisable(GL_LIGHTING);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, 0, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  glDepthMask(GL_FALSE);
+  glColor4f(0.0f, 0.0f, 0.0f, 0.28f * (1.0f - pose.fade));
+  glPushMatrix();
+  glMultMatrixd(S.data());
+  for (size_t i = 0; i < model.links.size(); ++i)
+    drawables.draw_link(static_cast<int>(i), pose.links[i]);
+  glPopMatrix();
+  glDepthMask(GL_TRUE);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_BLEND);
+  glEnable(GL_LIGHTING);
+}
+
+void draw_joint_axes(const model::RobotModel& model, const RobotPose& pose, double length) {
+  glDisable(GL_LIGHTING);
+  glDisable(GL_DEPTH_TEST);  // axes sit inside the links; show them through
+  glLineWidth(2.0f);
+  set_colour(palette::kJointAxis);
+  glBegin(GL_LINES);
+  for (const model::Joint& j : model.joints) {
+    const Eigen::Isometry3d X = pose.links[j.parent_link] * j.origin;
+    const Eigen::Vector3d a = X.linear() * j.axis;
+    const Eigen::Vector3d p0 = X.translation() - 0.5 * length * a;
+    const Eigen::Vector3d p1 = X.translation() + 0.5 * length * a;
+    glVertex3d(p0.x(), p0.y(), p0.z());
+    glVertex3d(p1.x(), p1.y(), p1.z());
+  }
+  glEnd();
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_LIGHTING);
+}
+
+}  // namespace hallux::render
