@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "hallux/joint_command_t.hpp"
@@ -115,6 +116,29 @@ TEST(Processes, PlantWithoutControllerEndsCleanlyWithExitCode2) {
     }
   EXPECT_TRUE(explained);
   fs::remove_all(dir);
+}
+
+// Runs a shell command, returns (exit code, combined output).
+std::pair<int, std::string> run(const std::string& cmd) {
+  std::string out;
+  FILE* pipe = ::popen((cmd + " 2>&1").c_str(), "r");
+  char buf[512];
+  while (pipe && std::fgets(buf, sizeof buf, pipe)) out += buf;
+  const int rc = pipe ? ::pclose(pipe) : -1;
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+TEST(Processes, PlantRejectsAMalformedUrdfWithOneClearLine) {
+  const fs::path bad = fs::temp_directory_path() / ("hallux-bad-" + std::to_string(::getpid()) + ".urdf");
+  { std::ofstream(bad) << "<robot name='broken'><link name='a'>\n"; }
+  const auto [rc, out] = run(std::string(HALLUX_BINARY_DIR) + "/bin/hallux-plant --lcm-url memq:// --model " +
+                             bad.string());
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(out.find("hallux-plant: " + bad.string() + ": not a valid URDF"), std::string::npos) << out;
+  const auto [rc2, out2] = run(std::string(HALLUX_BINARY_DIR) + "/bin/hallux-plant --lcm-url memq:// --model /no/such.urdf");
+  EXPECT_EQ(rc2, 1);
+  EXPECT_NE(out2.find("cannot read URDF '/no/such.urdf'"), std::string::npos) << out2;
+  fs::remove(bad);
 }
 
 }  // namespace
