@@ -185,7 +185,9 @@ GrfTrial load_grf(const std::string& path, const GrfOptions& opt) {
                    " s inside the recording (max seen " + num(max_seen, "%.1f") + " N; " +
                    std::to_string(partial) + " runs cut by the file edges, " +
                    std::to_string(wrong_length) +
-                   " of wrong length); check --vertical-col or lower --threshold/--min-duration.");
+                   " of wrong length); check --vertical-col, lower --threshold/--min-duration" +
+                   (max_seen <= opt.stance.threshold_n ? ", or fix the unit with --force-scale (kN: 1000)."
+                                                       : "."));
   return out;
 }
 
