@@ -33,7 +33,10 @@ Image FrameRenderer::render_scene(const Camera& camera, const std::vector<RobotP
   if (o.overlays && overlays) draw_ground_overlays(*overlays, foot_, o.overlay);
   if (o.robot)
     for (const RobotPose& r : robots) draw_robot(model_, *drawables_, r);
-  if (o.overlays && overlays) draw_grf(*overlays, o.overlay);
+  if (o.overlays && overlays) {
+    draw_grf(*overlays, o.overlay);
+    if (o.robot) draw_ground_overlays(*overlays, foot_, o.overlay, /*xray=*/true);
+  }
   if (o.joint_axes)
     for (const RobotPose& r : robots) draw_joint_axes(model_, r);
   return context_.read_rgb();

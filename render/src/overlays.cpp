@@ -81,15 +81,16 @@ OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan
 }
 
 namespace {
-void colour(const Rgb& c) { glColor3f(c.r, c.g, c.b); }
+float g_alpha = 1.0f;  // set per pass by draw_ground_overlays
+void colour(const Rgb& c) { glColor4f(c.r, c.g, c.b, g_alpha); }
 
 // Flat marker on the ground at height z (a hair above the grid).
 void marker(const Eigen::Vector2d& p, const Rgb& c, bool filled, double z) {
   colour(c);
   glPushMatrix();
   glTranslated(p.x(), p.y(), z);
-  if (filled) shapes::disc(0.035);
-  else shapes::ring(0.045, 0.065);
+  if (filled) shapes::disc(0.04);
+  else shapes::ring(0.055, 0.08);
   glPopMatrix();
 }
 
@@ -109,8 +110,17 @@ void footstep_outline(const footstep_t& f, const FootOutline& foot) {
 }
 }  // namespace
 
-void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s) {
+void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s,
+                          bool xray) {
   glDisable(GL_LIGHTING);
+  // The x-ray pass runs after the robot: whatever the robot hides shows
+  // through faintly instead of vanishing under a foot or the pelvis.
+  g_alpha = xray ? 0.35f : 1.0f;
+  if (xray) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
   if (s.footsteps) {
     glLineWidth(3.0f);
     for (const footstep_t& f : d.footsteps) footstep_outline(f, foot);
@@ -124,6 +134,11 @@ void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const O
     if (d.cop) marker(*d.cop, palette::kCmp, true, 0.007);
     if (d.icp) marker(*d.icp, palette::kIcp, true, 0.008);
   }
+  if (xray) {
+    glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+  }
+  g_alpha = 1.0f;
   glEnable(GL_LIGHTING);
 }
 

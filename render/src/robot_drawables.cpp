@@ -2,6 +2,8 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
+
 #include "hallux/render/image.hpp"
 #include "hallux/render/shapes.hpp"
 
@@ -76,7 +78,9 @@ RobotDrawables::RobotDrawables(const model::RobotModel& model, MeshMode mode, Me
       }
       try {
         const TriangleMesh& m = meshes.load(*path);
-        mesh_parts.push_back(Part{g.origin, g.mesh_scale, compile_mesh(m)});
+        Part part{g.origin, g.mesh_scale, compile_mesh(m)};
+        is_mesh_list_.insert(part.list);
+        mesh_parts.push_back(part);
         mesh_triangles_ += m.triangles();
       } catch (const RenderError& e) {
         if (mode == MeshMode::On) throw;
@@ -95,20 +99,70 @@ RobotDrawables::RobotDrawables(const model::RobotModel& model, MeshMode mode, Me
       if (g.type != GeometryType::Mesh)
         parts_[i].push_back(Part{g.origin, Eigen::Vector3d::Ones(), compile_primitive(g)});
   }
+  split_foot_meshes(model);
+}
+
+void RobotDrawables::split_foot_meshes(const model::RobotModel& model) {
+  // A toe model derived from a flat one keeps the whole foot mesh on the
+  // heel part and gives the toe link only a box.  Cut the mesh at the toe
+  // joint instead: the heel draws what is behind the joint, the toe link
+  // draws the same mesh in its own frame in front of it, so the mesh toe
+  // bends (and is coloured) with the toe joint.
+  for (int side = 0; side < 2; ++side) {
+    const int tj = model.toe_joint[side];
+    if (tj < 0) continue;
+    const model::Joint& joint = model.joints[static_cast<size_t>(tj)];
+    auto& heel = parts_[static_cast<size_t>(joint.parent_link)];
+    auto& toe = parts_[static_cast<size_t>(joint.child_link)];
+    const bool toe_has_mesh = std::any_of(model.links[static_cast<size_t>(joint.child_link)].visuals.begin(),
+                                          model.links[static_cast<size_t>(joint.child_link)].visuals.end(),
+                                          [](const Geometry& g) { return g.type == GeometryType::Mesh; });
+    std::vector<Part> heel_meshes;
+    for (const Part& p : heel)
+      if (p.owns_list && is_mesh_list_.count(p.list)) heel_meshes.push_back(p);
+    if (toe_has_mesh || heel_meshes.empty()) continue;
+    // The toe joint's x axis points forward along the sole.
+    const Eigen::Vector3d n = joint.origin.linear().col(0);
+    const Eigen::Vector3d o = joint.origin.translation();
+    for (Part& p : heel) {
+      if (!is_mesh_list_.count(p.list)) continue;
+      p.clipped = true;
+      p.clip << -n, n.dot(o);  // behind the joint
+    }
+    for (Part& p : toe) glDeleteLists(p.list, 1);
+    toe.clear();
+    for (const Part& h : heel_meshes) {
+      Part p = h;
+      p.origin = joint.origin.inverse() * h.origin;
+      p.owns_list = false;
+      p.clipped = true;
+      p.clip << 1.0, 0.0, 0.0, 0.0;  // in front of the joint, toe frame
+      toe.push_back(p);
+    }
+    ++links_with_meshes_;
+  }
 }
 
 RobotDrawables::~RobotDrawables() {
   for (const auto& link : parts_)
-    for (const Part& p : link) glDeleteLists(p.list, 1);
+    for (const Part& p : link)
+      if (p.owns_list) glDeleteLists(p.list, 1);
 }
 
 void RobotDrawables::draw_link(int link, const Eigen::Isometry3d& pose) const {
   for (const Part& p : parts_[static_cast<size_t>(link)]) {
-    const Eigen::Isometry3d T = pose * p.origin;
     glPushMatrix();
-    glMultMatrixd(T.data());
+    glMultMatrixd(pose.data());
+    if (p.clipped) {
+      // The plane is taken in the current (link) frame.
+      const GLdouble eq[4] = {p.clip[0], p.clip[1], p.clip[2], p.clip[3]};
+      glClipPlane(GL_CLIP_PLANE0, eq);
+      glEnable(GL_CLIP_PLANE0);
+    }
+    glMultMatrixd(p.origin.data());
     glScaled(p.scale.x(), p.scale.y(), p.scale.z());
     glCallList(p.list);
+    if (p.clipped) glDisable(GL_CLIP_PLANE0);
     glPopMatrix();
   }
 }

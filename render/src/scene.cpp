@@ -9,7 +9,9 @@ namespace {
 // Key light direction (towards the light), world: high, in front and to the
 // robot's right, so the side view is lit and the shadow falls behind-left.
 const Eigen::Vector3d kKeyLight = Eigen::Vector3d(0.35, -0.45, 1.0).normalized();
-const Eigen::Vector3d kFillLight = Eigen::Vector3d(-0.6, 0.5, 0.4).normalized();
+// Fill light fixed to the camera (eye coordinates: slightly above the eye),
+// so whatever faces the camera is lit in every view.
+const Eigen::Vector3d kHeadLight = Eigen::Vector3d(0.2, 0.5, 1.0).normalized();
 
 void set_colour(const Rgb& c, float fade = 0.0f) {
   const Rgb& s = palette::kSky;
@@ -27,6 +29,15 @@ void begin_frame(const Camera& camera) {
   const Eigen::Matrix4d P = camera.projection_matrix();
   glLoadMatrixd(P.data());
   glMatrixMode(GL_MODELVIEW);
+  // The headlight is placed with an identity modelview: eye coordinates.
+  glLoadIdentity();
+  const GLfloat head_pos[] = {float(kHeadLight.x()), float(kHeadLight.y()), float(kHeadLight.z()), 0.0f};
+  const GLfloat head_col[] = {0.50f, 0.50f, 0.52f, 1.0f};
+  const GLfloat no_spec[] = {0, 0, 0, 1};
+  glLightfv(GL_LIGHT1, GL_POSITION, head_pos);
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, head_col);
+  glLightfv(GL_LIGHT1, GL_SPECULAR, no_spec);
+  glEnable(GL_LIGHT1);
   const Eigen::Matrix4d V = camera.view_matrix();
   glLoadMatrixd(V.data());
 
@@ -38,24 +49,16 @@ void begin_frame(const Camera& camera) {
 
   glEnable(GL_LIGHTING);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-  const GLfloat ambient[] = {0.30f, 0.30f, 0.30f, 1.0f};
+  const GLfloat ambient[] = {0.28f, 0.28f, 0.28f, 1.0f};
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  // Light positions are transformed by the current modelview (the view
-  // matrix), so these are world directions.
+  // The key light is placed with the view matrix loaded: a world direction.
   const GLfloat key_pos[] = {float(kKeyLight.x()), float(kKeyLight.y()), float(kKeyLight.z()), 0.0f};
-  const GLfloat key_col[] = {0.75f, 0.75f, 0.72f, 1.0f};
+  const GLfloat key_col[] = {0.60f, 0.60f, 0.57f, 1.0f};
   const GLfloat spec[] = {0.25f, 0.25f, 0.25f, 1.0f};
   glLightfv(GL_LIGHT0, GL_POSITION, key_pos);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, key_col);
   glLightfv(GL_LIGHT0, GL_SPECULAR, spec);
   glEnable(GL_LIGHT0);
-  const GLfloat fill_pos[] = {float(kFillLight.x()), float(kFillLight.y()), float(kFillLight.z()), 0.0f};
-  const GLfloat fill_col[] = {0.30f, 0.30f, 0.33f, 1.0f};
-  const GLfloat no_spec[] = {0, 0, 0, 1};
-  glLightfv(GL_LIGHT1, GL_POSITION, fill_pos);
-  glLightfv(GL_LIGHT1, GL_DIFFUSE, fill_col);
-  glLightfv(GL_LIGHT1, GL_SPECULAR, no_spec);
-  glEnable(GL_LIGHT1);
 
   glEnable(GL_COLOR_MATERIAL);
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   std::string urdf = std::string(HALLUX_SOURCE_DIR) + "/plant/models/atlas_v3_flat.urdf";
   int frames = 100, level = 1;
   std::filesystem::path out = std::filesystem::temp_directory_path() / "hallux-bench-render";
+  bool own_out = true;  // remove only a directory we chose
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -43,7 +44,7 @@ int main(int argc, char** argv) {
     else if (a == "--model") urdf = next();
     else if (a == "--frames") frames = std::stoi(next());
     else if (a == "--png-level") level = std::stoi(next());
-    else if (a == "--out") out = next();
+    else if (a == "--out") { out = next(); own_out = false; }
     else { std::cerr << "unknown option " << a << "; see --help\n"; return 2; }
   }
   std::filesystem::create_directories(out);
@@ -95,6 +96,6 @@ int main(int argc, char** argv) {
     std::cerr << "hallux-bench-render: " << e.what() << "\n";
     return 1;
   }
-  std::filesystem::remove_all(out);
+  if (own_out) std::filesystem::remove_all(out);
   return 0;
 }

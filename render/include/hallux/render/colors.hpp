@@ -13,8 +13,8 @@ struct Rgb {
 
 namespace palette {
 inline constexpr Rgb kSky{0.86f, 0.89f, 0.93f};
-inline constexpr Rgb kGround{0.78f, 0.78f, 0.76f};
-inline constexpr Rgb kGrid{0.45f, 0.45f, 0.45f};
+inline constexpr Rgb kGround{0.66f, 0.67f, 0.64f};
+inline constexpr Rgb kGrid{0.42f, 0.43f, 0.42f};
 inline constexpr Rgb kBody{0.70f, 0.73f, 0.78f};       // robot links
 inline constexpr Rgb kToe{1.00f, 0.42f, 0.00f};        // toe links (toe model only)
 inline constexpr Rgb kLeftStep{0.15f, 0.35f, 0.95f};   // left footstep outlines

@@ -58,8 +58,10 @@ struct OverlayStyle {
   bool footsteps = true;
 };
 
-// Ground-level items (footsteps, markers): draw before the robot.
-void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s);
+// Ground-level items (footsteps, markers): draw before the robot, then once
+// more with xray = true after it (faint, through the robot).
+void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s,
+                          bool xray = false);
 // GRF arrows: draw after the robot (they start under the feet).
 void draw_grf(const OverlayData& d, const OverlayStyle& s);
 

@@ -4,6 +4,7 @@
 // only (no colour), so the same lists draw the robot, ghosts and the shadow.
 
 #include <Eigen/Geometry>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,15 @@ class RobotDrawables {
     Eigen::Isometry3d origin;  // in the link frame
     Eigen::Vector3d scale;
     unsigned list = 0;
+    bool owns_list = true;
+    // Keep only a*x + b*y + c*z + d >= 0 (link frame); used to split one
+    // foot mesh between the heel part and the toe link.
+    bool clipped = false;
+    Eigen::Vector4d clip = Eigen::Vector4d::Zero();
   };
+  void split_foot_meshes(const model::RobotModel& model);
   std::vector<std::vector<Part>> parts_;  // per link
+  std::set<unsigned> is_mesh_list_;
   int links_with_meshes_ = 0;
   size_t mesh_triangles_ = 0;
   std::vector<std::string> notes_;
