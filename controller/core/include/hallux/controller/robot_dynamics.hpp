@@ -1,0 +1,112 @@
+#pragma once
+// The controller's own rigid-body model: Simbody's matter subsystem built from
+// the same RobotModel as the plant (same mobilizers, so the same q and u), with
+// no contact and no force elements.  Gravity is applied here as body forces, so
+// every quantity is a plain function of (q, v).
+//
+// Generalised velocity v = Simbody's u: v[0..2] = pelvis angular velocity,
+// v[3..5] = pelvis origin velocity, both in world axes (the Free mobilizer);
+// then one entry per model joint at joint_v(j).  Spatial quantities are
+// (angular; linear), world axes.
+
+#include <Simbody.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "hallux/model/robot_model.hpp"
+
+namespace hallux::controller {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
+
+// A force on a link at a point, for inverse dynamics.
+struct PointForce {
+  int link = -1;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // world
+};
+
+class RobotDynamics {
+ public:
+  RobotDynamics(const model::RobotModel& model, double gravity = 9.81);
+  RobotDynamics(const RobotDynamics&) = delete;
+  RobotDynamics& operator=(const RobotDynamics&) = delete;
+
+  const model::RobotModel& model() const { return model_; }
+  int nv() const { return nv_; }
+  int joint_v(int joint) const { return joint_v_[joint]; }  // index in v of model joint j
+  double mass() const { return mass_; }
+  double gravity() const { return gravity_; }
+
+  // Base pose in world, base twist (angular, origin linear; world axes),
+  // joint angles and rates in model order.  Realises the state to velocity.
+  void set_state(const Eigen::Isometry3d& base, const Eigen::Vector3d& base_omega,
+                 const Eigen::Vector3d& base_velocity, const Eigen::VectorXd& q,
+                 const Eigen::VectorXd& qd);
+  // Generalised velocity of the current state (model order mapped to v).
+  const Eigen::VectorXd& v() const { return v_; }
+
+  // --- valid after set_state ---
+  Eigen::Isometry3d link_pose(int link) const;
+  Vector6 link_twist(int link) const;  // angular, origin linear
+
+  // Full mass matrix (Simbody calcM: O(n^2), ~40 us for Atlas).
+  void mass_matrix(Eigen::MatrixXd& M) const;
+  // Rows `rows` of M (M is symmetric: columns from M e_i, O(n) each).
+  void mass_matrix_rows(const std::vector<int>& rows, Eigen::MatrixXd& out) const;
+  // h = C(q,v) v + g(q): M vdot + h = tau + J' f.
+  void bias_forces(Eigen::VectorXd& h) const;
+  // C(q,v) v alone (no gravity).
+  void coriolis_forces(Eigen::VectorXd& c) const;
+
+  // 6 x nv Jacobian of a frame on `link` with origin `point` (link frame),
+  // built from the joint axes (no Simbody call); rows angular, linear.
+  void frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const;
+  // Jdot v of that frame (Simbody calcBiasForFrameJacobian).
+  Vector6 frame_bias(int link, const Eigen::Vector3d& point) const;
+  // Simbody's own frame Jacobian, for tests.
+  void simbody_frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const;
+
+  Eigen::Vector3d com() const;
+  Eigen::Vector3d com_velocity() const;
+  // Centroidal momentum h_G = A v (angular about the CoM; linear) and
+  // dh_G/dt = A vdot + Adot v.  A = X * M[0:6,:] with X shifting the Free
+  // base's generalised momentum from the pelvis origin to the CoM.
+  void centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) const;
+  // Simbody's calcSystemCentralMomentum, for tests.
+  Vector6 centroidal_momentum() const;
+
+  // Generalised forces that produce `vdot` with `forces` and gravity acting:
+  // tau = M vdot + h - sum J' f (base entries ~0 when vdot is consistent).
+  void inverse_dynamics(const Eigen::VectorXd& vdot, const std::vector<PointForce>& forces,
+                        Eigen::VectorXd& tau) const;
+
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const SimTK::State& state() const { return state_; }
+  const SimTK::MobilizedBody& body(int link) const { return bodies_[link]; }
+
+ private:
+  void build();
+  void add_gravity(SimTK::Vector_<SimTK::SpatialVec>& forces) const;
+
+  model::RobotModel model_;
+  double gravity_;
+  double mass_ = 0.0;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  std::vector<SimTK::MobilizedBody> bodies_;
+  SimTK::State state_;
+  int nv_ = 0;
+  std::vector<int> joint_v_;
+  std::vector<std::vector<int>> chain_;  // per link: joints from the root to the link
+  Eigen::VectorXd v_;
+  // scratch (mutable: const queries reuse them)
+  mutable SimTK::Vector zero_mobility_, udot_, residual_, unit_, column_;
+  mutable SimTK::Vector_<SimTK::SpatialVec> body_forces_;
+};
+
+}  // namespace hallux::controller

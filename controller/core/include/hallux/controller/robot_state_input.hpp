@@ -1,0 +1,41 @@
+#pragma once
+// The measured state the controller works from, and its decoding from
+// robot_state_t (joints matched by name, so message order does not matter).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "hallux/model/robot_model.hpp"
+
+namespace hallux {
+class robot_state_t;
+}
+
+namespace hallux::controller {
+
+struct RobotStateInput {
+  long long tick = 0;
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d base_omega = Eigen::Vector3d::Zero();     // world axes
+  Eigen::Vector3d base_velocity = Eigen::Vector3d::Zero();  // pelvis origin, world axes
+  Eigen::VectorXd q, qd;                                    // model joint order
+  bool foot_contact[2] = {true, true};
+  bool toe_contact[2] = {true, true};
+};
+
+class StateDecoder {
+ public:
+  explicit StateDecoder(const model::RobotModel& model) : model_(model) {}
+  // False (with `error` naming the problem) for unknown or missing joints,
+  // wrong array sizes or non-finite values.
+  bool decode(const robot_state_t& msg, RobotStateInput& out, std::string& error);
+
+ private:
+  const model::RobotModel& model_;
+  std::vector<std::string> names_;  // message order of the last mapping
+  std::vector<int> map_;            // message index -> model joint
+};
+
+}  // namespace hallux::controller

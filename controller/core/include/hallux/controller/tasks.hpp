@@ -1,0 +1,52 @@
+#pragma once
+// Tasks of the whole-body QP, TSID style: each produces weighted rows
+// J x_block ~= b over one block of the decision vector x = [vdot; rho].
+// Cost of a task: sum_i w_i (J_i x_block - b_i)^2.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+
+#include "hallux/controller/robot_dynamics.hpp"
+
+namespace hallux::controller {
+
+struct TaskRows {
+  std::string name;
+  int col = 0;          // first column of x the rows act on
+  Eigen::MatrixXd J;    // m x (block width)
+  Eigen::VectorXd b;    // m
+  Eigen::VectorXd w;    // m, >= 0
+};
+
+// Angular acceleration of `link` that drives its orientation to R_des:
+// alpha = kp log(R_des R') - kd omega;  rows J_w vdot = alpha - Jdot_w v.
+TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int link,
+                          const Eigen::Matrix3d& R_des, double kp, double kd, double weight);
+
+// Spatial acceleration of `link` (origin) = -kd * twist: a foot in contact
+// held still (damping only: its position is wherever it landed).
+TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link, double kd,
+                         double weight);
+
+// Centroidal momentum rate A vdot + Adot v = hdot_des (angular; linear).
+TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des,
+                            const Vector6& weights);
+
+// Joint-space privileged acceleration qdd_p = kp (q_nom - q) - kd qd, on the
+// joints only, projected into the null space N of the motion tasks (paper
+// eq. 5-6): rows N vdot = N vdot_p.  N is nv x nv.
+TaskRows privileged_posture_task(const RobotDynamics& dyn, const Eigen::VectorXd& q_nom, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& qd, double kp, double kd, double weight,
+                                 const Eigen::MatrixXd& N);
+
+// w ||x_block||^2 over `size` variables starting at `col`.
+TaskRows regularisation_task(const std::string& name, int col, int size, double weight);
+
+// N = I - J^+ J with a damped pseudo-inverse J^+ = J'(JJ' + lambda^2 I)^-1.
+void null_space_projector(const Eigen::MatrixXd& J, double lambda, Eigen::MatrixXd& N);
+
+// Rotation vector of R (axis * angle), the SO(3) log.
+Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R);
+
+}  // namespace hallux::controller

@@ -1,0 +1,135 @@
+#pragma once
+// Momentum-based whole-body QP controller (Koolen et al. 2016, as used in
+// Agarwal & Popovic): decision variables x = [vdot; rho].
+//   objectives   momentum rate (from ICP feedback), pelvis and chest
+//                orientation, feet in contact held still, privileged posture
+//                in the null space of those motion tasks, vdot and rho
+//                regularisation
+//   constraints  floating-base rows of M vdot + h = J' Q rho; the toe rows
+//                with the toe spring torque tau = -k theta - b theta_dot
+//                (the toe is passive, so its acceleration is the dynamics');
+//                rho >= rho_min
+// Joint torques come from inverse dynamics with the solved vdot and contact
+// forces.  If the QP fails the command falls back to a joint PD hold of the
+// nominal posture plus static standing torques.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hallux/controller/contacts.hpp"
+#include "hallux/controller/formulation.hpp"
+#include "hallux/controller/icp_feedback.hpp"
+#include "hallux/controller/robot_dynamics.hpp"
+#include "hallux/controller/robot_state_input.hpp"
+#include "hallux/model/robot_pose.hpp"
+#include "hallux/qp/qp_solver.hpp"
+
+namespace hallux::controller {
+
+// Weights and gains.  Unless a comment says otherwise they are guesses tuned
+// by hand on standing and pushes in this simulator (the paper's code base
+// figures are in NOTES-reference-parameters.md; its units differ).
+struct ControllerOptions {
+  double gravity = 9.81;
+  double mu = 0.7;                 // QP friction (plant 0.9: a margin)
+  double toe_stiffness = 300.0;    // N m/rad, must match the plant's spring
+  double toe_damping = 0.5;        // N m s/rad, must match the plant's damper
+  bool compensate_joint_damping = true;  // add the URDF viscous damping back
+  IcpGains icp;
+
+  // Momentum rate, in (N)^2 and (N m)^2: 0.1 N^-2 makes 1 m/s^2 of CoM error
+  // on 150 kg cost ~2e3, below a foot slipping by 1 m/s^2.
+  double w_linear_momentum = 0.1;
+  double w_angular_momentum = 0.01;
+  double w_rho = 1e-5;             // paper's code base
+  double w_vdot = 0.005;           // paper's code base (joint acceleration)
+  double w_foot = 1e4;             // feet in contact: zero spatial acceleration
+  double kd_foot = 20.0;           // 1/s, damps residual foot motion
+  double w_pelvis = 50.0, kp_pelvis = 150.0, kd_pelvis = 25.0;
+  double w_chest = 20.0, kp_chest = 150.0, kd_chest = 25.0;
+  double w_posture = 5.0, kp_posture = 60.0, kd_posture = 15.0;  // privileged posture
+  double rho_min = 0.0;            // N per basis vector
+  double null_space_damping = 1e-3;
+  int qp_max_iterations = 300;
+  std::string chest_link = "utorso";
+
+  // Fallback joint PD (the gains that hold Atlas in plant tests).
+  double fallback_kp_leg = 3000.0, fallback_kd_leg = 5.0;
+  double fallback_kp_arm = 300.0, fallback_kd_arm = 0.5;
+};
+
+struct ControllerOutput {
+  bool qp_ok = false;
+  std::string status = "none";      // "optimal" or why the fallback ran
+  Eigen::VectorXd tau;              // model joint order; toe entries: spring torque (not commanded)
+  // Fallback PD setpoints (kp = 0 when the QP worked).
+  Eigen::VectorXd q_des, kp, kd;
+  Eigen::VectorXd vdot;             // nv (RobotDynamics order)
+  Eigen::VectorXd rho;
+  std::vector<Eigen::Vector3d> contact_forces;  // per ContactSet point, world
+  IcpFeedbackResult icp;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d foot_force[2];    // sum over each foot (heel part + toe link)
+  double equality_residual = 0.0;   // max |A_eq x - b_eq|
+  double id_base_residual = 0.0;    // max |tau_base| of inverse dynamics (should be ~0)
+  int qp_iterations = 0;
+  int active_set_size = 0;
+  double qp_objective = 0.0;
+  std::vector<std::pair<std::string, double>> task_costs;
+  double dynamics_us = 0.0, qp_build_us = 0.0, qp_us = 0.0, id_us = 0.0, total_us = 0.0;
+};
+
+class WholeBodyController {
+ public:
+  // The nominal posture (privileged joints, pelvis/chest orientation, CoM
+  // height) is the standing IK's when `nominal` is null.
+  WholeBodyController(const model::RobotModel& model, const ControllerOptions& options,
+                      const model::RobotPose* nominal = nullptr);
+
+  const model::RobotModel& model() const { return model_; }
+  const ControllerOptions& options() const { return options_; }
+  ControllerOptions& options() { return options_; }
+  const RobotDynamics& dynamics() const { return dyn_; }
+  const ContactSet& contacts() const { return contacts_; }
+  const Formulation& formulation() const { return formulation_; }
+  const qp::QpProblem& problem() const { return problem_; }
+  const model::RobotPose& nominal() const { return nominal_; }
+  double nominal_com_height() const { return nominal_com_height_; }
+
+  // ICP reference from a planner; without one (or after clear) the ICP is
+  // held over the centre of the support polygon at the nominal CoM height.
+  void set_reference(const IcpReference& ref) {
+    reference_ = ref;
+    have_reference_ = true;
+  }
+  void clear_reference() { have_reference_ = false; }
+
+  const ControllerOutput& update(const RobotStateInput& state);
+  const ControllerOutput& output() const { return out_; }
+
+ private:
+  void fallback(const RobotStateInput& state, const std::string& why);
+
+  model::RobotModel model_;
+  ControllerOptions options_;
+  RobotDynamics dyn_;
+  ContactSet contacts_;
+  Formulation formulation_;
+  qp::QpProblem problem_;
+  qp::QpSolver solver_;
+  qp::QpResult result_;
+  model::RobotPose nominal_;
+  Eigen::Matrix3d pelvis_des_, chest_des_;
+  int chest_link_ = -1;
+  double nominal_com_height_ = 0.0;
+  Eigen::VectorXd static_torques_;
+  IcpReference reference_;
+  bool have_reference_ = false;
+  ControllerOutput out_;
+  std::vector<int> eq_rows_;  // base rows + toe rows of v
+};
+
+}  // namespace hallux::controller

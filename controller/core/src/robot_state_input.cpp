@@ -1,0 +1,64 @@
+#include "hallux/controller/robot_state_input.hpp"
+
+#include <cmath>
+
+#include "hallux/robot_state_t.hpp"
+
+namespace hallux::controller {
+
+bool StateDecoder::decode(const robot_state_t& msg, RobotStateInput& out, std::string& error) {
+  const int n = model_.num_joints();
+  if (msg.num_joints != static_cast<int>(msg.joint_name.size()) || msg.q.size() != msg.joint_name.size() ||
+      msg.qd.size() != msg.joint_name.size()) {
+    error = "ROBOT_STATE arrays disagree with num_joints=" + std::to_string(msg.num_joints);
+    return false;
+  }
+  if (msg.joint_name != names_) {
+    std::vector<int> map(msg.joint_name.size(), -1);
+    std::vector<char> seen(n, 0);
+    for (size_t i = 0; i < msg.joint_name.size(); ++i) {
+      const int j = model_.find_joint(msg.joint_name[i]);
+      if (j < 0) {
+        error = "ROBOT_STATE names joint '" + msg.joint_name[i] + "' that model " + model_.name +
+                " does not have (does --model match the plant's?)";
+        return false;
+      }
+      map[i] = j;
+      seen[j] = 1;
+    }
+    for (int j = 0; j < n; ++j)
+      if (!seen[j]) {
+        error = "ROBOT_STATE lacks joint '" + model_.joints[j].name + "' (does --model match the plant's?)";
+        return false;
+      }
+    names_ = msg.joint_name;
+    map_ = map;
+  }
+  out.tick = msg.tick;
+  out.q.resize(n);
+  out.qd.resize(n);
+  for (size_t i = 0; i < map_.size(); ++i) {
+    out.q[map_[i]] = msg.q[i];
+    out.qd[map_[i]] = msg.qd[i];
+  }
+  const Eigen::Quaterniond qb(msg.base_orientation[0], msg.base_orientation[1], msg.base_orientation[2],
+                              msg.base_orientation[3]);
+  out.base.linear() = qb.normalized().toRotationMatrix();
+  for (int k = 0; k < 3; ++k) {
+    out.base.translation()[k] = msg.base_position[k];
+    out.base_omega[k] = msg.base_angular_velocity[k];
+    out.base_velocity[k] = msg.base_linear_velocity[k];
+  }
+  for (int s = 0; s < 2; ++s) {
+    out.foot_contact[s] = msg.foot_contact[s];
+    out.toe_contact[s] = msg.toe_contact[s];
+  }
+  if (!out.q.allFinite() || !out.qd.allFinite() || !out.base.matrix().allFinite() || !out.base_omega.allFinite() ||
+      !out.base_velocity.allFinite()) {
+    error = "ROBOT_STATE has non-finite values (tick " + std::to_string(msg.tick) + ")";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace hallux::controller

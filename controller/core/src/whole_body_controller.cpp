@@ -1,0 +1,227 @@
+#include "hallux/controller/whole_body_controller.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "hallux/model/kinematics.hpp"
+#include "hallux/model/standing_pose.hpp"
+#include "hallux/model/static_torques.hpp"
+
+namespace hallux::controller {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double micros(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+bool is_stiff_joint(const std::string& name) {
+  return name.find("leg") != std::string::npos || name.find("back") != std::string::npos;
+}
+
+}  // namespace
+
+WholeBodyController::WholeBodyController(const model::RobotModel& model, const ControllerOptions& options,
+                                         const model::RobotPose* nominal)
+    : model_(model), options_(options), dyn_(model_, options.gravity), contacts_(model_, options.mu) {
+  nominal_ = nominal ? *nominal : model::solve_standing_pose(model_, {}).pose;
+  if (nominal_.q.size() != model_.num_joints())
+    throw std::invalid_argument("WholeBodyController: nominal posture has " + std::to_string(nominal_.q.size()) +
+                                " joints, model " + std::to_string(model_.num_joints()));
+  chest_link_ = model_.find_link(options_.chest_link);
+  if (chest_link_ < 0)
+    throw std::invalid_argument("WholeBodyController: no chest link '" + options_.chest_link + "' in " +
+                                model_.source + " (set ControllerOptions::chest_link)");
+  const auto poses = model::forward_kinematics(model_, nominal_.base, nominal_.q);
+  pelvis_des_ = poses[0].linear();
+  chest_des_ = poses[chest_link_].linear();
+  nominal_com_height_ = model::centre_of_mass(model_, poses).z();
+  static_torques_ = model::static_standing_torques(model_, nominal_, options_.gravity);
+  eq_rows_ = {0, 1, 2, 3, 4, 5};
+  for (int s = 0; s < 2; ++s)
+    if (model_.toe_joint[s] >= 0) eq_rows_.push_back(dyn_.joint_v(model_.toe_joint[s]));
+  solver_.options().max_iterations = options_.qp_max_iterations;
+}
+
+const ControllerOutput& WholeBodyController::update(const RobotStateInput& state) {
+  const auto t0 = Clock::now();
+  const int nv = dyn_.nv(), nrho = contacts_.num_rho(), n = nv + nrho;
+  out_.task_costs.clear();
+
+  // --- dynamics ---
+  dyn_.set_state(state.base, state.base_omega, state.base_velocity, state.q, state.qd);
+  contacts_.update(dyn_);
+  Eigen::MatrixXd M_rows;
+  dyn_.mass_matrix_rows(eq_rows_, M_rows);
+  Eigen::VectorXd h;
+  dyn_.bias_forces(h);
+  Matrix6X A;
+  Vector6 Adot_v;
+  dyn_.centroidal_momentum_matrix(A, Adot_v);
+  Eigen::MatrixXd JtQ;
+  contacts_.generalized_force_map(nv, JtQ);
+  const auto t1 = Clock::now();
+
+  // --- ICP feedback -> desired momentum rate ---
+  out_.com = dyn_.com();
+  out_.com_velocity = dyn_.com_velocity();
+  const Vector6 momentum = A * dyn_.v();
+  std::vector<Eigen::Vector2d> support_points;
+  Eigen::Vector2d support_centre = Eigen::Vector2d::Zero();
+  for (const ContactPointState& p : contacts_.points())
+    if (p.active) {
+      support_points.push_back(p.position.head<2>());
+      support_centre += p.position.head<2>();
+    }
+  if (!support_points.empty()) support_centre /= static_cast<double>(support_points.size());
+  const SupportPolygon support(support_points);
+  IcpReference ref;
+  if (have_reference_) {
+    ref = reference_;
+    if (ref.com_height <= 0.0) ref.com_height = nominal_com_height_;
+  } else {
+    ref.icp = support_centre;
+    ref.com_height = nominal_com_height_;
+  }
+  out_.icp = icp_feedback(out_.com, out_.com_velocity, momentum.head<3>(), dyn_.mass(), options_.gravity, ref,
+                          support, options_.icp);
+
+  // --- formulation ---
+  formulation_.reset(n);
+  Vector6 wm;
+  wm << Eigen::Vector3d::Constant(options_.w_angular_momentum), Eigen::Vector3d::Constant(options_.w_linear_momentum);
+  formulation_.add_task(momentum_rate_task(A, Adot_v, out_.icp.hdot_des, wm));
+
+  std::vector<TaskRows> motion;
+  motion.push_back(orientation_task("pelvis", dyn_, 0, pelvis_des_, options_.kp_pelvis, options_.kd_pelvis,
+                                    options_.w_pelvis));
+  motion.push_back(orientation_task("chest", dyn_, chest_link_, chest_des_, options_.kp_chest, options_.kd_chest,
+                                    options_.w_chest));
+  static const char* foot_names[2] = {"left_foot", "right_foot"};
+  static const char* toe_names[2] = {"left_toe", "right_toe"};
+  for (int s = 0; s < 2; ++s) {
+    motion.push_back(still_link_task(foot_names[s], dyn_, model_.foot_link[s], options_.kd_foot, options_.w_foot));
+    if (model_.toe_link[s] >= 0)
+      motion.push_back(still_link_task(toe_names[s], dyn_, model_.toe_link[s], options_.kd_foot, options_.w_foot));
+  }
+  int motion_rows = 0;
+  for (const TaskRows& t : motion) motion_rows += static_cast<int>(t.J.rows());
+  Eigen::MatrixXd J_motion(motion_rows, nv);
+  int r = 0;
+  for (const TaskRows& t : motion) {
+    J_motion.middleRows(r, t.J.rows()) = t.J;
+    r += static_cast<int>(t.J.rows());
+  }
+  Eigen::MatrixXd N;
+  null_space_projector(J_motion, options_.null_space_damping, N);
+  for (TaskRows& t : motion) formulation_.add_task(std::move(t));
+  formulation_.add_task(privileged_posture_task(dyn_, nominal_.q, state.q, state.qd, options_.kp_posture,
+                                                options_.kd_posture, options_.w_posture, N));
+  formulation_.add_task(regularisation_task("vdot", 0, nv, options_.w_vdot));
+  formulation_.add_task(regularisation_task("rho", nv, nrho, options_.w_rho));
+
+  // Floating-base and toe rows of M vdot + h = J'Q rho + tau_toe.
+  EqualityRows dynamics;
+  dynamics.name = "dynamics";
+  const int me = static_cast<int>(eq_rows_.size());
+  dynamics.A.resize(me, n);
+  dynamics.b.resize(me);
+  for (int k = 0; k < me; ++k) {
+    const int row = eq_rows_[k];
+    dynamics.A.row(k).head(nv) = M_rows.row(k);
+    dynamics.A.row(k).tail(nrho) = -JtQ.row(row);
+    dynamics.b[k] = -h[row];
+  }
+  for (int s = 0; s < 2; ++s) {
+    const int j = model_.toe_joint[s];
+    if (j < 0) continue;
+    const int k = 6 + (model_.toe_joint[0] >= 0 && s == 1 ? 1 : 0);
+    dynamics.b[k] += -options_.toe_stiffness * state.q[j] - options_.toe_damping * state.qd[j];
+  }
+  formulation_.add_equality(dynamics);
+
+  Eigen::VectorXd lower(n), upper(n);
+  lower.head(nv).setConstant(-std::numeric_limits<double>::infinity());
+  upper.setConstant(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < contacts_.size(); ++i) {
+    const bool active = contacts_.points()[i].active;
+    lower.segment<kBasisPerContact>(nv + kBasisPerContact * i).setConstant(active ? options_.rho_min : 0.0);
+    if (!active) upper.segment<kBasisPerContact>(nv + kBasisPerContact * i).setZero();
+  }
+  formulation_.set_bounds(lower, upper);
+  formulation_.build(problem_);
+  const auto t2 = Clock::now();
+
+  // --- solve ---
+  const qp::QpStatus status = solver_.solve(problem_, result_);
+  const auto t3 = Clock::now();
+  out_.qp_iterations = result_.iterations;
+  out_.active_set_size = static_cast<int>(result_.active_set.size());
+  out_.qp_objective = result_.objective;
+  out_.dynamics_us = micros(t0, t1);
+  out_.qp_build_us = micros(t1, t2);
+  out_.qp_us = micros(t2, t3);
+  if (status != qp::QpStatus::Optimal) {
+    fallback(state, std::string("qp ") + qp::to_string(status) + ": " + result_.message);
+    out_.total_us = micros(t0, Clock::now());
+    return out_;
+  }
+
+  // --- inverse dynamics ---
+  out_.vdot = result_.x.head(nv);
+  out_.rho = result_.x.tail(nrho);
+  out_.equality_residual = formulation_.equality_residual(result_.x);
+  for (const TaskRows& t : formulation_.tasks()) out_.task_costs.emplace_back(t.name, formulation_.task_cost(t, result_.x));
+  out_.contact_forces = contacts_.forces(out_.rho);
+  std::vector<PointForce> forces;
+  out_.foot_force[0].setZero();
+  out_.foot_force[1].setZero();
+  for (int i = 0; i < contacts_.size(); ++i) {
+    const ContactPointState& p = contacts_.points()[i];
+    forces.push_back({p.link, p.position, out_.contact_forces[i]});
+    out_.foot_force[p.foot] += out_.contact_forces[i];
+  }
+  Eigen::VectorXd tau_v;
+  dyn_.inverse_dynamics(out_.vdot, forces, tau_v);
+  out_.id_base_residual = tau_v.head<6>().cwiseAbs().maxCoeff();
+  out_.tau.resize(model_.num_joints());
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    const model::Joint& joint = model_.joints[j];
+    if (joint.is_toe) {
+      out_.tau[j] = -options_.toe_stiffness * state.q[j] - options_.toe_damping * state.qd[j];
+      continue;
+    }
+    out_.tau[j] = tau_v[dyn_.joint_v(j)];
+    if (options_.compensate_joint_damping) out_.tau[j] += joint.damping * state.qd[j];
+  }
+  out_.q_des = state.q;
+  out_.kp = Eigen::VectorXd::Zero(model_.num_joints());
+  out_.kd = Eigen::VectorXd::Zero(model_.num_joints());
+  out_.qp_ok = true;
+  out_.status = "optimal";
+  const auto t4 = Clock::now();
+  out_.id_us = micros(t3, t4);
+  out_.total_us = micros(t0, t4);
+  return out_;
+}
+
+void WholeBodyController::fallback(const RobotStateInput& state, const std::string& why) {
+  out_.qp_ok = false;
+  out_.status = why;
+  const int nj = model_.num_joints();
+  out_.tau = static_torques_;
+  out_.q_des = nominal_.q;
+  out_.kp.resize(nj);
+  out_.kd.resize(nj);
+  for (int j = 0; j < nj; ++j) {
+    const bool stiff = is_stiff_joint(model_.joints[j].name);
+    out_.kp[j] = stiff ? options_.fallback_kp_leg : options_.fallback_kp_arm;
+    out_.kd[j] = stiff ? options_.fallback_kd_leg : options_.fallback_kd_arm;
+  }
+  out_.vdot = Eigen::VectorXd::Zero(dyn_.nv());
+  out_.rho = Eigen::VectorXd::Zero(contacts_.num_rho());
+  solver_.reset_warm_start();
+  (void)state;
+}
+
+}  // namespace hallux::controller
