@@ -13,7 +13,7 @@ option(HALLUX_BUILD_TESTS "Build the ctest suite" ON)
 set(HALLUX_SKIP "" CACHE STRING "Components not to build (e.g. render), for partial builds")
 
 include(cmake/HalluxDependencies.cmake)
-include(cmake/HalluxWarnings.cmake)
+include(cmake/HalluxHelpers.cmake)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(plant)

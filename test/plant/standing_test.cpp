@@ -6,15 +6,17 @@
 namespace hallux {
 namespace {
 
-struct Standing : ::testing::TestWithParam<std::string> {};
+// The plant at the standing posture, with the hold's feed-forward torques.
+struct Standing : ::testing::TestWithParam<std::string> {
+  model::RobotModel model = model::load_urdf(test::model_path(GetParam()));
+  plant::PlantOptions options;
+  plant::Plant plant{model, options};
+  model::StandingPoseResult standing = model::solve_standing_pose(model, {});
+  Eigen::VectorXd ff = model::static_standing_torques(model, standing.pose, options.gravity);
+  void SetUp() override { plant.reset(standing.pose); }
+};
 
 TEST_P(Standing, HoldsFiveSecondsWithoutDriftOrSlip) {
-  const model::RobotModel model = model::load_urdf(test::model_path(GetParam()));
-  plant::PlantOptions options;
-  plant::Plant plant(model, options);
-  const auto standing = model::solve_standing_pose(model, {});
-  const Eigen::VectorXd ff = model::static_standing_torques(model, standing.pose, options.gravity);
-  plant.reset(standing.pose);
 
   // Let the contact settle (sub-millimetre penetration), then measure.
   for (int k = 0; k < 500; ++k) plant.step(test::hold_torques(plant, standing.pose.q, ff));
@@ -38,12 +40,6 @@ TEST_P(Standing, HoldsFiveSecondsWithoutDriftOrSlip) {
 }
 
 TEST_P(Standing, VerticalContactForcesCarryTheWeight) {
-  const model::RobotModel model = model::load_urdf(test::model_path(GetParam()));
-  plant::PlantOptions options;
-  plant::Plant plant(model, options);
-  const auto standing = model::solve_standing_pose(model, {});
-  const Eigen::VectorXd ff = model::static_standing_torques(model, standing.pose, options.gravity);
-  plant.reset(standing.pose);
   for (int k = 0; k < 2000; ++k) plant.step(test::hold_torques(plant, standing.pose.q, ff));
   // average over 0.5 s so the residual contact ringing does not decide the test
   double fz = 0.0;
