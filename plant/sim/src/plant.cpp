@@ -18,6 +18,13 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
   // Fixed-step semi-explicit Euler: 43 us/step and steady with compliant
   // contact at 0.5 ms; error-controlled integrators were 1.5-2.5x slower.
   auto* integ = new SimTK::SemiExplicitEulerIntegrator(robot_.system(), integrator_step());
+  // Land every tick exactly on its boundary instead of stepping past it and
+  // interpolating back: the interpolated state cost a State copy and a
+  // re-realisation per tick, and, because the forces were then reset on the
+  // (later) advanced state, each tick's torques were held over an interval
+  // shifted from the tick it was commanded for once the summed substeps drifted
+  // by an ulp (from t = 5 ms on).
+  integ->setAllowInterpolation(false);
   integrator_.reset(integ);
   RobotPose zero;
   zero.q = Eigen::VectorXd::Zero(model.num_joints());
@@ -153,7 +160,11 @@ Eigen::Vector3d Plant::centre_of_mass_velocity() const {
 
 FootWrenches Plant::foot_wrenches() const {
   const SimTK::State& s = state();
-  robot_.system().realize(s, SimTK::Stage::Dynamics);
+  // Contact forces need only Stage::Velocity: the compliant contact subsystem
+  // computes them lazily into a Velocity-dependent cache entry, which the next
+  // step's force evaluation then reuses.  Realising Dynamics here evaluated
+  // every force element only for the next tick's torques to invalidate them.
+  robot_.system().realize(s, SimTK::Stage::Velocity);
   FootWrenches out;
   const SimTK::ContactSnapshot& contacts = robot_.tracker().getActiveContacts(s);
   const int n = robot_.contact().getNumContactForces(s);

@@ -1,5 +1,7 @@
 #include "hallux/plant/simbody_robot.hpp"
 
+#include "joint_forces.hpp"
+
 namespace hallux::plant {
 namespace {
 
@@ -85,24 +87,36 @@ void SimbodyRobot::add_forces() {
   using namespace SimTK;
   Force::Gravity(forces_, matter_, -ZAxis, options_.gravity);
   contact_.setTransitionVelocity(options_.contact.transition_velocity);
+  // Limit stops, URDF damping and the toe spring-damper of every joint in one
+  // element (see joint_forces.hpp): same laws as Simbody's MobilityLinearStop,
+  // MobilityLinearDamper and MobilityLinearSpring.
+  std::vector<JointElement> elements;
   for (int i = 0; i < model_.num_joints(); ++i) {
     const model::Joint& j = model_.joints[i];
-    const MobilizedBody& mb = joint_body(i);
-    if (j.upper - j.lower < 1e9)
-      Force::MobilityLinearStop(forces_, mb, MobilizerQIndex(0), options_.limit_stiffness,
-                                options_.limit_dissipation, j.lower, j.upper);
+    JointElement e;
+    e.body = joint_body(i);
+    e.has_stop = j.upper - j.lower < 1e9;
+    e.lower = j.lower;
+    e.upper = j.upper;
+    e.stop_stiffness = options_.limit_stiffness;
+    e.stop_dissipation = options_.limit_dissipation;
     if (j.is_toe) {
       // The toe is a passive torsional spring-damper at rest with the foot flat.
-      Force::MobilityLinearSpring(forces_, mb, MobilizerQIndex(0), options_.toe_stiffness, 0.0);
-      Force::MobilityLinearDamper(forces_, mb, MobilizerUIndex(0), options_.toe_damping);
+      e.spring_stiffness = options_.toe_stiffness;
+      e.damping = options_.toe_damping;
     } else if (options_.joint_damping_from_urdf && j.damping > 0.0) {
-      Force::MobilityLinearDamper(forces_, mb, MobilizerUIndex(0), j.damping);
+      e.damping = j.damping;
     }
+    if (e.has_stop || e.spring_stiffness != 0.0 || e.damping != 0.0) elements.push_back(e);
   }
+  joint_forces_ = new JointForces(std::move(elements));
+  Force::Custom(forces_, joint_forces_);
 }
 
 SimTK::State SimbodyRobot::initial_state() {
   SimTK::State s = system_.realizeTopology();
+  system_.realizeModel(s);
+  joint_forces_->bind(s);
   owner_by_index_.assign(tracker_.getNumSurfaces(), SurfaceOwner{});
   for (size_t i = 0; i < contact_surfaces_.size(); ++i) {
     const auto index =

@@ -14,6 +14,8 @@
 
 namespace hallux::plant {
 
+class JointForces;
+
 // Which foot part a contact surface belongs to.
 struct SurfaceOwner {
   int foot = -1;       // 0 left, 1 right, -1 ground
@@ -59,6 +61,7 @@ class SimbodyRobot {
   SimTK::ContactTrackerSubsystem tracker_;
   SimTK::CompliantContactSubsystem contact_;
   SimTK::Force::DiscreteForces discrete_;
+  JointForces* joint_forces_ = nullptr;  // owned by its Force::Custom in forces_
   std::vector<SimTK::MobilizedBody> bodies_;
   // (mobilized body, ordinal on that body) of each foot contact sphere
   std::vector<std::pair<SimTK::MobilizedBodyIndex, int>> contact_surfaces_;
