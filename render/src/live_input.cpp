@@ -72,7 +72,11 @@ std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& cha
       if (idle > live.idle_timeout) return "no messages for " + std::to_string(live.idle_timeout) + " s";
     }
     // Short waits so signals and the stop conditions are seen promptly.
-    if (bus.handleTimeout(100) < 0) return "LCM receive failed";
+    if (bus.handleTimeout(100) < 0) {
+      // A signal interrupts the wait itself (EINTR): that is a stop, not a failure.
+      if (stop && *stop) return "interrupted by a signal";
+      return "LCM receive failed";
+    }
   }
 }
 

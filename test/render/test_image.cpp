@@ -170,3 +170,45 @@ TEST(RenderImage, UnknownJointNameIsAClearError) {
   EXPECT_FALSE(poser.link_poses(s, links, &why));
   EXPECT_NE(why.find("not finite"), std::string::npos);
 }
+
+TEST(RenderImage, ToeLinkTurnsWithItsJoint) {
+  if (!have_toe_model()) GTEST_SKIP() << toe_model() << " not there yet";
+  // Close side view of the feet: ~480 px per metre, so the 6.6 cm toe link
+  // is ~30 px long.  Bending it 0.75 rad (tip down; the robot is lifted onto
+  // the tip) must move the toe pixels: their overlap with the flat toe's
+  // pixels drops clearly below 1 (an unmoved toe gives exactly 1).
+  RenderOptions o;
+  o.camera.distance = 1.3;
+  o.camera.target_height = 0.15;
+  o.overlays = false;
+  auto toe_box = [](const Image& im) {
+    int lo = im.height, hi = -1, n = 0;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x)
+        if (is_toe_colour(im.at(x, y))) { lo = std::min(lo, y); hi = std::max(hi, y); ++n; }
+    return std::pair{n, hi - lo + 1};
+  };
+  for (MeshMode mode : {MeshMode::Off, MeshMode::Auto}) {
+    Scene flat(toe_model(), mode);
+    Scene bent(toe_model(), mode, {{"l_leg_toe", 0.75}, {"r_leg_toe", 0.75}});
+    const Image im0 = flat.render(o), im1 = bent.render(o);
+    const auto [n0, h0] = toe_box(im0);
+    const auto [n1, h1] = toe_box(im1);
+    if (mode == MeshMode::Auto) {
+      save(im0, "toe_flat_close.png");
+      save(im1, "toe_bent_close.png");
+    }
+    EXPECT_GT(n0, 200) << "mode " << int(mode);
+    EXPECT_GT(n1, 200) << "mode " << int(mode);
+    int both = 0, either = 0;
+    for (int y = 0; y < im0.height; ++y)
+      for (int x = 0; x < im0.width; ++x) {
+        const bool a = is_toe_colour(im0.at(x, y)), b = is_toe_colour(im1.at(x, y));
+        both += a && b;
+        either += a || b;
+      }
+    const double iou = static_cast<double>(both) / either;
+    EXPECT_LT(iou, 0.85) << "toe masks overlap " << iou << "; heights " << h0 << ", " << h1 << " px";
+    EXPECT_GT(h1, h0) << "a tilted toe link is taller in the picture";
+  }
+}
