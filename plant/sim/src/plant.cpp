@@ -1,5 +1,7 @@
 #include "hallux/plant/plant.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "hallux/robot_state_t.hpp"
@@ -15,28 +17,20 @@ Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[
 Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
     : robot_(model, options), applied_tau_(Eigen::VectorXd::Zero(model.num_joints())) {
   default_state_ = robot_.initial_state();
-  // Fixed-step semi-explicit Euler: 43 us/step and steady with compliant
-  // contact at 0.5 ms; error-controlled integrators were 1.5-2.5x slower.
-  auto* integ = new SimTK::SemiExplicitEulerIntegrator(robot_.system(), integrator_step());
-  // Land every tick exactly on its boundary instead of stepping past it and
-  // interpolating back: the interpolated state cost a State copy and a
-  // re-realisation per tick, and, because the forces were then reset on the
-  // (later) advanced state, each tick's torques were held over an interval
-  // shifted from the tick it was commanded for once the summed substeps drifted
-  // by an ulp (from t = 5 ms on).
-  integ->setAllowInterpolation(false);
-  integrator_.reset(integ);
+  // Fixed-step semi-explicit Euler (43 us/step and steady with compliant
+  // contact at 0.5 ms; error-controlled integrators were 1.5-2.5x slower), a
+  // whole number of substeps per tick so every tick ends exactly on its boundary.
+  // A requested step that does not divide the tick is shortened to one that does.
+  const double requested = options.integrator_step > 0.0 ? options.integrator_step : default_step();
+  substeps_ = std::max(1, static_cast<int>(std::ceil(options.tick / requested - 1e-9)));
   RobotPose zero;
   zero.q = Eigen::VectorXd::Zero(model.num_joints());
   reset(zero);
 }
 
-const SimTK::State& Plant::state() const { return integrator_->getState(); }
+double Plant::default_step() const { return model().has_toes() ? 0.25e-3 : 0.5e-3; }
 
-double Plant::integrator_step() const {
-  if (options().integrator_step > 0.0) return options().integrator_step;
-  return model().has_toes() ? 0.25e-3 : 0.5e-3;
-}
+double Plant::integrator_step() const { return options().tick / substeps_; }
 
 double Plant::time() const { return static_cast<double>(tick_) * options().tick; }
 
@@ -61,7 +55,11 @@ void Plant::reset(const RobotPose& pose, const Eigen::VectorXd& qd) {
   tick_ = 0;
   push_ = Push{};
   applied_tau_.setZero();
-  integrator_->initialize(s);
+  state_ = s;
+  // As SimTK::Integrator::initialize: quaternions normalised, then realised.
+  robot_.system().realize(state_, SimTK::Stage::Position);
+  robot_.system().projectQ(state_);
+  robot_.system().realize(state_, SimTK::Stage::Acceleration);
 }
 
 void Plant::push(int link, const Eigen::Vector3d& force, const Eigen::Vector3d& point, double duration) {
@@ -74,7 +72,7 @@ void Plant::push(int link, const Eigen::Vector3d& force, const Eigen::Vector3d& 
 }
 
 void Plant::apply_forces(const Eigen::VectorXd& tau) {
-  SimTK::State& s = integrator_->updAdvancedState();
+  SimTK::State& s = state_;  // the discrete-variable update invalidates Stage::Dynamics
   SimTK::Vector f(robot_.system().getMatterSubsystem().getNumMobilities(), 0.0);
   for (int j = 0; j < model().num_joints(); ++j) {
     if (model().joints[j].is_toe) continue;
@@ -86,7 +84,25 @@ void Plant::apply_forces(const Eigen::VectorXd& tau) {
     robot_.discrete_forces().addForceToBodyPoint(s, robot_.body(push_.link), to_vec3(push_.point),
                                                  to_vec3(push_.force));
   }
-  integrator_->reinitialize(SimTK::Stage::Dynamics, false);
+}
+
+// One semi-explicit Euler step, the update SimTK::SemiExplicitEulerIntegrator
+// makes (u1 = u0 + h udot(q0, u0); q1 = q0 + h N(q0) u1; quaternions
+// normalised), without that class's per-step cost: it re-realised Position at
+// the old q for prescribed motion (there is none here) and copied the state's
+// y and derivatives for error control and interpolation (it has neither).
+void Plant::substep(double h, double t_end) {
+  const SimTK::MultibodySystem& sys = robot_.system();
+  SimTK::State& s = state_;
+  sys.realize(s, SimTK::Stage::Acceleration);
+  const SimTK::Vector du = h * s.getUDot();
+  s.updU() += du;                        // invalidates Velocity; Position at q0 stays valid
+  sys.multiplyByN(s, s.getU(), qdot_);   // N(q0) u1
+  s.updQ() += h * qdot_;
+  s.setTime(t_end);
+  sys.realize(s, SimTK::Stage::Position);
+  sys.projectQ(s);  // no constraints: normalises the free root's quaternion
+  sys.realize(s, SimTK::Stage::Velocity);
 }
 
 void Plant::step(const Eigen::VectorXd& tau) {
@@ -96,9 +112,13 @@ void Plant::step(const Eigen::VectorXd& tau) {
   if (!tau.allFinite()) throw std::invalid_argument("Plant::step: non-finite torque");
   applied_tau_ = tau;
   apply_forces(tau);
-  const double t_next = static_cast<double>(tick_ + 1) * options().tick;
-  // Right after a reinitialise the first stepTo may return without advancing.
-  while (integrator_->getTime() < t_next - 1e-12) integrator_->stepTo(t_next);
+  const double t0 = static_cast<double>(tick_) * options().tick, h = options().tick / substeps_;
+  for (int k = 1; k <= substeps_; ++k) substep(h, k == substeps_ ? static_cast<double>(tick_ + 1) * options().tick : t0 + k * h);
+  // Semi-explicit Euler cannot fail softly; a blow-up (gains too high for the
+  // step) shows as non-finite state, reported as the integrator did.
+  if (!SimTK::isFinite(state_.getY().normRMS()))
+    throw std::runtime_error("Plant::step: the state became non-finite at t=" + std::to_string(time()) +
+                             " s (step " + std::to_string(h) + " s)");
   ++tick_;
 }
 

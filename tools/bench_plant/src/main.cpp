@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--transition-velocity", o.plant.contact.transition_velocity, "m/s, friction regularisation")
       ->capture_default_str();
+  app.add_option("--toe-damping", o.plant.toe_damping, "N m s/rad")->capture_default_str();
+  app.add_option("--toe-stiffness", o.plant.toe_stiffness, "N m/rad")->capture_default_str();
+  app.add_option("--contact-dissipation", o.plant.contact.dissipation, "s/m, Hunt-Crossley")->capture_default_str();
+  app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")->capture_default_str();
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");
   app.add_flag("--node-only", node_only, "run only the memq loop");
   CLI11_PARSE(app, argc, argv);

@@ -39,7 +39,7 @@ class Plant {
   void push(int link, const Eigen::Vector3d& force, const Eigen::Vector3d& point, double duration);
 
   long long tick() const { return tick_; }
-  double integrator_step() const;  // s, resolved from the options
+  double integrator_step() const;  // s, as used: the options' step, shortened to divide the tick
   double time() const;
   RobotPose pose() const;
   Eigen::VectorXd joint_velocities() const;
@@ -56,11 +56,18 @@ class Plant {
   void fill_state(robot_state_t& msg) const;
 
  private:
-  const SimTK::State& state() const;
+  const SimTK::State& state() const { return state_; }
   void apply_forces(const Eigen::VectorXd& tau);
+  void substep(double h, double t_end);
+  double default_step() const;  // 0.5 ms flat feet, 0.25 ms with toes (see PlantOptions)
 
   SimbodyRobot robot_;
-  std::unique_ptr<SimTK::Integrator> integrator_;
+  // The plant owns its State and steps it itself (fixed-step semi-explicit
+  // Euler, see substep()); SimTK::Integrator's bookkeeping cost more than the
+  // method it wraps here.
+  SimTK::State state_;
+  SimTK::Vector qdot_;  // scratch for N(q) u
+  int substeps_ = 1;    // per tick
   SimTK::State default_state_;
   long long tick_ = 0;
   Eigen::VectorXd applied_tau_;
