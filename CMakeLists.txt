@@ -8,6 +8,8 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every program in one place: build/bin (the launcher looks there).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(HALLUX_BUILD_TESTS "Build the ctest suite" ON)
 set(HALLUX_SKIP "" CACHE STRING "Components not to build (e.g. render), for partial builds")
