@@ -170,12 +170,40 @@ Eigen::Isometry3d Plant::link_pose(int link) const {
   return T;
 }
 
+// Mass-weighted sums over the links from the body poses and velocities the
+// step already realised: one pass for both, where Simbody's two
+// calcSystemMassCenter*InGround calls each re-fetched every body's mass
+// properties and pose (~5 us a tick together).
+void Plant::mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const {
+  const SimTK::State& s = state();
+  SimTK::Vec3 mp(0), mv(0);
+  double mass = 0.0;
+  for (size_t link = 0; link < model().links.size(); ++link) {
+    const model::Inertial& in = model().links[link].inertial;
+    const SimTK::MobilizedBody& mb = robot_.body(static_cast<int>(link));
+    const SimTK::Transform& X = mb.getBodyTransform(s);
+    const SimTK::Vec3 c = X.R() * SimTK::Vec3(in.com.x(), in.com.y(), in.com.z());  // origin to CoM, world axes
+    mass += in.mass;
+    mp += in.mass * (X.p() + c);
+    if (velocity) {
+      const SimTK::SpatialVec& V = mb.getBodyVelocity(s);
+      mv += in.mass * (V[1] + V[0] % c);
+    }
+  }
+  if (position) *position = to_eigen(mp / mass);
+  if (velocity) *velocity = to_eigen(mv / mass);
+}
+
 Eigen::Vector3d Plant::centre_of_mass() const {
-  return to_eigen(robot_.matter().calcSystemMassCenterLocationInGround(state()));
+  Eigen::Vector3d p;
+  mass_centre(&p, nullptr);
+  return p;
 }
 
 Eigen::Vector3d Plant::centre_of_mass_velocity() const {
-  return to_eigen(robot_.matter().calcSystemMassCenterVelocityInGround(state()));
+  Eigen::Vector3d v;
+  mass_centre(nullptr, &v);
+  return v;
 }
 
 FootWrenches Plant::foot_wrenches() const {
@@ -234,7 +262,8 @@ void Plant::fill_state(robot_state_t& msg) const {
   const double quat[4] = {qb.w(), qb.x(), qb.y(), qb.z()};
   const SimTK::MobilizedBody& base = robot_.body(0);
   const SimTK::Vec3 w = base.getBodyAngularVelocity(s), v = base.getBodyOriginVelocity(s);
-  const Eigen::Vector3d com = centre_of_mass(), comd = centre_of_mass_velocity();
+  Eigen::Vector3d com, comd;
+  mass_centre(&com, &comd);
   for (int k = 0; k < 3; ++k) {
     msg.base_position[k] = p.base.translation()[k];
     msg.base_angular_velocity[k] = w[k];

@@ -59,7 +59,8 @@ class Plant {
   const SimTK::State& state() const { return state_; }
   void apply_forces(const Eigen::VectorXd& tau);
   void substep(double h, double t_end);
-  double default_step() const;  // 0.5 ms flat feet, 0.25 ms with toes (see PlantOptions)
+  double default_step() const;
+  void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null  // 0.5 ms flat feet, 0.25 ms with toes (see PlantOptions)
 
   SimbodyRobot robot_;
   // The plant owns its State and steps it itself (fixed-step semi-explicit
