@@ -24,14 +24,17 @@ TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int
   return t;
 }
 
-TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link, double kd,
-                         double weight) {
+TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link,
+                         const Eigen::Isometry3d& hold, double kp, double kd, double weight) {
   TaskRows t;
   t.name = name;
   Matrix6X J;
   dyn.frame_jacobian(link, Eigen::Vector3d::Zero(), J);
   t.J = J;
-  t.b = -kd * dyn.link_twist(link) - dyn.frame_bias(link, Eigen::Vector3d::Zero());
+  const Eigen::Isometry3d X = dyn.link_pose(link);
+  Vector6 error;
+  error << rotation_log(hold.linear() * X.linear().transpose()), hold.translation() - X.translation();
+  t.b = kp * error - kd * dyn.link_twist(link) - dyn.frame_bias(link, Eigen::Vector3d::Zero());
   t.w = Eigen::VectorXd::Constant(6, weight);
   return t;
 }
@@ -53,14 +56,15 @@ TaskRows privileged_posture_task(const RobotDynamics& dyn, const Eigen::VectorXd
   t.name = "posture";
   Eigen::VectorXd a = Eigen::VectorXd::Zero(dyn.nv());
   const model::RobotModel& m = dyn.model();
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(dyn.nv(), dyn.nv());  // selects the joints
   for (int j = 0; j < m.num_joints(); ++j) {
     if (m.joints[j].is_toe) continue;  // the toe is passive: its motion is the dynamics'
     const int k = dyn.joint_v(j);
     a[k] = kp * (q_nom[j] - q[j]) - kd * qd[j];
-    S(k, k) = 1.0;
   }
-  t.J = N * S;
+  // Eq. 6 as rows N vdot = N vdot_p over the whole of v: the base part of
+  // vdot_p is zero, and only its component in the motion tasks' null space
+  // is asked for.
+  t.J = N;
   t.b = N * a;
   t.w = Eigen::VectorXd::Constant(dyn.nv(), weight);
   return t;

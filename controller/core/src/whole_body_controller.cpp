@@ -80,7 +80,16 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
     ref = reference_;
     if (ref.com_height <= 0.0) ref.com_height = nominal_com_height_;
   } else {
-    ref.icp = support_centre;
+    // Standing: the support centre, either now or latched on the first tick.
+    // Latching fights a creep of the feet, but the plant's friction is
+    // viscous below its transition velocity, so the forward force that
+    // fights it makes the feet creep more (seen: 8 mm in 10 s); following
+    // the feet is the default.
+    if (!have_standing_centre_ || !options_.latch_standing_centre) {
+      standing_centre_ = support_centre;
+      have_standing_centre_ = true;
+    }
+    ref.icp = standing_centre_;
     ref.com_height = nominal_com_height_;
   }
   out_.icp = icp_feedback(out_.com, out_.com_velocity, momentum.head<3>(), dyn_.mass(), options_.gravity, ref,
@@ -99,10 +108,19 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
                                     options_.w_chest));
   static const char* foot_names[2] = {"left_foot", "right_foot"};
   static const char* toe_names[2] = {"left_toe", "right_toe"};
+  if (!have_holds_) {  // the feet stay where they were on the first tick
+    for (int s = 0; s < 2; ++s) {
+      foot_hold_[s] = dyn_.link_pose(model_.foot_link[s]);
+      if (model_.toe_link[s] >= 0) toe_hold_[s] = dyn_.link_pose(model_.toe_link[s]);
+    }
+    have_holds_ = true;
+  }
   for (int s = 0; s < 2; ++s) {
-    motion.push_back(still_link_task(foot_names[s], dyn_, model_.foot_link[s], options_.kd_foot, options_.w_foot));
+    motion.push_back(still_link_task(foot_names[s], dyn_, model_.foot_link[s], foot_hold_[s], options_.kp_foot,
+                                     options_.kd_foot, options_.w_foot));
     if (model_.toe_link[s] >= 0)
-      motion.push_back(still_link_task(toe_names[s], dyn_, model_.toe_link[s], options_.kd_foot, options_.w_foot));
+      motion.push_back(still_link_task(toe_names[s], dyn_, model_.toe_link[s], toe_hold_[s], options_.kp_foot,
+                                       options_.kd_foot, options_.w_foot));
   }
   int motion_rows = 0;
   for (const TaskRows& t : motion) motion_rows += static_cast<int>(t.J.rows());

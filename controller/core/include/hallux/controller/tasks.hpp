@@ -24,17 +24,19 @@ struct TaskRows {
 TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int link,
                           const Eigen::Matrix3d& R_des, double kp, double kd, double weight);
 
-// Spatial acceleration of `link` (origin) = -kd * twist: a foot in contact
-// held still (damping only: its position is wherever it landed).
-TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link, double kd,
-                         double weight);
+// Spatial acceleration of `link` (origin) = kp (X_hold - X) - kd * twist: a
+// foot in contact held where it landed (X_hold).  In contact the foot cannot
+// accelerate, so the position term turns into internal forces that push a
+// creeping foot back.
+TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link,
+                         const Eigen::Isometry3d& hold, double kp, double kd, double weight);
 
 // Centroidal momentum rate A vdot + Adot v = hdot_des (angular; linear).
 TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des,
                             const Vector6& weights);
 
 // Joint-space privileged acceleration qdd_p = kp (q_nom - q) - kd qd, on the
-// joints only, projected into the null space N of the motion tasks (paper
+// joints only (the base part is zero), projected into the null space N of the motion tasks (paper
 // eq. 5-6): rows N vdot = N vdot_p.  N is nv x nv.
 TaskRows privileged_posture_task(const RobotDynamics& dyn, const Eigen::VectorXd& q_nom, const Eigen::VectorXd& q,
                                  const Eigen::VectorXd& qd, double kp, double kd, double weight,

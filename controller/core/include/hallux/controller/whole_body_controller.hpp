@@ -47,10 +47,12 @@ struct ControllerOptions {
   double w_rho = 1e-5;             // paper's code base
   double w_vdot = 0.005;           // paper's code base (joint acceleration)
   double w_foot = 1e4;             // feet in contact: zero spatial acceleration
-  double kd_foot = 20.0;           // 1/s, damps residual foot motion
+  double kp_foot = 100.0;          // 1/s^2, pulls a creeping foot back (guess)
+  double kd_foot = 0.0;            // 1/s; > 0 feeds the feet's contact chatter back through the 1 ms hold (seen: 29 rad/s^2 ankle-roll demands)
   double w_pelvis = 50.0, kp_pelvis = 150.0, kd_pelvis = 25.0;
   double w_chest = 20.0, kp_chest = 150.0, kd_chest = 25.0;
   double w_posture = 5.0, kp_posture = 60.0, kd_posture = 15.0;  // privileged posture
+  bool latch_standing_centre = false;  // see update(): standing ICP reference
   double rho_min = 0.0;            // N per basis vector
   double null_space_damping = 1e-3;
   int qp_max_iterations = 300;
@@ -100,12 +102,15 @@ class WholeBodyController {
   double nominal_com_height() const { return nominal_com_height_; }
 
   // ICP reference from a planner; without one (or after clear) the ICP is
-  // held over the centre of the support polygon at the nominal CoM height.
+  // held over the centre of the support polygon (as on the first tick; see
+  // reset_standing_reference) at the nominal CoM height.
   void set_reference(const IcpReference& ref) {
     reference_ = ref;
     have_reference_ = true;
   }
   void clear_reference() { have_reference_ = false; }
+  // Re-latch the standing ICP reference and the feet's hold poses next tick.
+  void reset_standing_reference() { have_standing_centre_ = have_holds_ = false; }
 
   const ControllerOutput& update(const RobotStateInput& state);
   const ControllerOutput& output() const { return out_; }
@@ -128,6 +133,10 @@ class WholeBodyController {
   Eigen::VectorXd static_torques_;
   IcpReference reference_;
   bool have_reference_ = false;
+  Eigen::Vector2d standing_centre_ = Eigen::Vector2d::Zero();
+  bool have_standing_centre_ = false;
+  Eigen::Isometry3d foot_hold_[2], toe_hold_[2];
+  bool have_holds_ = false;
   ControllerOutput out_;
   std::vector<int> eq_rows_;  // base rows + toe rows of v
 };
