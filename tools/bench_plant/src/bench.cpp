@@ -63,7 +63,41 @@ Setup make_setup(const BenchOptions& o) {
   return s;
 }
 
+// Every q and u of the plant after the ticks, for bitwise comparison.
+std::vector<double> trajectory_end(const Setup& s, const std::vector<Eigen::VectorXd>& taus, bool fill) {
+  plant::Plant plant(s.model, s.options);
+  plant.reset(s.standing);
+  robot_state_t msg;
+  for (const Eigen::VectorXd& tau : taus) {
+    plant.step(tau);
+    if (fill) plant.fill_state(msg);
+  }
+  const model::RobotPose p = plant.pose();
+  const Eigen::VectorXd qd = plant.joint_velocities();
+  std::vector<double> y(p.q.data(), p.q.data() + p.q.size());
+  y.insert(y.end(), qd.data(), qd.data() + qd.size());
+  const Eigen::Vector3d com = plant.centre_of_mass();
+  y.insert(y.end(), com.data(), com.data() + 3);
+  return y;
+}
+
 }  // namespace
+
+std::string check_torque_changes(const BenchOptions& o) {
+  const Setup s = make_setup(o);
+  const Eigen::VectorXd a = model::static_standing_torques(s.model, s.standing, s.options.gravity);
+  Eigen::VectorXd b = a;
+  for (int j = 0; j < s.model.num_joints(); ++j)
+    if (!s.model.joints[j].is_toe) b[j] += 5.0;  // N m on every actuated joint
+  const auto ab_filled = trajectory_end(s, {a, b}, true);
+  const auto ab_plain = trajectory_end(s, {a, b}, false);
+  const auto ab_again = trajectory_end(s, {a, b}, true);
+  const auto aa = trajectory_end(s, {a, a}, true);
+  if (ab_filled != ab_plain) return "fill_state between ticks changed the trajectory";
+  if (ab_filled != ab_again) return "a fresh Plant gave a different trajectory for the same torques";
+  if (ab_filled == aa) return "the second tick's torques were not applied (stale force)";
+  return "";
+}
 
 Timing summarise(std::vector<double> us) {
   Timing t;

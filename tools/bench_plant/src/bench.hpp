@@ -39,4 +39,10 @@ struct NodeResult {
 // The same standing run through PlantNode (lockstep) + HoldNode over memq://.
 NodeResult run_node_loop(const BenchOptions& options);
 
+// Torque-change check: a tick with torques A then one with B must give the
+// same state whether or not fill_state ran in between and in a fresh Plant,
+// and must differ from A then A (a stale force would make them equal).
+// Returns an empty string when all hold, else what failed.
+std::string check_torque_changes(const BenchOptions& options);
+
 }  // namespace hallux::bench

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
                "PlantNode (lockstep) + HoldNode over memq:// and prints that loop's real-time factor."};
   std::string model = "both";
   bench::BenchOptions o;
-  bool node = false, node_only = false;
+  bool node = false, node_only = false, check = false;
   app.add_option("--model", model, "flat, toe, both, or a URDF path")->capture_default_str();
   app.add_option("--seconds", o.seconds, "simulated seconds timed")->capture_default_str();
   app.add_option("--settle", o.settle, "simulated seconds run before timing")->capture_default_str();
@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   app.add_option("--toe-stiffness", o.plant.toe_stiffness, "N m/rad")->capture_default_str();
   app.add_option("--contact-dissipation", o.plant.contact.dissipation, "s/m, Hunt-Crossley")->capture_default_str();
   app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")->capture_default_str();
+  app.add_flag("--check", check, "also check that changed torques are applied, never stale (exit 2 if not)");
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");
   app.add_flag("--node-only", node_only, "run only the memq loop");
   CLI11_PARSE(app, argc, argv);
@@ -53,6 +54,11 @@ int main(int argc, char** argv) {
   try {
     for (const std::string& m : models) {
       o.model = m;
+      if (check) {
+        const std::string failure = bench::check_torque_changes(o);
+        std::printf("%-5s torque-change check: %s\n", m.c_str(), failure.empty() ? "ok" : failure.c_str());
+        if (!failure.empty()) return 2;
+      }
       if (!node_only) print_in_process(m, bench::run_in_process(o));
       if (node || node_only) {
         const bench::NodeResult r = bench::run_node_loop(o);
