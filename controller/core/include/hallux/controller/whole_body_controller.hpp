@@ -51,7 +51,8 @@ struct ControllerOptions {
   double kd_foot = 0.0;            // 1/s; > 0 feeds the feet's contact chatter back through the 1 ms hold (seen: 29 rad/s^2 ankle-roll demands)
   double w_pelvis = 50.0, kp_pelvis = 150.0, kd_pelvis = 25.0;
   double w_chest = 20.0, kp_chest = 150.0, kd_chest = 25.0;
-  double w_posture = 5.0, kp_posture = 60.0, kd_posture = 15.0;  // privileged posture
+  // privileged posture; w = 5 made the flat feet creep 6.6 mm in 10 s, 1-2 keeps both models < 3.5 mm
+  double w_posture = 2.0, kp_posture = 60.0, kd_posture = 15.0;
   bool latch_standing_centre = false;  // see update(): standing ICP reference
   double rho_min = 0.0;            // N per basis vector
   double null_space_damping = 1e-3;

@@ -1,0 +1,92 @@
+#include "hallux/controller/controller_node.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "hallux/joint_command_t.hpp"
+
+namespace hallux::controller {
+
+ControllerNode::ControllerNode(lcm::LCM& lcm, WholeBodyController& controller, const ControllerNodeOptions& options)
+    : lcm_(lcm), controller_(controller), options_(options), decoder_(controller.model()) {
+  state_sub_ = lcm_.subscribe(options_.state_channel, &ControllerNode::on_state, this);
+  plan_sub_ = lcm_.subscribe(options_.plan_channel, &ControllerNode::on_plan, this);
+  status_sub_ = lcm_.subscribe(options_.status_channel, &ControllerNode::on_status, this);
+}
+
+ControllerNode::~ControllerNode() {
+  lcm_.unsubscribe(state_sub_);
+  lcm_.unsubscribe(plan_sub_);
+  lcm_.unsubscribe(status_sub_);
+}
+
+void ControllerNode::publish_status(int64_t tick, int64_t utime, int8_t level, const std::string& code,
+                                    const std::string& message, double solve_us) {
+  status_t s;
+  s.utime = utime;
+  s.tick = tick;
+  s.process = "hallux-controller";
+  s.level = level;
+  s.code = code;
+  s.message = message;
+  s.solve_time_us = solve_us;
+  s.deadline_misses = 0;
+  lcm_.publish(options_.status_channel, &s);
+  if (level >= status_t::WARN) std::fprintf(stderr, "hallux-controller: %s\n", message.c_str());
+}
+
+void ControllerNode::on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* msg) {
+  if (msg->process == "hallux-plant" && msg->code == "end") plant_ended_ = true;
+}
+
+void ControllerNode::on_plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* msg) {
+  IcpReference ref;
+  ref.icp = Eigen::Vector2d(msg->icp_des[0], msg->icp_des[1]);
+  ref.icp_velocity = Eigen::Vector2d(msg->icp_vel_des[0], msg->icp_vel_des[1]);
+  ref.com_height = msg->com_height_des;
+  if (ref.icp.allFinite() && ref.icp_velocity.allFinite() && std::isfinite(ref.com_height))
+    controller_.set_reference(ref);
+}
+
+void ControllerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
+  std::string error;
+  if (!decoder_.decode(*msg, state_, error)) {
+    // No command: the plant reports the silent peer and ends the run cleanly.
+    publish_status(msg->tick, msg->utime, status_t::ERROR, "bad_state", error, 0.0);
+    return;
+  }
+  const ControllerOutput& out = controller_.update(state_);
+  const model::RobotModel& m = controller_.model();
+  joint_command_t cmd;
+  cmd.tick = msg->tick;
+  cmd.utime = msg->utime;
+  cmd.source = "hallux-controller";
+  for (int j : m.actuated_joints()) {
+    cmd.joint_name.push_back(m.joints[j].name);
+    cmd.tau.push_back(out.tau[j]);
+    cmd.q_des.push_back(out.q_des[j]);
+    cmd.qd_des.push_back(0.0);
+    cmd.kp.push_back(out.kp[j]);
+    cmd.kd.push_back(out.kd[j]);
+  }
+  cmd.num_joints = static_cast<int32_t>(cmd.joint_name.size());
+  cmd.knee_state[0] = cmd.knee_state[1] = -1;
+  lcm_.publish(options_.command_channel, &cmd);
+  ++sent_;
+  if (!out.qp_ok) {
+    ++fallbacks_;
+    if (last_ok_)
+      publish_status(msg->tick, msg->utime, status_t::WARN, "qp_failed",
+                     "QP failed (" + out.status + "): joint PD hold of the nominal posture", out.qp_us);
+  } else if (!last_ok_) {
+    publish_status(msg->tick, msg->utime, status_t::OK, "qp_recovered", "QP solved again", out.qp_us);
+  } else if (options_.status_every > 0 && msg->tick % options_.status_every == 0) {
+    char line[160];
+    std::snprintf(line, sizeof line, "tick %.0f us (dynamics %.0f, QP %.0f in %d iterations, ID %.0f)",
+                  out.total_us, out.dynamics_us, out.qp_us, out.qp_iterations, out.id_us);
+    publish_status(msg->tick, msg->utime, status_t::OK, "qp", line, out.qp_us);
+  }
+  last_ok_ = out.qp_ok;
+}
+
+}  // namespace hallux::controller
