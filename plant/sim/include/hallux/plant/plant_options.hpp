@@ -22,7 +22,11 @@ struct PlantOptions {
   double gravity = 9.81;               // m/s^2
   // s, fixed-step semi-explicit Euler; 0 = automatic: 0.5 ms for flat feet
   // (1 ms goes unstable), 0.25 ms with toes (the 0.3 kg toe link chatters on
-  // the friction regularisation at 0.5 ms).
+  // the friction regularisation at 0.5 ms: standing, the feet slip 13-440 mm
+  // in 3-5 s (the test allows 5) for transition velocities 0.1-0.5 m/s, toe
+  // damping 0-0.5, contact dissipation 0.3-1 or stiffness 3e7-1e8;
+  // hallux-bench-plant --model toe --integrator-step 5e-4 shows it).
+  // Shortened if need be to divide the tick, so each tick ends on its boundary.
   double integrator_step = 0.0;
   double tick = 1e-3;                  // s, one control tick
   double toe_stiffness = 300.0;        // N m/rad; a guess until hallux-fit-toe fits it
