@@ -7,3 +7,5 @@ target_compile_definitions(controller_standing_tests PRIVATE ACCEL_TOLERANCE=1.0
 # hallux-plant + hallux-controller as processes (tools/hallux, private network namespace).
 hallux_gtest(controller_process_tests SOURCES process_test.cpp LIBS hallux_lcmtypes LABELS "controller;integration")
 add_dependencies(controller_process_tests hallux-plant hallux-controller)
+hallux_gtest(controller_push_tests SOURCES push_test.cpp
+             LIBS hallux_controller_node hallux_plant_node LABELS controller)

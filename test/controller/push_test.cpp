@@ -1,0 +1,37 @@
+// Push recovery without stepping, in one process over memq:// (the push is
+// Plant::push on the pelvis for 0.1 s at t = 1 s).  Largest impulses that
+// the bench survived (hallux-bench-controller --push-force, 4 s runs):
+//   flat: sagittal 50 N s (falls at 60), lateral 60 N s (falls at 70)
+//   toe:  lateral 60 N s (falls at 70); sagittal falls even at 20 N s (open)
+// The tests push at about 60-65 % of those.
+#include <gtest/gtest.h>
+
+#include "closed_loop_support.hpp"
+
+namespace hallux {
+namespace {
+
+void expect_recovers(const std::string& model, const Eigen::Vector3d& force) {
+  test::PushSpec push;
+  push.time = 1.0;
+  push.force = force;
+  push.duration = 0.1;
+  const test::RunResult r = test::run_closed_loop(model, 4.0, push);
+  EXPECT_EQ(r.end, plant::RunEnd::Finished) << "fell";
+  EXPECT_EQ(r.fallbacks, 0);
+  EXPECT_GT(r.min_pelvis_height, 0.80);
+  EXPECT_LT(r.max_slip, 0.03);
+  EXPECT_GT(r.max_icp_error, 0.02) << "the push did not move the ICP";
+  EXPECT_LT(r.final_icp_error, 0.02) << "ICP not back over the feet 3 s after the push";
+  EXPECT_LT(r.max_equality_residual, 1e-6);
+  std::printf("[ measured ] %s push %.0f N s: max ICP error %.3f m, final %.4f m, slip %.4f m, min pelvis %.3f m\n",
+              model.c_str(), force.norm() * push.duration, r.max_icp_error, r.final_icp_error, r.max_slip,
+              r.min_pelvis_height);
+}
+
+TEST(Push, FlatSagittal30Ns) { expect_recovers("flat", Eigen::Vector3d(300, 0, 0)); }
+TEST(Push, FlatLateral40Ns) { expect_recovers("flat", Eigen::Vector3d(0, 400, 0)); }
+TEST(Push, ToeLateral40Ns) { expect_recovers("toe", Eigen::Vector3d(0, 400, 0)); }
+
+}  // namespace
+}  // namespace hallux
