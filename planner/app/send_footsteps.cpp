@@ -1,0 +1,43 @@
+// hallux-send-footsteps FILE: publishes the footsteps of FILE (format in
+// hallux/planner/footstep_file.hpp) once as a footstep_plan_t, so a person can
+// steer a running hallux-planner.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdio>
+
+#include "hallux/planner/footstep_file.hpp"
+#include "hallux/planner/messages.hpp"
+
+int main(int argc, char** argv) {
+  using namespace hallux;
+  CLI::App app{"hallux-send-footsteps: publish a footstep file on FOOTSTEP_PLAN.\n"
+               "File lines: 'replace = true|false', 'left|right x y [yaw_deg [swing_height swing_time transfer_time]]'."};
+  std::string file, lcm_url, channel = "FOOTSTEP_PLAN";
+  planner::GaitParameters defaults;
+  app.add_option("FILE", file, "footstep file")->required();
+  app.add_option("--lcm-url", lcm_url, "LCM provider URL");
+  app.add_option("--channel", channel, "channel")->capture_default_str();
+  app.add_option("--swing-height", defaults.swing_height, "m, for steps that do not give it")->capture_default_str();
+  app.add_option("--swing-time", defaults.swing_time, "s, for steps that do not give it")->capture_default_str();
+  app.add_option("--transfer-time", defaults.transfer_time, "s, for steps that do not give it")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const planner::FootstepList list = planner::read_footstep_file(file, defaults);
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) {
+      std::fprintf(stderr, "hallux-send-footsteps: cannot open LCM at '%s'\n", lcm_url.c_str());
+      return 1;
+    }
+    const footstep_plan_t msg = planner::to_message(list.steps, list.replace, 0);
+    const std::string error = planner::check_footstep_plan(msg);
+    if (!error.empty()) throw planner::ConfigError(file + ": " + error);
+    lcm.publish(channel, &msg);
+    std::printf("sent %d footsteps on %s (%s)\n", msg.num_steps, channel.c_str(),
+                list.replace ? "replace" : "append");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hallux-send-footsteps: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,36 @@
+#pragma once
+// Swing-foot trajectory of the sole frame from its lift-off foothold to the
+// next one.  Horizontal: minimum-jerk quintic s(u) = 10u^3 - 15u^4 + 6u^5
+// (zero velocity and acceleration at both ends).  Vertical: the straight line
+// in s plus a bump h * 64 u^3 (1 - u)^3, which peaks at exactly h at u = 1/2
+// (the apex above the straight line, footstep_t.swing_height) and also has
+// zero velocity and acceleration at both ends, so the foot lands flat and
+// still.  Yaw follows s.
+
+#include <Eigen/Geometry>
+
+#include "hallux/planner/footsteps.hpp"
+
+namespace hallux::planner {
+
+struct SwingSample {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  double yaw_rate = 0.0;
+};
+
+class SwingTrajectory {
+ public:
+  SwingTrajectory(const Foothold& from, const Foothold& to, double height, double duration);
+  // t in s since lift-off, clamped to [0, duration].
+  SwingSample at(double t) const;
+  double duration() const { return duration_; }
+
+ private:
+  Foothold from_, to_;
+  double height_, duration_, dyaw_;
+};
+
+}  // namespace hallux::planner

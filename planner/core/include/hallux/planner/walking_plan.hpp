@@ -1,0 +1,118 @@
+#pragma once
+// The walking plan: a timeline of double-support transfers and swings over a
+// list of footsteps, the CMP way-points on every foothold, the ICP reference
+// through them, and the swing-foot trajectories; sampled at any time.
+//
+// CMP path: at rest the CMP is at the ICP; the transfer before step k moves it
+// linearly to the entry CMP of that step's stance foot, the swing from entry
+// to exit CMP of the stance foot, the next transfer from there to the next
+// stance foot's entry CMP, and the final transfer to the rest point between
+// the feet.  The ICP reference while in step k comes from the backward
+// solution of a *preview window*: the CMP segments of steps k .. k+P-1
+// (P = preview_steps, the paper's four), ending with the ICP at the last
+// way-point of the window (the final rest point once it is inside).  Windows
+// k-1 and k differ by about e^{-omega * 2.85 s} times the move of the last
+// way-point (some 5e-5 m for the paper's gait); rather than jump, the transfer
+// of step k runs an IcpConnector from window k-1 onto window k.
+//
+// Leaving rest, and replanning, join the old state onto the new backward
+// solution the same way over the rest of the current phase.  A replan rewrites
+// the reference before its time too: sample() describes the plan from the
+// last replan on.
+
+#include <vector>
+
+#include "hallux/planner/cmp_waypoints.hpp"
+#include "hallux/planner/footsteps.hpp"
+#include "hallux/planner/icp_segments.hpp"
+#include "hallux/planner/swing_trajectory.hpp"
+
+namespace hallux::planner {
+
+// What a WalkingPlan needs besides the footsteps.
+struct PlannerSetup {
+  double omega = 3.0;                    // 1/s, sqrt(g / z)
+  double com_height = 1.0;               // m, the z in omega
+  FootCmpOffsets cmp[2];                 // per side, sole frame
+  int preview_steps = 4;                 // 0 = all steps
+  double final_transfer_time = 1.0;      // s
+  double min_initial_transfer = 0.8;     // s, shortest transfer when leaving rest
+  double min_connector_time = 0.1;       // s, shortest join after a replan
+  bool has_toes = false;                 // toe-off hints
+};
+
+// Builds the setup for a model and parameters (omega from com_height).
+PlannerSetup make_setup(const model::RobotModel& model, const GaitParameters& params, double com_height);
+
+enum class PhaseType { Transfer, Swing, FinalTransfer };
+
+struct Phase {
+  PhaseType type = PhaseType::Transfer;
+  double t0 = 0.0, t1 = 0.0;
+  int step = 0;                          // the step it belongs to; steps().size() for the final transfer
+  Eigen::Vector2d r0 = Eigen::Vector2d::Zero(), r1 = Eigen::Vector2d::Zero();  // CMP way-points at its ends
+};
+
+// walking_plan_t.support
+enum Support : int { kDoubleSupport = 0, kLeftSupport = 1, kRightSupport = 2, kStanding = 3 };
+
+struct PlanSample {
+  double t = 0.0;
+  IcpSample icp;
+  int support = kStanding;
+  int swing_side = -1;                   // -1 when no foot swings
+  double swing_phase = -1.0;             // 0..1, -1 when no foot swings
+  SwingSample swing;                     // zero when no foot swings
+  bool toe_off[2] = {false, false};
+  int step = -1;                         // current step index (-1 before the walk)
+  const Phase* phase = nullptr;          // null while standing
+  Foothold feet[2];                      // where each foot stands (a swing foot: where it lifted off)
+};
+
+class WalkingPlan {
+ public:
+  // Standing on `initial` (left, right) with the ICP at xi_rest.
+  WalkingPlan(const PlannerSetup& setup, const std::vector<Foothold>& initial, const Eigen::Vector2d& xi_rest);
+
+  // Walks `steps` from t_start (standing until then).
+  void start(double t_start, std::vector<Footstep> steps);
+  PlanSample sample(double t) const;
+
+  // Step `step` landed at `measured` (seen at t_now): moves it and every later
+  // foothold with the same ground motion and joins the ICP reference at t_now.
+  void touchdown(int step, const Foothold& measured, double t_now);
+  // A new footstep list at t_now: steps already swinging or done are kept;
+  // `replace` drops the queued ones, else the new ones are appended.  After the
+  // walk has ended it starts a new walk at t_now.
+  void set_steps(double t_now, std::vector<Footstep> steps, bool replace);
+
+  const std::vector<Footstep>& steps() const { return steps_; }
+  const std::vector<Phase>& phases() const { return phases_; }
+  const PlannerSetup& setup() const { return setup_; }
+  Eigen::Vector2d rest_point() const { return rest_; }
+  double start_time() const { return t_start_; }
+  double end_time() const { return phases_.empty() ? t_start_ : phases_.back().t1; }
+  // Both footholds before step k (k = steps().size(): the final ones).
+  const std::vector<Foothold>& feet_before(int k) const { return feet_before_[k]; }
+  // World CMP way-points of a foothold.
+  Eigen::Vector2d entry_cmp(const Foothold& f) const { return f.to_world(setup_.cmp[f.side].entry); }
+  Eigen::Vector2d exit_cmp(const Foothold& f) const { return f.to_world(setup_.cmp[f.side].exit); }
+
+ private:
+  int phase_index(double t) const;  // -1 before, phases_.size() after
+  void rebuild();
+  void connect(double t_from, const IcpSample& from);
+
+  PlannerSetup setup_;
+  Foothold initial_[2];
+  Eigen::Vector2d xi_start_, rest_;
+  double t_start_ = 0.0;
+  std::vector<Footstep> steps_;
+  std::vector<Phase> phases_;
+  std::vector<std::vector<Foothold>> feet_before_;
+  std::vector<IcpBackward> windows_;  // per step, and one for the final transfer
+  std::vector<IcpConnector> seams_;   // per step: window k-1 onto window k in transfer k
+  IcpConnector connector_;            // the join after leaving rest or a replan
+};
+
+}  // namespace hallux::planner

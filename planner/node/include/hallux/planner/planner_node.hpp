@@ -1,0 +1,68 @@
+#pragma once
+// The planner's LCM node: answers every ROBOT_STATE with a WALKING_PLAN for
+// the same tick.  The first state fixes the standing feet, the CoM height
+// (omega) and the rest ICP; walking starts start_delay s later on the default
+// footsteps or the latest FOOTSTEP_PLAN.  When a swing foot is seen back on the
+// ground after having left it, the plan follows the measured foothold
+// (replan_at_touchdown).  Bad input is reported on STATUS and ignored.
+
+#include <lcm/lcm-cpp.hpp>
+#include <memory>
+#include <optional>
+
+#include "hallux/footstep_plan_t.hpp"
+#include "hallux/model/robot_model.hpp"
+#include "hallux/planner/gait_parameters.hpp"
+#include "hallux/planner/walking_plan.hpp"
+#include "hallux/robot_state_t.hpp"
+#include "hallux/status_t.hpp"
+
+namespace hallux::planner {
+
+struct PlannerNodeOptions {
+  GaitParameters gait;
+  std::string state_channel = "ROBOT_STATE";
+  std::string plan_channel = "WALKING_PLAN";
+  std::string footstep_channel = "FOOTSTEP_PLAN";
+  std::string status_channel = "STATUS";
+  bool quiet = false;  // no stderr lines for warnings
+};
+
+class PlannerNode {
+ public:
+  PlannerNode(lcm::LCM& lcm, const model::RobotModel& model, const PlannerNodeOptions& options);
+  ~PlannerNode();
+  PlannerNode(const PlannerNode&) = delete;
+  PlannerNode& operator=(const PlannerNode&) = delete;
+
+  long long plans_sent() const { return sent_; }
+  int replans() const { return replans_; }
+  int rejected() const { return rejected_; }
+  bool plant_ended() const { return plant_ended_; }
+  // Null until the first ROBOT_STATE.
+  const WalkingPlan* plan() const { return plan_.get(); }
+
+ private:
+  void on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg);
+  void on_footsteps(const lcm::ReceiveBuffer*, const std::string&, const footstep_plan_t* msg);
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* msg);
+  void publish_status(int8_t level, const std::string& code, const std::string& message);
+  void start(const robot_state_t& msg);
+  void watch_touchdown(const robot_state_t& msg, double t);
+
+  lcm::LCM& lcm_;
+  const model::RobotModel& model_;
+  PlannerNodeOptions options_;
+  std::vector<lcm::Subscription*> subs_;
+  std::unique_ptr<WalkingPlan> plan_;
+  std::optional<footstep_plan_t> pending_;  // a plan that came before the first state
+  int64_t last_tick_ = -1, last_utime_ = 0;
+  double plan_start_ = 0.0;   // to notice a new walk (step indices restart)
+  int touchdowns_ = 0;        // steps whose landing has been handled
+  bool lifted_[2] = {false, false};
+  long long sent_ = 0;
+  int replans_ = 0, rejected_ = 0;
+  bool plant_ended_ = false;
+};
+
+}  // namespace hallux::planner

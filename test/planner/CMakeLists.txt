@@ -1,0 +1,4 @@
+hallux_gtest(planner_tests
+  SOURCES cmp_waypoints_test.cpp footsteps_test.cpp icp_test.cpp swing_test.cpp replan_test.cpp
+          config_test.cpp node_test.cpp
+  LIBS hallux_planner_node LABELS planner)
