@@ -156,6 +156,40 @@ TEST(PlannerNode, BadInputIsReportedOnStatus) {
   EXPECT_EQ(node.plan(), nullptr);
 }
 
+TEST(PlannerNode, ReplansFromAMeasuredTouchdown) {
+  // The left foot leaves contact in its swing (1.8..2.5 s) and is back down
+  // in the next transfer.  The synthetic robot never really steps, and from
+  // touchdown its base (so every foot) is 3 cm further back: the measured
+  // left foothold is its start minus 3 cm, 0.53 m short of the plan.
+  lcm::LCM lcm("memq://");
+  const test::Standing& s = test::standing("toe");
+  PlannerNodeOptions options;
+  options.quiet = true;
+  PlannerNode node(lcm, s.model, options);
+  Recorder rec(lcm);
+  for (int64_t k = 0; k < 2700; ++k) {
+    robot_state_t st = standing_state(s, k);
+    if (k >= 1900 && k < 2500) st.foot_contact[kLeft] = false;
+    if (k >= 2500) st.base_position[0] -= 0.03;
+    lcm.publish("ROBOT_STATE", &st);
+    deliver(lcm);
+  }
+  EXPECT_EQ(node.replans(), 1);
+  ASSERT_EQ(rec.plans.size(), 2700u);
+  const double measured_x = s.feet[kLeft].position.x() - 0.03;
+  const double planned_x = 0.5 + 0.5 * (s.feet[0].position.x() + s.feet[1].position.x());
+  EXPECT_NEAR(node.plan()->steps()[0].foothold.position.x(), measured_x, 1e-6);
+  EXPECT_NEAR(node.plan()->steps()[2].foothold.position.x(), planned_x + 1.0 - (planned_x - measured_x), 1e-6);
+  // The published reference stays C1 through the replan tick: each 1 ms move
+  // is what its velocities say (trapezoid residual, as in icp_test).
+  for (size_t k = 2400; k < 2700; ++k) {
+    const walking_plan_t &a = rec.plans[k - 1], &b = rec.plans[k];
+    const double rx = b.icp_des[0] - a.icp_des[0] - 0.5e-3 * (a.icp_vel_des[0] + b.icp_vel_des[0]);
+    const double ry = b.icp_des[1] - a.icp_des[1] - 0.5e-3 * (a.icp_vel_des[1] + b.icp_vel_des[1]);
+    EXPECT_LT(std::hypot(rx, ry), 1e-5) << "tick " << k;
+  }
+}
+
 TEST(PlannerNode, BadGaitOptionsThrowAtConstruction) {
   lcm::LCM lcm("memq://");
   PlannerNodeOptions options;
