@@ -16,7 +16,8 @@ add_custom_target(hallux_lcmtypes_gen DEPENDS ${headers})
 
 add_library(hallux_lcmtypes INTERFACE)
 add_dependencies(hallux_lcmtypes hallux_lcmtypes_gen)
-target_include_directories(hallux_lcmtypes INTERFACE ${gen_dir})
+# SYSTEM: lcm-gen output is not ours to keep -Wpedantic clean.
+target_include_directories(hallux_lcmtypes SYSTEM INTERFACE ${gen_dir})
 target_link_libraries(hallux_lcmtypes INTERFACE PkgConfig::LCM)
 
 if(Java_FOUND AND LCM_JAR)
