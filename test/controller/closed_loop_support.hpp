@@ -53,7 +53,9 @@ class Recorder {
       result.max_equality_residual = std::max(result.max_equality_residual, out.equality_residual);
       result.max_id_base_residual = std::max(result.max_id_base_residual, out.id_base_residual);
     }
-    result.final_icp_error = (out.icp.icp - icp_centre()).norm();
+    // Against the ICP the controller holds (standing: the middle of the
+    // support polygon it can load), not a mean of sole points.
+    result.final_icp_error = (out.icp.icp - out.icp_reference).norm();
     if (cmd->tick * 1e-3 > push_.time && push_.time >= 0)
       result.max_icp_error = std::max(result.max_icp_error, result.final_icp_error);
   }
@@ -102,12 +104,6 @@ class Recorder {
   RunResult result;
 
  private:
-  Eigen::Vector2d icp_centre() const {
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
-    for (const auto& p : node_.controller().contacts().points()) c += p.position.head<2>();
-    return c / static_cast<double>(node_.controller().contacts().size());
-  }
-
   plant::Plant& plant_;
   controller::ControllerNode& node_;
   PushSpec push_;

@@ -2,7 +2,10 @@
 // Plant::push on the pelvis for 0.1 s at t = 1 s).  Largest impulses that
 // the bench survived (hallux-bench-controller --push-force, 4 s runs):
 //   flat: sagittal 50 N s (falls at 60), lateral 60 N s (falls at 70)
-//   toe:  lateral 60 N s (falls at 70); sagittal falls even at 20 N s (open)
+//   toe:  lateral 60 N s (falls at 70); sagittal falls at 20 N s (open: the
+//         standing CoM sits 2.3 cm behind the toe hinge, the front of what a
+//         flat foot can load; with the CoM over that polygon's middle the
+//         bench survived 40 N s, but then the start pose is not held)
 // The tests push at about 60-65 % of those.
 #include <gtest/gtest.h>
 

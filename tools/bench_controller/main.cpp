@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   double duration = 5.0, push_force = 0.0, push_time = 1.0, push_duration = 0.1;
   std::string push_dir = "x";
   int print_every = 0;
+  bool print_contacts = false;
   controller::ControllerOptions copt;
   app.add_option("--model", model_name, "flat, toe or a URDF path")->capture_default_str();
   app.add_option("--duration", duration, "simulated s")->capture_default_str();
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   app.add_option("--push-time", push_time, "s")->capture_default_str();
   app.add_option("--push-duration", push_duration, "s")->capture_default_str();
   app.add_option("--print-every", print_every, "ticks between diagnostic lines (0: none)")->capture_default_str();
+  app.add_flag("--print-contacts", print_contacts, "with --print-every: per-point forces of the left foot");
   app.add_option("--k-icp", copt.icp.k_icp, "ICP feedback gain")->capture_default_str();
   app.add_option("--w-foot", copt.w_foot, "")->capture_default_str();
   app.add_option("--w-lin", copt.w_linear_momentum, "")->capture_default_str();
@@ -131,11 +133,28 @@ int main(int argc, char** argv) {
                   fw.foot[0][0] + fw.toe[0][0], fw.foot[0][1] + fw.toe[0][1], fw.foot[1][0] + fw.toe[1][0], fw.foot[1][1] + fw.toe[1][1],
                   (plant.link_pose(robot.foot_link[0]).translation() - feet0.first).x(), (plant.link_pose(robot.foot_link[0]).translation() - feet0.first).y(),
                   (plant.link_pose(robot.foot_link[1]).translation() - feet0.second).x(), (plant.link_pose(robot.foot_link[1]).translation() - feet0.second).y());
+      // Per sole point of the left foot: x in the foot frame, commanded normal
+      // force; then the toe angle and the plant's heel/toe normal forces.
+      if (print_contacts) {
+        const auto& pts = wbc.contacts().points();
+        const Eigen::Isometry3d foot = plant.link_pose(robot.foot_link[0]);
+        std::printf("   L points (x_foot Fz):");
+        for (size_t i = 0; i < pts.size(); ++i)
+          if (pts[i].foot == 0)
+            std::printf(" %s%.3f %.0f", pts[i].on_toe ? "T" : "H", (foot.inverse() * pts[i].position).x(),
+                        out.contact_forces[i].z());
+        const int tj = robot.toe_joint[0];
+        const plant::FootWrenches fw2 = plant.foot_wrenches();
+        std::printf("  toe q %.4f qd %.3f  plant Fz heel %.0f toe %.0f\n", tj >= 0 ? in.q[tj] : 0.0,
+                    tj >= 0 ? in.qd[tj] : 0.0, fw2.foot[0][2], fw2.toe[0][2]);
+      }
       if (std::getenv("HALLUX_DEBUG")) {
         for (const auto& t : wbc.formulation().tasks()) {
-          const Eigen::VectorXd e = t.J * out.vdot.head(t.J.cols()).eval() - t.b;
-          if (t.col == 0 && t.J.cols() == out.vdot.size())
+          if (t.identity || t.col != 0 || t.J.cols() != out.vdot.size()) continue;
+          {
+            const Eigen::VectorXd e = t.J * out.vdot - t.b;
             std::printf("   %s Jx %s\n      b %s\n", t.name.c_str(), [&] { static char buf[2000]; std::string o; for (int i = 0; i < std::min<int>(8, (int)e.size()); ++i) o += std::to_string((t.J * out.vdot)[i]) + " "; snprintf(buf, sizeof buf, "%s", o.c_str()); return buf; }(), [&] { static char buf2[2000]; std::string o; for (int i = 0; i < std::min<int>(8, (int)e.size()); ++i) o += std::to_string(t.b[i]) + " "; snprintf(buf2, sizeof buf2, "%s", o.c_str()); return buf2; }());
+          }
         }
       }
     }

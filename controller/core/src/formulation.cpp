@@ -21,11 +21,16 @@ void Formulation::build(qp::QpProblem& p, double diagonal_floor) const {
   p.H.setZero(n_, n_);
   p.g.setZero(n_);
   for (const TaskRows& t : tasks_) {
-    const int w = static_cast<int>(t.J.cols());
+    const int w = t.width();
     if (t.col + w > n_) throw std::logic_error("Formulation: task '" + t.name + "' exceeds the variables");
-    const Eigen::MatrixXd WJ = t.w.asDiagonal() * t.J;
-    p.H.block(t.col, t.col, w, w).noalias() += t.J.transpose() * WJ;
-    p.g.segment(t.col, w).noalias() -= WJ.transpose() * t.b;
+    if (t.identity) {
+      p.H.diagonal().segment(t.col, w) += t.w;
+      p.g.segment(t.col, w) -= t.w.cwiseProduct(t.b);
+      continue;
+    }
+    WJ_.noalias() = t.w.asDiagonal() * t.J;  // scratch member: no allocation once sized
+    p.H.block(t.col, t.col, w, w).noalias() += t.J.transpose() * WJ_;
+    p.g.segment(t.col, w).noalias() -= WJ_.transpose() * t.b;
   }
   p.H.diagonal().array() += diagonal_floor;
   int me = 0;
@@ -46,7 +51,8 @@ void Formulation::build(qp::QpProblem& p, double diagonal_floor) const {
 }
 
 double Formulation::task_cost(const TaskRows& t, const Eigen::VectorXd& x) const {
-  const Eigen::VectorXd e = t.J * x.segment(t.col, t.J.cols()) - t.b;
+  const Eigen::VectorXd e =
+      t.identity ? Eigen::VectorXd(x.segment(t.col, t.width()) - t.b) : Eigen::VectorXd(t.J * x.segment(t.col, t.width()) - t.b);
   return e.dot(t.w.asDiagonal() * e);
 }
 

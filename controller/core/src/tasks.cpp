@@ -74,7 +74,7 @@ TaskRows regularisation_task(const std::string& name, int col, int size, double 
   TaskRows t;
   t.name = name;
   t.col = col;
-  t.J = Eigen::MatrixXd::Identity(size, size);
+  t.identity = true;
   t.b = Eigen::VectorXd::Zero(size);
   t.w = Eigen::VectorXd::Constant(size, weight);
   return t;

@@ -92,6 +92,7 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
     ref.icp = standing_centre_;
     ref.com_height = nominal_com_height_;
   }
+  out_.icp_reference = ref.icp;
   out_.icp = icp_feedback(out_.com, out_.com_velocity, momentum.head<3>(), dyn_.mass(), options_.gravity, ref,
                           support, options_.icp);
 

@@ -41,6 +41,7 @@ class Formulation {
   std::vector<TaskRows> tasks_;
   std::vector<EqualityRows> equalities_;
   Eigen::VectorXd lower_, upper_;
+  mutable Eigen::MatrixXd WJ_;  // build() scratch
 };
 
 }  // namespace hallux::controller

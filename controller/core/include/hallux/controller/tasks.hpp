@@ -17,6 +17,11 @@ struct TaskRows {
   Eigen::MatrixXd J;    // m x (block width)
   Eigen::VectorXd b;    // m
   Eigen::VectorXd w;    // m, >= 0
+  // J is the identity (and left empty): b and w have the block's width.  Lets
+  // the formulation add w to H's diagonal instead of forming J'WJ (for the rho
+  // block that product alone was a 64^3 GEMM a tick).
+  bool identity = false;
+  int width() const { return identity ? static_cast<int>(b.size()) : static_cast<int>(J.cols()); }
 };
 
 // Angular acceleration of `link` that drives its orientation to R_des:

@@ -74,6 +74,7 @@ struct ControllerOutput {
   Eigen::VectorXd rho;
   std::vector<Eigen::Vector3d> contact_forces;  // per ContactSet point, world
   IcpFeedbackResult icp;
+  Eigen::Vector2d icp_reference = Eigen::Vector2d::Zero();  // the ICP being tracked (planner's or standing)
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d foot_force[2];    // sum over each foot (heel part + toe link)
   double equality_residual = 0.0;   // max |A_eq x - b_eq|
