@@ -1,6 +1,8 @@
 // The robot under joint-space PD stands still on the compliant ground.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "plant_test_support.hpp"
 
 namespace hallux {
@@ -52,6 +54,37 @@ TEST_P(Standing, VerticalContactForcesCarryTheWeight) {
   fz /= n;
   const double weight = model.total_mass() * options.gravity;
   EXPECT_NEAR(fz, weight, 0.02 * weight);
+}
+
+// The toe model runs at the flat model's 0.5 ms substep (the toe damper and
+// toe-contact friction are stepped semi-implicitly), and its toes rest: at
+// 0.5 ms stepped explicitly the toe link chattered at the substep frequency
+// on the friction regularisation (toe rate RMS 22 rad/s, peak 44; here
+// 0.002 and 0.012) and the feet walked.
+TEST(StandingToes, RunAtHalfMillisecondWithoutToeChatter) {
+  const model::RobotModel model = model::load_urdf(test::model_path("atlas_v3_toe.urdf"));
+  const plant::PlantOptions options;
+  plant::Plant plant(model, options);
+  EXPECT_DOUBLE_EQ(plant.integrator_step(), 0.5e-3);
+  const model::RobotPose pose = model::solve_standing_pose(model, {}).pose;
+  const Eigen::VectorXd ff = model::static_standing_torques(model, pose, options.gravity);
+  plant.reset(pose);
+  for (int k = 0; k < 500; ++k) plant.step(test::hold_torques(plant, pose.q, ff));
+  double sum_sq = 0.0, worst = 0.0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    plant.step(test::hold_torques(plant, pose.q, ff));
+    for (int side = 0; side < 2; ++side) {
+      const double rate = plant.joint_velocities()[model.toe_joint[side]];
+      sum_sq += rate * rate;
+      worst = std::max(worst, std::abs(rate));
+    }
+  }
+  const double rms = std::sqrt(sum_sq / (2.0 * n));
+  RecordProperty("toe_rate_rms", std::to_string(rms));
+  RecordProperty("toe_rate_max", std::to_string(worst));
+  EXPECT_LT(rms, 0.05) << "toe rate RMS, rad/s";
+  EXPECT_LT(worst, 0.5) << "toe rate peak, rad/s";
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf", "atlas_v3_toe.urdf"),

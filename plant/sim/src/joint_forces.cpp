@@ -42,6 +42,29 @@ void JointForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spatial
   }
 }
 
+int JointForces::find(SimTK::MobilizedBodyIndex body) const {
+  for (size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].body.getMobilizedBodyIndex() == body) return static_cast<int>(i);
+  return -1;
+}
+
+double JointForces::rate_slope(const SimTK::State& s, int i) const {
+  const JointElement& j = joints_[i];
+  double c = j.damping;
+  if (j.has_stop) {
+    const double qi = matter_->getQ(s)[q_index_[i]], ui = matter_->getU(s)[u_index_[i]];
+    // the same branches as calcForce; a clamped (zero) stop force has no slope
+    if (qi > j.upper) {
+      const double x = qi - j.upper;
+      if (-j.stop_stiffness * x * (1.0 + j.stop_dissipation * ui) < 0.0) c += j.stop_stiffness * x * j.stop_dissipation;
+    } else if (qi < j.lower) {
+      const double x = qi - j.lower;
+      if (-j.stop_stiffness * x * (1.0 - j.stop_dissipation * ui) > 0.0) c -= j.stop_stiffness * x * j.stop_dissipation;
+    }
+  }
+  return c;
+}
+
 SimTK::Real JointForces::calcPotentialEnergy(const SimTK::State& s) const {
   if (q_index_.size() != joints_.size()) throw std::logic_error("JointForces: bind() was not called");
   if (joints_.empty()) return 0.0;

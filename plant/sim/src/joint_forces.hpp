@@ -34,6 +34,13 @@ class JointForces : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
 
+  // Index of the element on `body`, -1 if none.
+  int find(SimTK::MobilizedBodyIndex body) const;
+  // -d(torque)/d(u) of element `i` now: its damper plus the limit stop's
+  // Hunt-Crossley term when the stop is engaged and pushing (for the plant's
+  // semi-implicit toe step).
+  double rate_slope(const SimTK::State& s, int i) const;
+
  private:
   std::vector<JointElement> joints_;
   const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;

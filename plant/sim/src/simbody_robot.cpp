@@ -126,6 +126,11 @@ SimTK::State SimbodyRobot::initial_state() {
   return s;
 }
 
+double SimbodyRobot::joint_rate_slope(const SimTK::State& s, int joint) const {
+  const int i = joint_forces_->find(joint_body(joint).getMobilizedBodyIndex());
+  return i < 0 ? 0.0 : joint_forces_->rate_slope(s, i);
+}
+
 SurfaceOwner SimbodyRobot::surface_owner(SimTK::ContactSurfaceIndex index) const {
   if (index < 0 || index >= static_cast<int>(owner_by_index_.size())) return {};
   return owner_by_index_[index];

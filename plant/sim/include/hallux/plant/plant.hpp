@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 #include "hallux/model/robot_pose.hpp"
 #include "hallux/plant/simbody_robot.hpp"
@@ -58,9 +59,10 @@ class Plant {
  private:
   const SimTK::State& state() const { return state_; }
   void apply_forces(const Eigen::VectorXd& tau);
-  void substep(double h, double t_end);
-  double default_step() const;
-  void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null  // 0.5 ms flat feet, 0.25 ms with toes (see PlantOptions)
+  void substep(double h, double t_end, bool refresh_toe_jacobian);
+  void implicit_toe_correction(double h, SimTK::Vector& du, bool refresh);
+  double default_step() const;  // 0.5 ms; 0.25 ms for toes stepped explicitly (see PlantOptions)
+  void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null
 
   SimbodyRobot robot_;
   // The plant owns its State and steps it itself (fixed-step semi-explicit
@@ -69,6 +71,17 @@ class Plant {
   SimTK::State state_;
   SimTK::Vector qdot_;  // scratch for N(q) u
   int substeps_ = 1;    // per tick
+  // The toe joints, for the semi-implicit toe update (see implicit_toe_correction()).
+  struct ToeJoint {
+    int side = 0, joint = -1;
+    double slope = 0.0;  // joint rate slope W was built with
+    SimTK::MobilizedBodyIndex body;
+    SimTK::UIndex u;
+    SimTK::Vec3 axis_B;  // pin axis in the toe body's frame (its origin is on the axis)
+  };
+  std::vector<ToeJoint> toes_;
+  SimTK::Vector_<SimTK::SpatialVec> toe_body_force_;  // scratch, one per body
+  SimTK::Vector toe_g_, toe_w_[2];                    // scratch, one per mobility
   SimTK::State default_state_;
   long long tick_ = 0;
   Eigen::VectorXd applied_tau_;

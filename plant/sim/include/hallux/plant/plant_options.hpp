@@ -20,17 +20,23 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;              // URDF
   double gravity = 9.81;               // m/s^2
-  // s, fixed-step semi-explicit Euler; 0 = automatic: 0.5 ms for flat feet
-  // (1 ms goes unstable), 0.25 ms with toes (the 0.3 kg toe link chatters on
-  // the friction regularisation at 0.5 ms: standing, the feet slip 13-440 mm
-  // in 3-5 s (the test allows 5) for transition velocities 0.1-0.5 m/s, toe
-  // damping 0-0.5, contact dissipation 0.3-1 or stiffness 3e7-1e8;
-  // hallux-bench-plant --model toe --integrator-step 5e-4 shows it).
+  // s, fixed-step semi-explicit Euler; 0 = automatic: 0.5 ms (1 ms goes
+  // unstable).  With toes that relies on implicit_toe: stepped explicitly at
+  // 0.5 ms the 0.3 kg toe link chatters on the friction regularisation and the
+  // toe damper (standing, the feet slipped 13-440 mm in 3-5 s, the test allows
+  // 5 mm, for transition velocities 0.1-0.5 m/s, toe damping 0-0.5, contact
+  // dissipation 0.3-1 or stiffness 3e7-1e8), so without it the automatic step
+  // is 0.25 ms; hallux-bench-plant --model toe --explicit-toe
+  // --integrator-step 5e-4 shows it.
   // Shortened if need be to divide the tick, so each tick ends on its boundary.
   double integrator_step = 0.0;
+  // Step the toe joints' damper and toe-contact friction semi-implicitly
+  // (linearly implicit Euler in the toe rates, Plant::implicit_toe_correction);
+  // off = plain semi-explicit Euler for every joint.
+  bool implicit_toe = true;
   double tick = 1e-3;                  // s, one control tick
   double toe_stiffness = 300.0;        // N m/rad; a guess until hallux-fit-toe fits it
-  double toe_damping = 0.5;            // N m s/rad; a guess (explicit stability needs < ~1)
+  double toe_damping = 0.5;            // N m s/rad; a guess (stepped implicitly, see implicit_toe)
   double limit_stiffness = 2000.0;     // N m/rad, joint-limit stop
   double limit_dissipation = 1.0;      // s/rad, joint-limit stop (Hunt-Crossley)
   bool joint_damping_from_urdf = true; // viscous damping of the URDF <dynamics> tags

@@ -45,6 +45,9 @@ class SimbodyRobot {
     return bodies_[model_.joints[joint].child_link];
   }
   SurfaceOwner surface_owner(SimTK::ContactSurfaceIndex index) const;
+  // -d(torque)/d(qdot) of model joint j's own elements (damper, engaged limit
+  // stop) in state s; 0 for a joint without any.
+  double joint_rate_slope(const SimTK::State& s, int joint) const;
 
   // Call once after construction (builds the topology).
   SimTK::State initial_state();
