@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")->capture_default_str();
   app.add_option("--toe-stiffness", popt.toe_stiffness, "toe spring, N m/rad")->capture_default_str();
   app.add_option("--toe-damping", popt.toe_damping, "toe damper, N m s/rad")->capture_default_str();
-  app.add_option("--integrator-step", popt.integrator_step, "s; 0 = automatic (0.5 ms flat, 0.25 ms toes)")
+  app.add_option("--integrator-step", popt.integrator_step, "s; 0 = automatic (0.5 ms; toe rates stepped implicitly)")
       ->capture_default_str();
   app.add_option("--friction", popt.contact.static_friction, "static friction coefficient")->capture_default_str();
   app.add_option("--stance-width", pose_opt.stance_width, "initial stance, m between sole centres")
