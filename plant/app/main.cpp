@@ -34,8 +34,10 @@ int main(int argc, char** argv) {
   app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")->capture_default_str();
   app.add_option("--toe-stiffness", popt.toe_stiffness, "toe spring, N m/rad")->capture_default_str();
   app.add_option("--toe-damping", popt.toe_damping, "toe damper, N m s/rad")->capture_default_str();
-  app.add_option("--integrator-step", popt.integrator_step, "s; 0 = automatic (0.5 ms; toe rates stepped implicitly)")
+  app.add_option("--integrator-step", popt.integrator_step, "s; 0 = automatic (0.5 ms; 0.25 ms on the toe model unless --implicit-toe)")
       ->capture_default_str();
+  app.add_flag("--implicit-toe", popt.implicit_toe,
+               "step the toe rates semi-implicitly at 0.5 ms (faster; not yet reconciled with the controller)");
   app.add_option("--friction", popt.contact.static_friction, "static friction coefficient")->capture_default_str();
   app.add_option("--stance-width", pose_opt.stance_width, "initial stance, m between sole centres")
       ->capture_default_str();

@@ -56,14 +56,15 @@ TEST_P(Standing, VerticalContactForcesCarryTheWeight) {
   EXPECT_NEAR(fz, weight, 0.02 * weight);
 }
 
-// The toe model runs at the flat model's 0.5 ms substep (the toe damper and
-// toe-contact friction are stepped semi-implicitly), and its toes rest: at
+// With implicit_toe the toe model runs at the flat model's 0.5 ms substep (the
+// toe damper and toe-contact friction are stepped semi-implicitly), and its toes rest: at
 // 0.5 ms stepped explicitly the toe link chattered at the substep frequency
 // on the friction regularisation (toe rate RMS 22 rad/s, peak 44; here
 // 0.002 and 0.012) and the feet walked.
 TEST(StandingToes, RunAtHalfMillisecondWithoutToeChatter) {
   const model::RobotModel model = model::load_urdf(test::model_path("atlas_v3_toe.urdf"));
-  const plant::PlantOptions options;
+  plant::PlantOptions options;
+  options.implicit_toe = true;
   plant::Plant plant(model, options);
   EXPECT_DOUBLE_EQ(plant.integrator_step(), 0.5e-3);
   const model::RobotPose pose = model::solve_standing_pose(model, {}).pose;

@@ -41,14 +41,15 @@ int main(int argc, char** argv) {
   app.add_option("--toe-stiffness", o.plant.toe_stiffness, "N m/rad")->capture_default_str();
   app.add_option("--contact-dissipation", o.plant.contact.dissipation, "s/m, Hunt-Crossley")->capture_default_str();
   app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")->capture_default_str();
-  bool explicit_toe = false;
-  app.add_flag("--explicit-toe", explicit_toe,
-               "step the toe damper and toe-contact friction explicitly (no semi-implicit toe update)");
+  bool implicit_toe = false;
+  app.add_flag("--implicit-toe", implicit_toe,
+               "step the toe damper and toe-contact friction semi-implicitly at 0.5 ms (the plant's "
+               "--implicit-toe; default: explicit, 0.25 ms substeps on the toe model)");
   app.add_flag("--check", check, "also check that changed torques are applied, never stale (exit 2 if not)");
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");
   app.add_flag("--node-only", node_only, "run only the memq loop");
   CLI11_PARSE(app, argc, argv);
-  o.plant.implicit_toe = !explicit_toe;
+  o.plant.implicit_toe = implicit_toe;
   if (!(o.seconds > 0.0)) {
     std::fprintf(stderr, "hallux-bench-plant: --seconds must be > 0\n");
     return 1;

@@ -31,12 +31,16 @@ struct PlantOptions {
   // Shortened if need be to divide the tick, so each tick ends on its boundary.
   double integrator_step = 0.0;
   // Step the toe joints' damper and toe-contact friction semi-implicitly
-  // (linearly implicit Euler in the toe rates, Plant::implicit_toe_correction);
-  // off = plain semi-explicit Euler for every joint.
-  bool implicit_toe = true;
+  // (linearly implicit Euler in the toe rates, Plant::implicit_toe_correction),
+  // which lets the toe model run at 0.5 ms (~8x real time under a joint hold
+  // instead of ~3x).  Off by default: under the whole-body controller the toe
+  // model then slipped 10.5 mm in its 10 s standing test (limit 5 mm) and the
+  // commanded and realised accelerations parted (RMS 2.9 rad/s^2), so the
+  // controller's toe model and this step must be reconciled first.
+  bool implicit_toe = false;
   double tick = 1e-3;                  // s, one control tick
   double toe_stiffness = 300.0;        // N m/rad; a guess until hallux-fit-toe fits it
-  double toe_damping = 0.5;            // N m s/rad; a guess (stepped implicitly, see implicit_toe)
+  double toe_damping = 0.5;            // N m s/rad; a guess
   double limit_stiffness = 2000.0;     // N m/rad, joint-limit stop
   double limit_dissipation = 1.0;      // s/rad, joint-limit stop (Hunt-Crossley)
   bool joint_damping_from_urdf = true; // viscous damping of the URDF <dynamics> tags
