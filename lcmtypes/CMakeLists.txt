@@ -18,6 +18,7 @@ add_library(hallux_lcmtypes INTERFACE)
 add_dependencies(hallux_lcmtypes hallux_lcmtypes_gen)
 # SYSTEM: lcm-gen output is not ours to keep -Wpedantic clean.
 target_include_directories(hallux_lcmtypes SYSTEM INTERFACE ${gen_dir})
+target_include_directories(hallux_lcmtypes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hallux_lcmtypes INTERFACE PkgConfig::LCM)
 
 if(Java_FOUND AND LCM_JAR)

@@ -8,6 +8,7 @@
 
 #include "hallux/controller/controller_node.hpp"
 #include "hallux/model/model_files.hpp"
+#include "hallux/serve_until_plant_ends.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -64,13 +65,7 @@ int main(int argc, char** argv) {
     controller::ControllerNode node(lcm, wbc, n);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    double idle = 0.0;
-    while (!g_stop && !node.plant_ended()) {
-      const long long before = node.commands_sent();
-      lcm.handleTimeout(100);
-      idle = node.commands_sent() == before ? idle + 0.1 : 0.0;
-      if (node.commands_sent() > 0 && idle > idle_timeout) break;
-    }
+    serve_until_plant_ends(lcm, node, [&node] { return node.commands_sent(); }, g_stop, idle_timeout);
     std::fprintf(stderr, "hallux-controller: %lld commands sent, %lld QP fallbacks\n", node.commands_sent(),
                  node.fallbacks());
     return 0;

@@ -17,6 +17,7 @@
 #include "hallux/planner/config_file.hpp"
 #include "hallux/planner/plan_export.hpp"
 #include "hallux/planner/planner_node.hpp"
+#include "hallux/serve_until_plant_ends.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -120,13 +121,7 @@ int main(int argc, char** argv) {
     planner::PlannerNode node(lcm, robot, options);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    double idle = 0.0;
-    while (!g_stop && !node.plant_ended()) {
-      const long long before = node.plans_sent();
-      lcm.handleTimeout(100);
-      idle = node.plans_sent() == before ? idle + 0.1 : 0.0;
-      if (node.plans_sent() > 0 && idle > idle_timeout) break;  // the plant has gone
-    }
+    serve_until_plant_ends(lcm, node, [&node] { return node.plans_sent(); }, g_stop, idle_timeout);
     std::fprintf(stderr, "hallux-planner: %lld plans sent, %d replans, %d inputs rejected\n", node.plans_sent(),
                  node.replans(), node.rejected());
     return 0;

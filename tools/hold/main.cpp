@@ -9,6 +9,7 @@
 
 #include "hallux/model/model_files.hpp"
 #include "hold_node.hpp"
+#include "hallux/serve_until_plant_ends.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -41,13 +42,7 @@ int main(int argc, char** argv) {
     tools::HoldNode node(lcm, robot, gains);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    double idle = 0.0;
-    while (!g_stop && !node.plant_ended()) {
-      const long long before = node.commands_sent();
-      lcm.handleTimeout(100);
-      idle = node.commands_sent() == before ? idle + 0.1 : 0.0;
-      if (node.commands_sent() > 0 && idle > idle_timeout) break;  // the plant has ended
-    }
+    serve_until_plant_ends(lcm, node, [&node] { return node.commands_sent(); }, g_stop, idle_timeout);
     std::fprintf(stderr, "hallux-hold: %lld commands sent\n", node.commands_sent());
     return 0;
   } catch (const std::exception& e) {
