@@ -24,18 +24,52 @@ TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int
   return t;
 }
 
-TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link,
-                         const Eigen::Isometry3d& hold, double kp, double kd, double weight) {
+TaskRows link_pose_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Isometry3d& X_des,
+                        const Eigen::Vector3d& v_des, const Eigen::Vector3d& a_ff, double kp, double kd,
+                        double weight) {
   TaskRows t;
   t.name = name;
   Matrix6X J;
   dyn.frame_jacobian(link, Eigen::Vector3d::Zero(), J);
   t.J = J;
   const Eigen::Isometry3d X = dyn.link_pose(link);
-  Vector6 error;
-  error << rotation_log(hold.linear() * X.linear().transpose()), hold.translation() - X.translation();
-  t.b = kp * error - kd * dyn.link_twist(link) - dyn.frame_bias(link, Eigen::Vector3d::Zero());
+  const Vector6 twist = dyn.link_twist(link);
+  Vector6 a;
+  a.head<3>() = kp * rotation_log(X_des.linear() * X.linear().transpose()) - kd * twist.head<3>();
+  a.tail<3>() = a_ff + kp * (X_des.translation() - X.translation()) + kd * (v_des - twist.tail<3>());
+  t.b = a - dyn.frame_bias(link, Eigen::Vector3d::Zero());
   t.w = Eigen::VectorXd::Constant(6, weight);
+  return t;
+}
+
+TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link,
+                         const Eigen::Isometry3d& hold, double kp, double kd, double weight) {
+  return link_pose_task(name, dyn, link, hold, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kp, kd, weight);
+}
+
+TaskRows pivot_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Vector3d& point,
+                    const Eigen::Vector3d& hold, double kp, double kd, double weight) {
+  TaskRows t;
+  t.name = name;
+  Matrix6X J;
+  dyn.frame_jacobian(link, point, J);
+  const Vector6 bias = dyn.frame_bias(link, point);
+  const Eigen::Isometry3d X = dyn.link_pose(link);
+  const Eigen::Matrix3d R = X.linear();
+  const Eigen::Vector3d p = X * point;
+  const Eigen::Vector3d w = dyn.link_twist(link).head<3>();
+  const Eigen::Vector3d v = dyn.link_twist(link).tail<3>() + w.cross(R * point);
+  // Roll and yaw rows in the link's axes; their targets damp the rates only
+  // (the orientation about them is whatever the foot had when it lifted).
+  t.J.resize(5, J.cols());
+  t.J.row(0) = R.col(0).transpose() * J.topRows<3>();
+  t.J.row(1) = R.col(2).transpose() * J.topRows<3>();
+  t.J.bottomRows<3>() = J.bottomRows<3>();
+  t.b.resize(5);
+  t.b[0] = -kd * R.col(0).dot(w) - R.col(0).dot(bias.head<3>());
+  t.b[1] = -kd * R.col(2).dot(w) - R.col(2).dot(bias.head<3>());
+  t.b.tail<3>() = kp * (hold - p) - kd * v - bias.tail<3>();
+  t.w = Eigen::VectorXd::Constant(5, weight);
   return t;
 }
 
@@ -49,24 +83,28 @@ TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vect
   return t;
 }
 
-TaskRows privileged_posture_task(const RobotDynamics& dyn, const Eigen::VectorXd& q_nom, const Eigen::VectorXd& q,
-                                 const Eigen::VectorXd& qd, double kp, double kd, double weight,
-                                 const Eigen::MatrixXd& N) {
-  TaskRows t;
-  t.name = "posture";
+Eigen::VectorXd privileged_acceleration(const RobotDynamics& dyn, const PrivilegedPosture& target,
+                                        const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   Eigen::VectorXd a = Eigen::VectorXd::Zero(dyn.nv());
   const model::RobotModel& m = dyn.model();
   for (int j = 0; j < m.num_joints(); ++j) {
     if (m.joints[j].is_toe) continue;  // the toe is passive: its motion is the dynamics'
-    const int k = dyn.joint_v(j);
-    a[k] = kp * (q_nom[j] - q[j]) - kd * qd[j];
+    a[dyn.joint_v(j)] = target.kp[j] * (target.q[j] - q[j]) - target.kd[j] * qd[j];
   }
+  if (target.extra.size() == a.size()) a += target.extra;
+  return a;
+}
+
+TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPosture& target, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& qd, const Eigen::MatrixXd& N) {
+  TaskRows t;
+  t.name = "posture";
   // Eq. 6 as rows N vdot = N vdot_p over the whole of v: the base part of
   // vdot_p is zero, and only its component in the motion tasks' null space
   // is asked for.
   t.J = N;
-  t.b = N * a;
-  t.w = Eigen::VectorXd::Constant(dyn.nv(), weight);
+  t.b = N * privileged_acceleration(dyn, target, q, qd);
+  t.w = target.weight;
   return t;
 }
 

@@ -41,6 +41,128 @@ WholeBodyController::WholeBodyController(const model::RobotModel& model, const C
   for (int s = 0; s < 2; ++s)
     if (model_.toe_joint[s] >= 0) eq_rows_.push_back(dyn_.joint_v(model_.toe_joint[s]));
   solver_.options().max_iterations = options_.qp_max_iterations;
+  static const char* prefix[2] = {"l_leg_", "r_leg_"};
+  for (int side = 0; side < 2; ++side) {
+    knee_joint_[side] = model_.find_joint(std::string(prefix[side]) + "kny");
+    hip_pitch_joint_[side] = model_.find_joint(std::string(prefix[side]) + "hpy");
+    ankle_pitch_joint_[side] = model_.find_joint(std::string(prefix[side]) + "aky");
+    feet_[side] = FootModeTracker(options_.feet);
+    knees_[side] = KneeStateMachine(options_.knee);
+    // Front edge of the heel part's sole: the flat foot's terminal-stance pivot.
+    double front = -1e9;
+    for (const model::ContactPoint& c : model_.contacts)
+      if (c.foot == side && !c.on_toe) front = std::max(front, c.sole_point().x());
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (const model::ContactPoint& c : model_.contacts)
+      if (c.foot == side && !c.on_toe && c.sole_point().x() > front - 1e-6) sum += c.sole_point(), ++n;
+    front_edge_[side] = sum / std::max(n, 1);
+  }
+}
+
+void WholeBodyController::update_walking_state(const RobotStateInput& state) {
+  const double t = state.tick * 1e-3;
+  const bool walking = have_command_ && command_.walking();
+  out_.walking = walking;
+  static const WalkingCommand standing;  // without a plan both feet support
+  const WalkingCommand& cmd = walking ? command_ : standing;
+  FootEvents ev[2];
+  for (int side = 0; side < 2; ++side) {
+    const bool contact = state.foot_contact[side] || state.toe_contact[side];
+    ev[side] = feet_[side].update(side, cmd, contact, t);
+    if (ev[side].touchdown) {  // hold the foot where it landed
+      foot_hold_[side] = dyn_.link_pose(model_.foot_link[side]);
+      if (model_.toe_link[side] >= 0) toe_hold_[side] = dyn_.link_pose(model_.toe_link[side]);
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    KneeStateMachine& k = knees_[side];
+    if (ev[side].touchdown) k.own_touchdown(t);
+    if (ev[side].liftoff) k.own_liftoff(t);
+    if (ev[1 - side].touchdown) k.other_touchdown(t);
+    const double own = cmd.swing_side == side ? cmd.swing_phase : -1.0;
+    const double other = cmd.swing_side == 1 - side ? cmd.swing_phase : -1.0;
+    if (walking && cmd.swing_time > 0.0) k.update(t, cmd.swing_time, own, other);
+    out_.foot_mode[side] = feet_[side].mode();
+    out_.knee_state[side] = k.state();
+  }
+}
+
+void WholeBodyController::set_active_contacts() {
+  for (ContactPointState& p : contacts_.points()) {
+    switch (feet_[p.foot].mode()) {
+      case FootMode::Support: p.active = true; break;
+      case FootMode::ToeOff:
+        p.active = model_.has_toes() ? p.on_toe : p.local.x() > front_edge_[p.foot].x() - 1e-6;
+        break;
+      case FootMode::Swing:
+      case FootMode::Landing: p.active = false; break;
+    }
+  }
+}
+
+void WholeBodyController::add_foot_tasks(std::vector<TaskRows>& motion, double t) {
+  static const char* foot_names[2] = {"left_foot", "right_foot"};
+  static const char* toe_names[2] = {"left_toe", "right_toe"};
+  const ControllerOptions& o = options_;
+  for (int s = 0; s < 2; ++s) {
+    const int foot = model_.foot_link[s], toe = model_.toe_link[s];
+    switch (feet_[s].mode()) {
+      case FootMode::Support:
+        motion.push_back(still_link_task(foot_names[s], dyn_, foot, foot_hold_[s], o.kp_foot, o.kd_foot, o.w_foot));
+        if (toe >= 0)
+          motion.push_back(still_link_task(toe_names[s], dyn_, toe, toe_hold_[s], o.kp_foot, o.kd_foot, o.w_foot));
+        break;
+      case FootMode::ToeOff:
+        // Toe model: the toe link stays flat where it is, so the point on the
+        // toe axis keeps its place, roll and yaw, and the foot's pitch about
+        // the axis is free.  Flat foot: the same about the sole's front edge.
+        if (toe >= 0)
+          motion.push_back(still_link_task(toe_names[s], dyn_, toe, toe_hold_[s], o.kp_foot, o.kd_foot, o.w_foot));
+        else
+          motion.push_back(pivot_task(foot_names[s], dyn_, foot, front_edge_[s], foot_hold_[s] * front_edge_[s],
+                                      o.kp_foot, o.kd_foot, o.w_foot));
+        break;
+      case FootMode::Swing:
+        motion.push_back(link_pose_task(foot_names[s], dyn_, foot, command_.swing.pose, command_.swing.velocity,
+                                        command_.swing.acceleration, o.kp_swing, o.kd_swing, o.w_swing));
+        break;
+      case FootMode::Landing: {
+        // Keep descending from the swing's end until the ground is felt.
+        Eigen::Isometry3d target = feet_[s].last_swing().pose;
+        const Eigen::Vector3d down(0, 0, -o.feet.landing_speed);
+        target.translation() += down * (t - feet_[s].landing_since());
+        motion.push_back(link_pose_task(foot_names[s], dyn_, foot, target, down, Eigen::Vector3d::Zero(), o.kp_swing,
+                                        o.kd_swing, o.w_swing));
+        break;
+      }
+    }
+  }
+}
+
+PrivilegedPosture WholeBodyController::privileged_targets(const RobotStateInput& state) const {
+  const int nj = model_.num_joints();
+  PrivilegedPosture p;
+  p.q = nominal_.q;
+  p.kp = Eigen::VectorXd::Constant(nj, options_.kp_posture);
+  p.kd = Eigen::VectorXd::Constant(nj, options_.kd_posture);
+  p.weight = Eigen::VectorXd::Constant(dyn_.nv(), options_.w_posture);
+  if (!out_.walking) return p;
+  p.extra = Eigen::VectorXd::Zero(dyn_.nv());
+  for (int s = 0; s < 2; ++s) {
+    const int k = knee_joint_[s];
+    if (k < 0) continue;
+    const KneeState ks = knees_[s].state();
+    const bool straight = ks == KneeState::Straight || ks == KneeState::Straighten;
+    p.q[k] = std::max(knees_[s].desired_knee(), model_.joints[k].lower + options_.knee_limit_margin);
+    p.kp[k] = straight ? options_.kp_knee_straight : options_.kp_knee_bent;
+    p.kd[k] = straight ? options_.kd_knee_straight : options_.kd_knee_bent;
+    p.weight[dyn_.joint_v(k)] = options_.w_knee;
+    const double a_knee = p.kp[k] * (p.q[k] - state.q[k]) - p.kd[k] * state.qd[k];
+    for (int j : {hip_pitch_joint_[s], ankle_pitch_joint_[s]})
+      if (j >= 0) p.extra[dyn_.joint_v(j)] = options_.knee_coupling * a_knee;
+  }
+  return p;
 }
 
 const ControllerOutput& WholeBodyController::update(const RobotStateInput& state) {
@@ -50,6 +172,17 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
 
   // --- dynamics ---
   dyn_.set_state(state.base, state.base_omega, state.base_velocity, state.q, state.qd);
+  if (!have_holds_) {  // the feet stay where they were on the first tick
+    for (int s = 0; s < 2; ++s) {
+      foot_hold_[s] = dyn_.link_pose(model_.foot_link[s]);
+      if (model_.toe_link[s] >= 0) toe_hold_[s] = dyn_.link_pose(model_.toe_link[s]);
+      feet_[s].reset();
+      knees_[s].reset(KneeState::Straight, state.tick * 1e-3);
+    }
+    have_holds_ = true;
+  }
+  update_walking_state(state);
+  set_active_contacts();
   contacts_.update(dyn_);
   Eigen::MatrixXd M_rows;
   dyn_.mass_matrix_rows(eq_rows_, M_rows);
@@ -68,16 +201,26 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
   const Vector6 momentum = A * dyn_.v();
   std::vector<Eigen::Vector2d> support_points;
   Eigen::Vector2d support_centre = Eigen::Vector2d::Zero();
-  for (const ContactPointState& p : contacts_.points())
-    if (p.active) {
+  int n_centre = 0;
+  for (const ContactPointState& p : contacts_.points()) {
+    if (!p.active) continue;
+    support_centre += p.position.head<2>();
+    ++n_centre;
+    // A toe point in full support can only push as hard as the toe spring
+    // holds it: for the CMP it counts at the toe hinge (seen: the CMP on the
+    // toe tips bent the toes up and the feet slid).
+    if (p.on_toe && feet_[p.foot].mode() == FootMode::Support) {
+      const Eigen::Isometry3d toe = dyn_.link_pose(p.link);
+      support_points.push_back((toe * Eigen::Vector3d(0.0, p.local.y(), p.local.z())).head<2>());
+    } else {
       support_points.push_back(p.position.head<2>());
-      support_centre += p.position.head<2>();
     }
-  if (!support_points.empty()) support_centre /= static_cast<double>(support_points.size());
+  }
+  if (n_centre > 0) support_centre /= static_cast<double>(n_centre);
   const SupportPolygon support(support_points);
   IcpReference ref;
-  if (have_reference_) {
-    ref = reference_;
+  if (out_.walking) {
+    ref = command_.icp;
     if (ref.com_height <= 0.0) ref.com_height = nominal_com_height_;
   } else {
     // Standing: the support centre, either now or latched on the first tick.
@@ -100,6 +243,7 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
   formulation_.reset(n);
   Vector6 wm;
   wm << Eigen::Vector3d::Constant(options_.w_angular_momentum), Eigen::Vector3d::Constant(options_.w_linear_momentum);
+  if (out_.walking) wm[5] = options_.w_linear_momentum_z_walking;
   formulation_.add_task(momentum_rate_task(A, Adot_v, out_.icp.hdot_des, wm));
 
   std::vector<TaskRows> motion;
@@ -107,22 +251,7 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
                                     options_.w_pelvis));
   motion.push_back(orientation_task("chest", dyn_, chest_link_, chest_des_, options_.kp_chest, options_.kd_chest,
                                     options_.w_chest));
-  static const char* foot_names[2] = {"left_foot", "right_foot"};
-  static const char* toe_names[2] = {"left_toe", "right_toe"};
-  if (!have_holds_) {  // the feet stay where they were on the first tick
-    for (int s = 0; s < 2; ++s) {
-      foot_hold_[s] = dyn_.link_pose(model_.foot_link[s]);
-      if (model_.toe_link[s] >= 0) toe_hold_[s] = dyn_.link_pose(model_.toe_link[s]);
-    }
-    have_holds_ = true;
-  }
-  for (int s = 0; s < 2; ++s) {
-    motion.push_back(still_link_task(foot_names[s], dyn_, model_.foot_link[s], foot_hold_[s], options_.kp_foot,
-                                     options_.kd_foot, options_.w_foot));
-    if (model_.toe_link[s] >= 0)
-      motion.push_back(still_link_task(toe_names[s], dyn_, model_.toe_link[s], toe_hold_[s], options_.kp_foot,
-                                       options_.kd_foot, options_.w_foot));
-  }
+  add_foot_tasks(motion, state.tick * 1e-3);
   int motion_rows = 0;
   for (const TaskRows& t : motion) motion_rows += static_cast<int>(t.J.rows());
   Eigen::MatrixXd J_motion(motion_rows, nv);
@@ -134,8 +263,9 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
   Eigen::MatrixXd N;
   null_space_projector(J_motion, options_.null_space_damping, N);
   for (TaskRows& t : motion) formulation_.add_task(std::move(t));
-  formulation_.add_task(privileged_posture_task(dyn_, nominal_.q, state.q, state.qd, options_.kp_posture,
-                                                options_.kd_posture, options_.w_posture, N));
+  const PrivilegedPosture posture = privileged_targets(state);
+  for (int s = 0; s < 2; ++s) out_.knee_desired[s] = knee_joint_[s] >= 0 ? posture.q[knee_joint_[s]] : 0.0;
+  formulation_.add_task(privileged_posture_task(dyn_, posture, state.q, state.qd, N));
   formulation_.add_task(regularisation_task("vdot", 0, nv, options_.w_vdot));
   formulation_.add_task(regularisation_task("rho", nv, nrho, options_.w_rho));
 

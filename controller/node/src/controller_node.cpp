@@ -8,7 +8,7 @@
 namespace hallux::controller {
 
 ControllerNode::ControllerNode(lcm::LCM& lcm, WholeBodyController& controller, const ControllerNodeOptions& options)
-    : lcm_(lcm), controller_(controller), options_(options), decoder_(controller.model()) {
+    : lcm_(lcm), controller_(controller), options_(options), decoder_(controller.model()), plan_decoder_(controller.model()) {
   state_sub_ = lcm_.subscribe(options_.state_channel, &ControllerNode::on_state, this);
   plan_sub_ = lcm_.subscribe(options_.plan_channel, &ControllerNode::on_plan, this);
   status_sub_ = lcm_.subscribe(options_.status_channel, &ControllerNode::on_status, this);
@@ -40,12 +40,15 @@ void ControllerNode::on_status(const lcm::ReceiveBuffer*, const std::string&, co
 }
 
 void ControllerNode::on_plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* msg) {
-  IcpReference ref;
-  ref.icp = Eigen::Vector2d(msg->icp_des[0], msg->icp_des[1]);
-  ref.icp_velocity = Eigen::Vector2d(msg->icp_vel_des[0], msg->icp_vel_des[1]);
-  ref.com_height = msg->com_height_des;
-  if (ref.icp.allFinite() && ref.icp_velocity.allFinite() && std::isfinite(ref.com_height))
-    controller_.set_reference(ref);
+  WalkingCommand cmd;
+  std::string error;
+  if (!plan_decoder_.decode(*msg, cmd, error)) {
+    if (error != last_plan_error_)  // once per kind of bad plan, not every tick
+      publish_status(msg->tick, msg->utime, status_t::WARN, "bad_plan", error + " (plan ignored)", 0.0);
+    last_plan_error_ = error;
+    return;
+  }
+  controller_.set_walking_command(cmd);
 }
 
 void ControllerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
@@ -70,7 +73,8 @@ void ControllerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, con
     cmd.kd.push_back(out.kd[j]);
   }
   cmd.num_joints = static_cast<int32_t>(cmd.joint_name.size());
-  cmd.knee_state[0] = cmd.knee_state[1] = -1;
+  for (int s = 0; s < 2; ++s)
+    cmd.knee_state[s] = out.walking ? static_cast<int8_t>(out.knee_state[s]) : static_cast<int8_t>(-1);
   lcm_.publish(options_.command_channel, &cmd);
   ++sent_;
   if (!out.qp_ok) {

@@ -29,6 +29,21 @@ struct TaskRows {
 TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int link,
                           const Eigen::Matrix3d& R_des, double kp, double kd, double weight);
 
+// Spatial acceleration of `link` (origin) following X_des with feed-forward:
+// alpha = kp log(R_des R') - kd omega,  a = a_ff + kp (p_des - p) + kd (v_des - v).
+// A swing foot on its trajectory.
+TaskRows link_pose_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Isometry3d& X_des,
+                        const Eigen::Vector3d& v_des, const Eigen::Vector3d& a_ff, double kp, double kd,
+                        double weight);
+
+// A point on `link` (link frame) held at `hold` (world) with zero linear
+// acceleration, and the link's angular acceleration held to zero about the
+// link's own x and z axes (roll and yaw) with its pitch about y left free:
+// the paper's toe-off constraint (a point on the toe axis), and the flat
+// foot's rotation about the front edge of its sole.
+TaskRows pivot_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Vector3d& point,
+                    const Eigen::Vector3d& hold, double kp, double kd, double weight);
+
 // Spatial acceleration of `link` (origin) = kp (X_hold - X) - kd * twist: a
 // foot in contact held where it landed (X_hold).  In contact the foot cannot
 // accelerate, so the position term turns into internal forces that push a
@@ -40,12 +55,22 @@ TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int 
 TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des,
                             const Vector6& weights);
 
-// Joint-space privileged acceleration qdd_p = kp (q_nom - q) - kd qd, on the
-// joints only (the base part is zero), projected into the null space N of the motion tasks (paper
-// eq. 5-6): rows N vdot = N vdot_p.  N is nv x nv.
-TaskRows privileged_posture_task(const RobotDynamics& dyn, const Eigen::VectorXd& q_nom, const Eigen::VectorXd& q,
-                                 const Eigen::VectorXd& qd, double kp, double kd, double weight,
-                                 const Eigen::MatrixXd& N);
+// Joint-space privileged acceleration qdd_p = kp (q_nom - q) - kd qd per
+// joint (model order), on the joints only (the base part is zero; passive toe
+// joints are skipped), plus `extra` (nv, added as is: couplings such as the
+// hip and ankle following the knee), projected into the null space N of the
+// motion tasks (paper eq. 5-6): rows N vdot = N vdot_p, row weights `weight`
+// (nv).  N is nv x nv.
+struct PrivilegedPosture {
+  Eigen::VectorXd q, kp, kd;  // model joint order
+  Eigen::VectorXd extra;      // nv, may be empty
+  Eigen::VectorXd weight;     // nv
+};
+TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPosture& target, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& qd, const Eigen::MatrixXd& N);
+// The acceleration itself (nv), before projection.
+Eigen::VectorXd privileged_acceleration(const RobotDynamics& dyn, const PrivilegedPosture& target,
+                                        const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
 
 // w ||x_block||^2 over `size` variables starting at `col`.
 TaskRows regularisation_task(const std::string& name, int col, int size, double weight);

@@ -20,10 +20,13 @@
 #include <vector>
 
 #include "hallux/controller/contacts.hpp"
+#include "hallux/controller/foot_modes.hpp"
 #include "hallux/controller/formulation.hpp"
 #include "hallux/controller/icp_feedback.hpp"
+#include "hallux/controller/knee_state_machine.hpp"
 #include "hallux/controller/robot_dynamics.hpp"
 #include "hallux/controller/robot_state_input.hpp"
+#include "hallux/controller/walking_command.hpp"
 #include "hallux/model/robot_pose.hpp"
 #include "hallux/qp/qp_solver.hpp"
 
@@ -54,6 +57,16 @@ struct ControllerOptions {
   // privileged posture; w = 5 made the flat feet creep 6.6 mm in 10 s, 1-2 keeps both models < 3.5 mm
   double w_posture = 2.0, kp_posture = 60.0, kd_posture = 15.0;
   bool latch_standing_centre = false;  // see update(): standing ICP reference
+  // --- walking (all guesses unless marked) ---
+  double w_swing = 50.0, kp_swing = 400.0, kd_swing = 40.0;  // swing foot pose
+  double w_linear_momentum_z_walking = 0.0;  // paper: vertical momentum left free, height from the knees
+  KneeStateParameters knee;                  // paper's states, fractions and angles
+  double knee_limit_margin = 0.05;           // rad above the knee's lower limit (0): the stop is not in the QP's model
+  double kp_knee_straight = 150.0, kd_knee_straight = 20.0;
+  double kp_knee_bent = 100.0, kd_knee_bent = 15.0;
+  double w_knee = 20.0;                      // privileged row weight of the knees while walking
+  double knee_coupling = -0.5;               // hip and ankle pitch follow -0.5 x the knee's acceleration (paper's code base)
+  FootModeParameters feet;
   double rho_min = 0.0;            // N per basis vector
   double null_space_damping = 1e-3;
   int qp_max_iterations = 300;
@@ -77,6 +90,10 @@ struct ControllerOutput {
   Eigen::Vector2d icp_reference = Eigen::Vector2d::Zero();  // the ICP being tracked (planner's or standing)
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d foot_force[2];    // sum over each foot (heel part + toe link)
+  FootMode foot_mode[2] = {FootMode::Support, FootMode::Support};
+  KneeState knee_state[2] = {KneeState::Straight, KneeState::Straight};
+  bool walking = false;             // a walking command is being followed
+  double knee_desired[2] = {0.0, 0.0};
   double equality_residual = 0.0;   // max |A_eq x - b_eq|
   double id_base_residual = 0.0;    // max |tau_base| of inverse dynamics (should be ~0)
   int qp_iterations = 0;
@@ -103,14 +120,15 @@ class WholeBodyController {
   const model::RobotPose& nominal() const { return nominal_; }
   double nominal_com_height() const { return nominal_com_height_; }
 
-  // ICP reference from a planner; without one (or after clear) the ICP is
-  // held over the centre of the support polygon (as on the first tick; see
-  // reset_standing_reference) at the nominal CoM height.
-  void set_reference(const IcpReference& ref) {
-    reference_ = ref;
-    have_reference_ = true;
+  // The planner's newest command (ICP reference, supports, swing target);
+  // without one (or after clear) the ICP is held over the centre of the
+  // support polygon (as on the first tick; see reset_standing_reference) at
+  // the nominal CoM height.
+  void set_walking_command(const WalkingCommand& cmd) {
+    command_ = cmd;
+    have_command_ = true;
   }
-  void clear_reference() { have_reference_ = false; }
+  void clear_walking_command() { have_command_ = false; }
   // Re-latch the standing ICP reference and the feet's hold poses next tick.
   void reset_standing_reference() { have_standing_centre_ = have_holds_ = false; }
 
@@ -119,6 +137,10 @@ class WholeBodyController {
 
  private:
   void fallback(const RobotStateInput& state, const std::string& why);
+  void update_walking_state(const RobotStateInput& state);
+  void set_active_contacts();
+  void add_foot_tasks(std::vector<TaskRows>& motion, double t);
+  PrivilegedPosture privileged_targets(const RobotStateInput& state) const;
 
   model::RobotModel model_;
   ControllerOptions options_;
@@ -133,8 +155,12 @@ class WholeBodyController {
   int chest_link_ = -1;
   double nominal_com_height_ = 0.0;
   Eigen::VectorXd static_torques_;
-  IcpReference reference_;
-  bool have_reference_ = false;
+  WalkingCommand command_;
+  bool have_command_ = false;
+  FootModeTracker feet_[2];
+  KneeStateMachine knees_[2];
+  int knee_joint_[2] = {-1, -1}, hip_pitch_joint_[2] = {-1, -1}, ankle_pitch_joint_[2] = {-1, -1};
+  Eigen::Vector3d front_edge_[2];  // centre of the sole's front edge, foot link frame
   Eigen::Vector2d standing_centre_ = Eigen::Vector2d::Zero();
   bool have_standing_centre_ = false;
   Eigen::Isometry3d foot_hold_[2], toe_hold_[2];

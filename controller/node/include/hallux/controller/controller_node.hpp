@@ -46,6 +46,8 @@ class ControllerNode {
   WholeBodyController& controller_;
   ControllerNodeOptions options_;
   StateDecoder decoder_;
+  WalkingPlanDecoder plan_decoder_;
+  std::string last_plan_error_;
   RobotStateInput state_;
   lcm::Subscription* state_sub_ = nullptr;
   lcm::Subscription* plan_sub_ = nullptr;

@@ -1,0 +1,152 @@
+// hallux-walk-trace: the walk in one loop without LCM (plant, walking plan,
+// controller called directly), for tuning the controller.  Prints a line of
+// the controller's numbers every --print-every ticks and writes a per-tick
+// CSV (--csv) to plot ICP/CMP, knees, feet and forces.  The real runs use the
+// LCM nodes (hallux-walk, tools/hallux); this one has no touchdown replanning.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+#include "hallux/controller/whole_body_controller.hpp"
+#include "hallux/model/model_files.hpp"
+#include "hallux/model/standing_pose.hpp"
+#include "hallux/planner/footsteps.hpp"
+#include "hallux/planner/messages.hpp"
+#include "hallux/planner/walking_plan.hpp"
+#include "hallux/plant/plant.hpp"
+#include "hallux/robot_state_t.hpp"
+#include "hallux/walking_plan_t.hpp"
+
+int main(int argc, char** argv) {
+  using namespace hallux;
+  CLI::App app{"hallux-walk-trace: plant + walking plan + whole-body controller in one loop (no LCM), printing\n"
+               "the controller's numbers and writing a per-tick CSV, for tuning the walk."};
+  std::string model_name = "toe", csv_path;
+  double duration = 0.0, start_delay = 1.0;
+  int print_every = 50;
+  planner::GaitParameters gait;
+  controller::ControllerOptions copt;
+  app.add_option("--model", model_name, "flat, toe or a URDF path")->capture_default_str();
+  app.add_option("--duration", duration, "simulated s (0: the plan's end + 1.5 s)")->capture_default_str();
+  app.add_option("--start-delay", start_delay, "s standing before the first step")->capture_default_str();
+  app.add_option("--steps", gait.steps, "forward steps")->capture_default_str();
+  app.add_option("--step-length", gait.step_length, "m")->capture_default_str();
+  app.add_option("--swing-time", gait.swing_time, "s")->capture_default_str();
+  app.add_option("--transfer-time", gait.transfer_time, "s")->capture_default_str();
+  app.add_option("--swing-height", gait.swing_height, "m")->capture_default_str();
+  app.add_option("--print-every", print_every, "ticks between lines (0: none)")->capture_default_str();
+  app.add_option("--csv", csv_path, "per-tick CSV output");
+  app.add_option("--k-icp", copt.icp.k_icp, "")->capture_default_str();
+  app.add_option("--w-swing", copt.w_swing, "")->capture_default_str();
+  app.add_option("--kp-swing", copt.kp_swing, "")->capture_default_str();
+  app.add_option("--kd-swing", copt.kd_swing, "")->capture_default_str();
+  app.add_option("--w-knee", copt.w_knee, "")->capture_default_str();
+  app.add_option("--kp-knee-straight", copt.kp_knee_straight, "")->capture_default_str();
+  app.add_option("--kp-knee-bent", copt.kp_knee_bent, "")->capture_default_str();
+  app.add_option("--w-z-walk", copt.w_linear_momentum_z_walking, "")->capture_default_str();
+  app.add_option("--w-lin", copt.w_linear_momentum, "")->capture_default_str();
+  app.add_option("--w-ang", copt.w_angular_momentum, "")->capture_default_str();
+  app.add_option("--w-posture", copt.w_posture, "")->capture_default_str();
+  app.add_option("--w-pelvis", copt.w_pelvis, "")->capture_default_str();
+  app.add_option("--knee-straight", copt.knee.knee[1], "rad")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  copt.knee.knee[0] = copt.knee.knee[1];
+
+  const model::RobotModel robot = model::load_urdf(model::resolve_model(model_name));
+  plant::PlantOptions popt;
+  popt.model_path = robot.source;
+  plant::Plant plant(robot, popt);
+  const model::RobotPose start = model::solve_standing_pose(robot, {}).pose;
+  plant.reset(start);
+  copt.toe_stiffness = popt.toe_stiffness;
+  copt.toe_damping = popt.toe_damping;
+  controller::WholeBodyController wbc(robot, copt, &start);
+  controller::StateDecoder decoder(robot);
+  controller::WalkingPlanDecoder plan_decoder(robot);
+
+  robot_state_t msg;
+  plant.fill_state(msg);
+  const std::vector<planner::Foothold> feet = planner::footholds_from_pose(robot, start);
+  const planner::PlannerSetup setup = planner::make_setup(robot, gait, msg.com[2]);
+  planner::WalkingPlan plan(setup, feet, Eigen::Vector2d(msg.com[0], msg.com[1]));
+  const planner::Foothold initial[2] = {feet[0], feet[1]};
+  plan.start(start_delay, planner::make_footsteps(initial, gait));
+  if (duration <= 0.0) duration = plan.end_time() + 1.5;
+  const auto& last = plan.feet_before(static_cast<int>(plan.steps().size()));
+  std::printf("plan: %zu steps, ends at %.2f s; final feet L (%.3f %.3f) R (%.3f %.3f)\n", plan.steps().size(),
+              plan.end_time(), last[0].position.x(), last[0].position.y(), last[1].position.x(), last[1].position.y());
+
+  std::ofstream csv;
+  if (!csv_path.empty()) {
+    csv.open(csv_path);
+    csv << "t,com_x,com_y,com_z,icp_x,icp_y,icp_ref_x,icp_ref_y,cmp_x,cmp_y,knee_l,knee_r,knee_des_l,knee_des_r,"
+           "kstate_l,kstate_r,mode_l,mode_r,fz_l,fz_r,fx_l,fx_r,plant_fz_l,plant_fz_r,toe_l,toe_r,foot_lx,foot_lz,"
+           "foot_rx,foot_rz,pelvis_z,qp_ok\n";
+  }
+  const int kl = robot.find_joint("l_leg_kny"), kr = robot.find_joint("r_leg_kny");
+  controller::RobotStateInput in;
+  std::string err;
+  const long long ticks = static_cast<long long>(duration * 1000 + 0.5);
+  int failures = 0;
+  for (long long k = 0; k < ticks; ++k) {
+    const double t = k * 1e-3;
+    plant.fill_state(msg);
+    if (!decoder.decode(msg, in, err)) {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      return 1;
+    }
+    const walking_plan_t pm = planner::to_message(plan, plan.sample(t), k, msg.utime, gait.preview_steps);
+    controller::WalkingCommand cmd;
+    if (!plan_decoder.decode(pm, cmd, err)) {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      return 1;
+    }
+    wbc.set_walking_command(cmd);
+    const controller::ControllerOutput& out = wbc.update(in);
+    if (!out.qp_ok) ++failures;
+    Eigen::VectorXd tau = out.tau;
+    for (int j = 0; j < robot.num_joints(); ++j) tau[j] += out.kp[j] * (out.q_des[j] - in.q[j]) - out.kd[j] * in.qd[j];
+    const plant::FootWrenches fw = plant.foot_wrenches();
+    const Eigen::Vector3d fl = plant.link_pose(robot.foot_link[0]).translation();
+    const Eigen::Vector3d fr = plant.link_pose(robot.foot_link[1]).translation();
+    const int tl = robot.toe_joint[0], tr = robot.toe_joint[1];
+    if (csv.is_open()) {
+      csv << t << ',' << out.com.x() << ',' << out.com.y() << ',' << out.com.z() << ',' << out.icp.icp.x() << ','
+          << out.icp.icp.y() << ',' << out.icp_reference.x() << ',' << out.icp_reference.y() << ','
+          << out.icp.cmp.x() << ',' << out.icp.cmp.y() << ',' << in.q[kl] << ',' << in.q[kr] << ','
+          << out.knee_desired[0] << ',' << out.knee_desired[1] << ',' << static_cast<int>(out.knee_state[0]) << ','
+          << static_cast<int>(out.knee_state[1]) << ',' << static_cast<int>(out.foot_mode[0]) << ','
+          << static_cast<int>(out.foot_mode[1]) << ',' << out.foot_force[0].z() << ',' << out.foot_force[1].z()
+          << ',' << out.foot_force[0].x() << ',' << out.foot_force[1].x() << ',' << fw.foot[0][2] + fw.toe[0][2]
+          << ',' << fw.foot[1][2] + fw.toe[1][2] << ',' << (tl >= 0 ? in.q[tl] : 0.0) << ','
+          << (tr >= 0 ? in.q[tr] : 0.0) << ',' << fl.x() << ',' << fl.z() << ',' << fr.x() << ',' << fr.z() << ','
+          << in.base.translation().z() << ',' << out.qp_ok << '\n';
+    }
+    if (print_every > 0 && k % print_every == 0) {
+      std::printf("t %.3f %s sup %d sw %d ph %.2f | modes %s/%s knees %s %.2f/%.2f %s %.2f/%.2f | com (%.3f %.3f %.3f) "
+                  "icp (%.3f %.3f) ref (%.3f %.3f) cmp (%.3f %.3f) | Fz cmd %.0f/%.0f plant %.0f/%.0f | it %d\n",
+                  t, out.qp_ok ? "ok" : out.status.c_str(), static_cast<int>(cmd.support), cmd.swing_side,
+                  cmd.swing_phase, to_string(out.foot_mode[0]), to_string(out.foot_mode[1]),
+                  to_string(out.knee_state[0]), in.q[kl], out.knee_desired[0], to_string(out.knee_state[1]), in.q[kr],
+                  out.knee_desired[1], out.com.x(), out.com.y(), out.com.z(), out.icp.icp.x(), out.icp.icp.y(),
+                  out.icp_reference.x(), out.icp_reference.y(), out.icp.cmp.x(), out.icp.cmp.y(),
+                  out.foot_force[0].z(), out.foot_force[1].z(), fw.foot[0][2] + fw.toe[0][2],
+                  fw.foot[1][2] + fw.toe[1][2], out.qp_iterations);
+      if (cmd.swing_side >= 0) {
+        const Eigen::Vector3d e = cmd.swing.pose.translation() - plant.link_pose(robot.foot_link[cmd.swing_side]).translation();
+        std::printf("   swing err (%.3f %.3f %.3f)\n", e.x(), e.y(), e.z());
+      }
+    }
+    plant.step(tau);
+    if (plant.pose().base.translation().z() < 0.55) {
+      std::printf("FELL at t %.3f (pelvis z %.3f)\n", t, plant.pose().base.translation().z());
+      return 3;
+    }
+  }
+  const Eigen::Vector3d fl = plant.link_pose(robot.foot_link[0]).translation();
+  const Eigen::Vector3d fr = plant.link_pose(robot.foot_link[1]).translation();
+  std::printf("end t %.2f: feet L (%.3f %.3f) R (%.3f %.3f), QP failures %d\n", duration, fl.x(), fl.y(), fr.x(), fr.y(),
+              failures);
+  return 0;
+}
