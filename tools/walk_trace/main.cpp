@@ -50,12 +50,20 @@ int main(int argc, char** argv) {
   app.add_option("--w-posture", copt.w_posture, "")->capture_default_str();
   app.add_option("--w-pelvis", copt.w_pelvis, "")->capture_default_str();
   app.add_option("--knee-straight", copt.knee.knee[1], "rad")->capture_default_str();
+  bool no_toe_off = false, implicit_toe = false;
+  double integrator_step = 0.0;
+  app.add_flag("--no-toe-off", no_toe_off, "never roll onto the toes / front edge");
+  app.add_flag("--implicit-toe", implicit_toe, "plant: semi-implicit toe stepping");
+  app.add_option("--integrator-step", integrator_step, "plant step, s (0: automatic)");
   CLI11_PARSE(app, argc, argv);
+  copt.toe_off = !no_toe_off;
   copt.knee.knee[0] = copt.knee.knee[1];
 
   const model::RobotModel robot = model::load_urdf(model::resolve_model(model_name));
   plant::PlantOptions popt;
   popt.model_path = robot.source;
+  popt.implicit_toe = implicit_toe;
+  popt.integrator_step = integrator_step;
   plant::Plant plant(robot, popt);
   const model::RobotPose start = model::solve_standing_pose(robot, {}).pose;
   plant.reset(start);
@@ -82,7 +90,7 @@ int main(int argc, char** argv) {
     csv.open(csv_path);
     csv << "t,com_x,com_y,com_z,icp_x,icp_y,icp_ref_x,icp_ref_y,cmp_x,cmp_y,knee_l,knee_r,knee_des_l,knee_des_r,"
            "kstate_l,kstate_r,mode_l,mode_r,fz_l,fz_r,fx_l,fx_r,plant_fz_l,plant_fz_r,toe_l,toe_r,foot_lx,foot_lz,"
-           "foot_rx,foot_rz,pelvis_z,qp_ok\n";
+           "foot_rx,foot_rz,pelvis_z,qp_ok,tau_max,tau_max_joint,vdot_max\n";
   }
   const int kl = robot.find_joint("l_leg_kny"), kr = robot.find_joint("r_leg_kny");
   controller::RobotStateInput in;
@@ -121,7 +129,11 @@ int main(int argc, char** argv) {
           << ',' << out.foot_force[0].x() << ',' << out.foot_force[1].x() << ',' << fw.foot[0][2] + fw.toe[0][2]
           << ',' << fw.foot[1][2] + fw.toe[1][2] << ',' << (tl >= 0 ? in.q[tl] : 0.0) << ','
           << (tr >= 0 ? in.q[tr] : 0.0) << ',' << fl.x() << ',' << fl.z() << ',' << fr.x() << ',' << fr.z() << ','
-          << in.base.translation().z() << ',' << out.qp_ok << '\n';
+          << in.base.translation().z() << ',' << out.qp_ok << ',';
+      int jmax = 0;
+      for (int j = 0; j < robot.num_joints(); ++j)
+        if (std::abs(tau[j]) > std::abs(tau[jmax])) jmax = j;
+      csv << tau[jmax] << ',' << robot.joints[jmax].name << ',' << out.vdot.cwiseAbs().maxCoeff() << '\n';
     }
     if (print_every > 0 && k % print_every == 0) {
       std::printf("t %.3f %s sup %d sw %d ph %.2f | modes %s/%s knees %s %.2f/%.2f %s %.2f/%.2f | com (%.3f %.3f %.3f) "
@@ -133,6 +145,15 @@ int main(int argc, char** argv) {
                   out.icp_reference.x(), out.icp_reference.y(), out.icp.cmp.x(), out.icp.cmp.y(),
                   out.foot_force[0].z(), out.foot_force[1].z(), fw.foot[0][2] + fw.toe[0][2],
                   fw.foot[1][2] + fw.toe[1][2], out.qp_iterations);
+      double fz = 0, mx = 0, my = 0;
+      for (int f = 0; f < 2; ++f) {
+        fz += fw.foot[f][2] + fw.toe[f][2];
+        mx += fw.foot[f][3] + fw.toe[f][3];
+        my += fw.foot[f][4] + fw.toe[f][4];
+      }
+      std::printf("   plant CoP (%.3f %.3f)  costs:", fz > 1 ? -my / fz : 0.0, fz > 1 ? mx / fz : 0.0);
+      for (const auto& [name, c] : out.task_costs) std::printf(" %s %.3g", name.c_str(), c);
+      std::printf("\n");
       if (cmd.swing_side >= 0) {
         const Eigen::Vector3d e = cmd.swing.pose.translation() - plant.link_pose(robot.foot_link[cmd.swing_side]).translation();
         std::printf("   swing err (%.3f %.3f %.3f)\n", e.x(), e.y(), e.z());

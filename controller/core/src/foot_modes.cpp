@@ -12,24 +12,28 @@ const char* to_string(FootMode m) {
   return "?";
 }
 
-FootEvents FootModeTracker::update(int side, const WalkingCommand& cmd, bool in_contact, double t) {
+FootEvents FootModeTracker::update(int side, const WalkingCommand& cmd, bool in_contact, bool toe_off_ready,
+                                   double t) {
   FootEvents ev;
   const bool swinging = cmd.walking() && cmd.swing_side == side;
   const bool toe_off = cmd.walking() && cmd.support == PlanSupport::Double && cmd.toe_off[side];
+  if (!swinging) landed_early_ = false;
   switch (mode_) {
     case FootMode::Support:
     case FootMode::ToeOff:
-      if (swinging) {
+      if (swinging && !landed_early_) {
         mode_ = FootMode::Swing;
         ev.liftoff = true;
       } else {
-        mode_ = toe_off ? FootMode::ToeOff : FootMode::Support;
+        const bool rolling = mode_ == FootMode::ToeOff || toe_off_ready;
+        mode_ = toe_off && rolling ? FootMode::ToeOff : FootMode::Support;
       }
       break;
     case FootMode::Swing:
       if (swinging && in_contact && cmd.swing_phase >= p_.earliest_touchdown_phase) {
         mode_ = FootMode::Support;
         ev.touchdown = true;
+        landed_early_ = true;  // the rest of this swing in the plan is spent standing
       } else if (!swinging) {
         mode_ = FootMode::Landing;
         landing_since_ = t;

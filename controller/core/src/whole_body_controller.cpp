@@ -57,6 +57,8 @@ WholeBodyController::WholeBodyController(const model::RobotModel& model, const C
     for (const model::ContactPoint& c : model_.contacts)
       if (c.foot == side && !c.on_toe && c.sole_point().x() > front - 1e-6) sum += c.sole_point(), ++n;
     front_edge_[side] = sum / std::max(n, 1);
+    pivot_x_[side] = front_edge_[side].x();
+    if (model_.toe_joint[side] >= 0) pivot_x_[side] = model_.joints[model_.toe_joint[side]].origin.translation().x();
   }
 }
 
@@ -65,11 +67,15 @@ void WholeBodyController::update_walking_state(const RobotStateInput& state) {
   const bool walking = have_command_ && command_.walking();
   out_.walking = walking;
   static const WalkingCommand standing;  // without a plan both feet support
-  const WalkingCommand& cmd = walking ? command_ : standing;
+  WalkingCommand cmd = walking ? command_ : standing;
+  if (!options_.toe_off) cmd.toe_off[0] = cmd.toe_off[1] = false;
   FootEvents ev[2];
   for (int side = 0; side < 2; ++side) {
     const bool contact = state.foot_contact[side] || state.toe_contact[side];
-    ev[side] = feet_[side].update(side, cmd, contact, t);
+    // The last tick's desired CMP against this foot's pivot line.
+    const Eigen::Vector3d cmp(out_.icp.cmp_unclamped.x(), out_.icp.cmp_unclamped.y(), 0.0);
+    const bool ready = (foot_hold_[side].inverse() * cmp).x() >= pivot_x_[side] - options_.toe_off_cmp_distance;
+    ev[side] = feet_[side].update(side, cmd, contact, ready, t);
     if (ev[side].touchdown) {  // hold the foot where it landed
       foot_hold_[side] = dyn_.link_pose(model_.foot_link[side]);
       if (model_.toe_link[side] >= 0) toe_hold_[side] = dyn_.link_pose(model_.toe_link[side]);
@@ -154,7 +160,11 @@ PrivilegedPosture WholeBodyController::privileged_targets(const RobotStateInput&
     if (k < 0) continue;
     const KneeState ks = knees_[s].state();
     const bool straight = ks == KneeState::Straight || ks == KneeState::Straighten;
-    p.q[k] = std::max(knees_[s].desired_knee(), model_.joints[k].lower + options_.knee_limit_margin);
+    double target = knees_[s].desired_knee();
+    // Bending a knee whose foot is flat on the ground only drops the pelvis:
+    // the Bent knee waits until the foot rolls onto its toes or lifts.
+    if (feet_[s].mode() == FootMode::Support) target = std::min(target, options_.knee.knee[2]);
+    p.q[k] = std::max(target, model_.joints[k].lower + options_.knee_limit_margin);
     p.kp[k] = straight ? options_.kp_knee_straight : options_.kp_knee_bent;
     p.kd[k] = straight ? options_.kd_knee_straight : options_.kd_knee_bent;
     p.weight[dyn_.joint_v(k)] = options_.w_knee;

@@ -15,7 +15,6 @@ PlannerSetup make_setup(const model::RobotModel& model, const GaitParameters& p,
   s.preview_steps = p.preview_steps;
   s.final_transfer_time = p.final_transfer_time;
   s.min_initial_transfer = p.initial_transfer_time;
-  s.has_toes = model.has_toes();
   return s;
 }
 
@@ -135,8 +134,9 @@ PlanSample WalkingPlan::sample(double t) const {
     out.swing_side = side;
     out.swing_phase = std::clamp((t - ph.t0) / (ph.t1 - ph.t0), 0.0, 1.0);
     out.swing = SwingTrajectory(feet[side], s.foothold, s.swing_height, s.swing_time).at(t - ph.t0);
-  } else if (ph.type == PhaseType::Transfer && ph.step > 0 && setup_.has_toes) {
-    // The foot about to swing trails: a hint that it may roll onto its toes.
+  } else if (ph.type == PhaseType::Transfer && ph.step > 0 && setup_.toe_off_hints) {
+    // The foot about to swing trails: a hint that it may roll onto its toes
+    // (or the front edge of a flat sole).
     out.toe_off[steps_[ph.step].foothold.side] = true;
   }
   return out;

@@ -29,18 +29,22 @@ struct FootModeParameters {
 class FootModeTracker {
  public:
   explicit FootModeTracker(const FootModeParameters& p = {}) : p_(p) {}
-  FootEvents update(int side, const WalkingCommand& cmd, bool in_contact, double t);
+  // toe_off_ready: the controller's condition for rolling onto the toes (the
+  // desired CMP has reached the pivot); once rolling the foot stays there
+  // until it lifts off.
+  FootEvents update(int side, const WalkingCommand& cmd, bool in_contact, bool toe_off_ready, double t);
   FootMode mode() const { return mode_; }
   // The last swing target (Landing continues from it).
   const SwingTarget& last_swing() const { return last_swing_; }
   double landing_since() const { return landing_since_; }
-  void reset() { mode_ = FootMode::Support; }
+  void reset() { mode_ = FootMode::Support, landed_early_ = false; }
 
  private:
   FootModeParameters p_;
   FootMode mode_ = FootMode::Support;
   SwingTarget last_swing_;
   double landing_since_ = 0.0;
+  bool landed_early_ = false;
 };
 
 }  // namespace hallux::controller

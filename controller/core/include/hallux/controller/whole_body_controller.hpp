@@ -64,9 +64,14 @@ struct ControllerOptions {
   double knee_limit_margin = 0.05;           // rad above the knee's lower limit (0): the stop is not in the QP's model
   double kp_knee_straight = 150.0, kd_knee_straight = 20.0;
   double kp_knee_bent = 100.0, kd_knee_bent = 15.0;
-  double w_knee = 20.0;                      // privileged row weight of the knees while walking
+  double w_knee = 2.0;                       // privileged row weight of the knees while walking (20 fought the momentum task)
   double knee_coupling = -0.5;               // hip and ankle pitch follow -0.5 x the knee's acceleration (paper's code base)
   FootModeParameters feet;
+  bool toe_off = true;                       // terminal-stance toe-off / front-edge pivot when the plan hints it
+  // ... and the desired CMP has come within this of the pivot line (toe axis,
+  // or the flat sole's front edge), in the foot's x (a guess; the paper's code
+  // base used 0.05 m for the CoP).
+  double toe_off_cmp_distance = 0.03;
   double rho_min = 0.0;            // N per basis vector
   double null_space_damping = 1e-3;
   int qp_max_iterations = 300;
@@ -161,6 +166,7 @@ class WholeBodyController {
   KneeStateMachine knees_[2];
   int knee_joint_[2] = {-1, -1}, hip_pitch_joint_[2] = {-1, -1}, ankle_pitch_joint_[2] = {-1, -1};
   Eigen::Vector3d front_edge_[2];  // centre of the sole's front edge, foot link frame
+  double pivot_x_[2] = {0.0, 0.0};   // foot frame x of the toe-off pivot line
   Eigen::Vector2d standing_centre_ = Eigen::Vector2d::Zero();
   bool have_standing_centre_ = false;
   Eigen::Isometry3d foot_hold_[2], toe_hold_[2];

@@ -38,7 +38,9 @@ struct PlannerSetup {
   double final_transfer_time = 1.0;      // s
   double min_initial_transfer = 0.8;     // s, shortest transfer when leaving rest
   double min_connector_time = 0.1;       // s, shortest join after a replan
-  bool has_toes = false;                 // toe-off hints
+  // Toe-off hints for the trailing foot in transfer (the toe model rolls onto
+  // its toe link, the flat foot onto the front edge of its sole).
+  bool toe_off_hints = true;
 };
 
 // Builds the setup for a model and parameters (omega from com_height).
