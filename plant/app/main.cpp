@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")->capture_default_str();
   app.add_option("--toe-stiffness", popt.toe_stiffness, "toe spring, N m/rad")->capture_default_str();
   app.add_option("--toe-damping", popt.toe_damping, "toe damper, N m s/rad")->capture_default_str();
-  app.add_option("--integrator-step", popt.integrator_step, "s; 0 = automatic (0.5 ms; 0.25 ms on the toe model unless --implicit-toe)")
+  app.add_option("--integrator-step", popt.integrator_step, "s; 0 = automatic (0.25 ms: at 0.5 ms a walking foot's touchdown diverged)")
       ->capture_default_str();
   app.add_flag("--implicit-toe", popt.implicit_toe,
                "step the toe rates semi-implicitly at 0.5 ms (faster; not yet reconciled with the controller)");

@@ -103,8 +103,18 @@ TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPostu
   // vdot_p is zero, and only its component in the motion tasks' null space
   // is asked for.
   t.J = N;
-  t.b = N * privileged_acceleration(dyn, target, q, qd);
   t.w = target.weight;
+  // A passive toe's acceleration is the dynamics' (its EoM row is an
+  // equality): no posture row may pull on it (seen: the spring's release at
+  // lift-off asks 1e5 rad/s^2 of the 0.3 kg toe, and a posture row on it
+  // made the QP move the whole body instead).
+  const model::RobotModel& m = dyn.model();
+  for (int j = 0; j < m.num_joints(); ++j)
+    if (m.joints[j].is_toe) {
+      t.J.col(dyn.joint_v(j)).setZero();
+      t.w[dyn.joint_v(j)] = 0.0;
+    }
+  t.b = t.J * privileged_acceleration(dyn, target, q, qd);
   return t;
 }
 

@@ -1,5 +1,6 @@
 #include "hallux/controller/whole_body_controller.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -76,6 +77,11 @@ void WholeBodyController::update_walking_state(const RobotStateInput& state) {
     const Eigen::Vector3d cmp(out_.icp.cmp_unclamped.x(), out_.icp.cmp_unclamped.y(), 0.0);
     const bool ready = (foot_hold_[side].inverse() * cmp).x() >= pivot_x_[side] - options_.toe_off_cmp_distance;
     ev[side] = feet_[side].update(side, cmd, contact, ready, t);
+    if (ev[side].liftoff) {
+      const Eigen::Isometry3d X = dyn_.link_pose(model_.foot_link[side]);
+      liftoff_dp_[side] = X.translation() - cmd.swing.pose.translation();
+      liftoff_drot_[side] = rotation_log(X.linear() * cmd.swing.pose.linear().transpose());
+    }
     if (ev[side].touchdown) {  // hold the foot where it landed
       foot_hold_[side] = dyn_.link_pose(model_.foot_link[side]);
       if (model_.toe_link[side] >= 0) toe_hold_[side] = dyn_.link_pose(model_.toe_link[side]);
@@ -129,10 +135,21 @@ void WholeBodyController::add_foot_tasks(std::vector<TaskRows>& motion, double t
           motion.push_back(pivot_task(foot_names[s], dyn_, foot, front_edge_[s], foot_hold_[s] * front_edge_[s],
                                       o.kp_foot, o.kd_foot, o.w_foot));
         break;
-      case FootMode::Swing:
-        motion.push_back(link_pose_task(foot_names[s], dyn_, foot, command_.swing.pose, command_.swing.velocity,
+      case FootMode::Swing: {
+        // Blend from the lift-off pose onto the plan (smoothstep of the phase).
+        const double u = o.swing_blend_phase > 0.0 ? std::clamp(command_.swing_phase / o.swing_blend_phase, 0.0, 1.0) : 1.0;
+        const double keep = 1.0 - u * u * (3.0 - 2.0 * u);
+        Eigen::Isometry3d target = command_.swing.pose;
+        target.translation() += keep * liftoff_dp_[s];
+        target.linear() = Eigen::AngleAxisd(keep * liftoff_drot_[s].norm(),
+                                            liftoff_drot_[s].norm() > 1e-12 ? liftoff_drot_[s].normalized()
+                                                                            : Eigen::Vector3d::UnitZ())
+                              .toRotationMatrix() *
+                          target.linear();
+        motion.push_back(link_pose_task(foot_names[s], dyn_, foot, target, command_.swing.velocity,
                                         command_.swing.acceleration, o.kp_swing, o.kd_swing, o.w_swing));
         break;
+      }
       case FootMode::Landing: {
         // Keep descending from the swing's end until the ground is felt.
         Eigen::Isometry3d target = feet_[s].last_swing().pose;
@@ -276,7 +293,10 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
   const PrivilegedPosture posture = privileged_targets(state);
   for (int s = 0; s < 2; ++s) out_.knee_desired[s] = knee_joint_[s] >= 0 ? posture.q[knee_joint_[s]] : 0.0;
   formulation_.add_task(privileged_posture_task(dyn_, posture, state.q, state.qd, N));
-  formulation_.add_task(regularisation_task("vdot", 0, nv, options_.w_vdot));
+  TaskRows vdot_reg = regularisation_task("vdot", 0, nv, options_.w_vdot);
+  for (int s = 0; s < 2; ++s)  // the passive toes: see privileged_posture_task
+    if (model_.toe_joint[s] >= 0) vdot_reg.w[dyn_.joint_v(model_.toe_joint[s])] = options_.w_vdot_toe;
+  formulation_.add_task(std::move(vdot_reg));
   formulation_.add_task(regularisation_task("rho", nv, nrho, options_.w_rho));
 
   // Floating-base and toe rows of M vdot + h = J'Q rho + tau_toe.

@@ -62,7 +62,10 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
 }
 
 double Plant::default_step() const {
-  return model().has_toes() && !options().implicit_toe ? 0.25e-3 : 0.5e-3;
+  // 0.5 ms holds standing, but in the walk a flat foot landing at 0.5 ms made
+  // the sole contact diverge (18 kN in 10 ms, flat model, t = 5.3 s); at
+  // 0.25 ms the same walk completes.
+  return 0.25e-3;
 }
 
 double Plant::integrator_step() const { return options().tick / substeps_; }

@@ -49,6 +49,7 @@ struct ControllerOptions {
   double w_angular_momentum = 0.01;
   double w_rho = 1e-5;             // paper's code base
   double w_vdot = 0.005;           // paper's code base (joint acceleration)
+  double w_vdot_toe = 1e-8;        // passive toe: its acceleration is the dynamics', not to be regularised
   double w_foot = 1e4;             // feet in contact: zero spatial acceleration
   double kp_foot = 100.0;          // 1/s^2, pulls a creeping foot back (guess)
   double kd_foot = 0.0;            // 1/s; > 0 feeds the feet's contact chatter back through the 1 ms hold (seen: 29 rad/s^2 ankle-roll demands)
@@ -59,6 +60,9 @@ struct ControllerOptions {
   bool latch_standing_centre = false;  // see update(): standing ICP reference
   // --- walking (all guesses unless marked) ---
   double w_swing = 50.0, kp_swing = 400.0, kd_swing = 40.0;  // swing foot pose
+  // The swing starts where the foot really is (rolled onto its toes, not
+  // flat as planned) and blends onto the plan over this fraction of the swing.
+  double swing_blend_phase = 0.3;
   double w_linear_momentum_z_walking = 0.0;  // paper: vertical momentum left free, height from the knees
   KneeStateParameters knee;                  // paper's states, fractions and angles
   double knee_limit_margin = 0.05;           // rad above the knee's lower limit (0): the stop is not in the QP's model
@@ -167,6 +171,7 @@ class WholeBodyController {
   int knee_joint_[2] = {-1, -1}, hip_pitch_joint_[2] = {-1, -1}, ankle_pitch_joint_[2] = {-1, -1};
   Eigen::Vector3d front_edge_[2];  // centre of the sole's front edge, foot link frame
   double pivot_x_[2] = {0.0, 0.0};   // foot frame x of the toe-off pivot line
+  Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];  // actual minus planned foot pose at lift-off
   Eigen::Vector2d standing_centre_ = Eigen::Vector2d::Zero();
   bool have_standing_centre_ = false;
   Eigen::Isometry3d foot_hold_[2], toe_hold_[2];

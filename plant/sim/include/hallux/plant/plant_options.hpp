@@ -20,8 +20,9 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;              // URDF
   double gravity = 9.81;               // m/s^2
-  // s, fixed-step semi-explicit Euler; 0 = automatic: 0.5 ms (1 ms goes
-  // unstable).  With toes that relies on implicit_toe: stepped explicitly at
+  // s, fixed-step semi-explicit Euler; 0 = automatic: 0.25 ms (standing holds
+  // at 0.5 ms and 1 ms goes unstable, but a walking flat foot's touchdown
+  // diverged at 0.5 ms).  With toes 0.5 ms needs implicit_toe: stepped explicitly at
   // 0.5 ms the 0.3 kg toe link chatters on the friction regularisation and the
   // toe damper (standing, the feet slipped 13-440 mm in 3-5 s, the test allows
   // 5 mm, for transition velocities 0.1-0.5 m/s, toe damping 0-0.5, contact
