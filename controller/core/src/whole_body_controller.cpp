@@ -316,6 +316,16 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
     if (j < 0) continue;
     const int k = 6 + (model_.toe_joint[0] >= 0 && s == 1 ? 1 : 0);
     dynamics.b[k] += -options_.toe_stiffness * state.q[j] - options_.toe_damping * state.qd[j];
+    const FootMode mode = feet_[s].mode();
+    if (mode == FootMode::Swing || mode == FootMode::Landing) {
+      // In the air the 0.3 kg toe on its spring rings at ~730 rad/s, beyond
+      // what a 1 kHz loop can follow: the QP plans with a still toe and the
+      // spring's release is a disturbance (planning with its true 1e5 rad/s^2
+      // at lift-off put 1 kN m of coupling torque on the hip for a whole tick).
+      dynamics.A.row(k).setZero();
+      dynamics.A(k, dyn_.joint_v(j)) = 1.0;
+      dynamics.b[k] = 0.0;
+    }
   }
   formulation_.add_equality(dynamics);
 
