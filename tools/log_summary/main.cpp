@@ -2,14 +2,14 @@
 // pelvis height range, CoM travel, weight on the feet, and the
 // processes' final status.  Reads the log file directly (no replay).
 #include <CLI/CLI.hpp>
-#include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "hallux/robot_state_t.hpp"
-#include "hallux/status_t.hpp"
+#include "hallux/run_log/run_log.hpp"
+
+using namespace hallux;
 
 int main(int argc, char** argv) {
   CLI::App app{"hallux-log-summary: summarise one LCM log of a hallux run"};
@@ -18,38 +18,31 @@ int main(int argc, char** argv) {
   app.add_option("--state-channel", channel, "robot state channel")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  lcm::LogFile log(path, "r");
-  if (!log.good()) {
-    std::fprintf(stderr, "hallux-log-summary: cannot read '%s': check the path\n", path.c_str());
+  run_log::Channels channels;
+  channels.state = channel;
+  run_log::RunLog run;
+  try {
+    run = run_log::read_run_log(path, run_log::kStates | run_log::kStatuses, channels);
+  } catch (const run_log::LogError& e) {
+    std::fprintf(stderr, "hallux-log-summary: %s\n", e.what());
     return 1;
   }
-  long long states = 0, last_tick = -1;
-  double z_min = 1e9, z_max = -1e9, fz_sum = 0.0;
-  hallux::robot_state_t first, last;
-  std::vector<hallux::status_t> ends;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel == channel) {
-      hallux::robot_state_t s;
-      if (s.decode(e->data, 0, e->datalen) < 0) continue;
-      if (s.tick <= last_tick) continue;  // re-sent in lockstep
-      last_tick = s.tick;
-      if (states == 0) first = s;
-      last = s;
-      ++states;
-      z_min = std::min(z_min, s.base_position[2]);
-      z_max = std::max(z_max, s.base_position[2]);
-      fz_sum += s.foot_wrench[0][2] + s.foot_wrench[1][2] + s.toe_wrench[0][2] + s.toe_wrench[1][2];
-    } else if (e->channel == "STATUS") {
-      hallux::status_t s;
-      if (s.decode(e->data, 0, e->datalen) >= 0 && (s.code == "end" || s.level >= hallux::status_t::ERROR))
-        ends.push_back(s);
-    }
-  }
-  if (states == 0) {
+  if (run.states.empty()) {
     std::fprintf(stderr, "hallux-log-summary: '%s' has no %s messages: was the plant running?\n", path.c_str(),
                  channel.c_str());
     return 1;
   }
+  double z_min = 1e9, z_max = -1e9, fz_sum = 0.0;
+  for (const auto& s : run.states) {
+    z_min = std::min(z_min, s.base_position[2]);
+    z_max = std::max(z_max, s.base_position[2]);
+    fz_sum += s.foot_wrench[0][2] + s.foot_wrench[1][2] + s.toe_wrench[0][2] + s.toe_wrench[1][2];
+  }
+  const long long states = static_cast<long long>(run.states.size());
+  const robot_state_t &first = run.states.front(), &last = run.states.back();
+  std::vector<status_t> ends;
+  for (const auto& s : run.statuses)
+    if (s.code == "end" || s.level >= status_t::ERROR) ends.push_back(s);
   std::printf("log        %s\nmodel      %s, %d joints\n", path.c_str(), last.model_name.c_str(), last.num_joints);
   std::printf("ticks      %lld states, t = %.3f .. %.3f s\n", states, first.utime * 1e-6, last.utime * 1e-6);
   std::printf("pelvis z   start %.4f m, min %.4f, max %.4f, end %.4f\n", first.base_position[2], z_min, z_max,
