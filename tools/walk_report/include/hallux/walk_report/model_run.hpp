@@ -1,0 +1,21 @@
+// One analysed log: its series and the numbers computed from it.
+#pragma once
+
+#include <string>
+
+#include "hallux/walk_report/walk_metrics.hpp"
+#include "hallux/walk_report/walk_series.hpp"
+
+namespace hallux::walk_report {
+
+struct ModelRun {
+  std::string label;  // "toe" or "flat": names the files and the table column
+  WalkSeries series;
+  WalkMetrics metrics;
+};
+
+// Reads and analyses one log; throws InputError (missing file, no
+// ROBOT_STATE, no knee joints) with a message naming the problem.
+ModelRun analyse_log(const std::string& label, const std::string& path, const MetricOptions& options);
+
+}  // namespace hallux::walk_report

@@ -1,0 +1,182 @@
+#include "hallux/walk_report/walk_plots.hpp"
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "hallux/walk_report/series_csv.hpp"
+
+namespace hallux::walk_report {
+namespace {
+
+// gnuplot strings are single-quoted; a quote inside is doubled.
+std::string gp_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+// For the shell: single quotes, a quote inside closed, escaped, reopened.
+std::string sh_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Output and exit status of a shell command.
+int run_capture(const std::string& command, std::string& output) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return -1;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+  return pclose(pipe);
+}
+
+// Paper's colours: toe model red, flat-foot model blue.
+const char* model_colour(const std::string& label) { return label == "toe" ? "#d62728" : "#1f77b4"; }
+// Events marked by colour; which model they belong to by dash type.
+constexpr const char* kStrikeColour = "#2ca02c";
+constexpr const char* kToeOffColour = "#9467bd";
+const char* model_dash(const std::string& label) { return label == "toe" ? "3" : "4"; }
+
+std::string csv_name(const ModelRun& r) { return "walk-" + r.label + ".csv"; }
+
+std::string header(const std::string& terminal, const std::string& png, const std::string& title) {
+  std::ostringstream g;
+  g << "set terminal " << terminal << " size 1100,850" << (terminal == "pngcairo" ? " font 'sans,10'" : "")
+    << " noenhanced\n"
+    << "set output " << gp_quoted(png) << "\n"
+    << "set datafile separator comma\nset datafile columnheaders\n"
+    << "set grid\nset key top right box opaque\nset lmargin 12\nset rmargin 4\n"
+    << "set multiplot layout 2,1 title " << gp_quoted(title) << "\n";
+  return g.str();
+}
+
+std::string vline(double t, const char* colour, const char* dash) {
+  std::ostringstream g;
+  g.precision(9);
+  g << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead lw 1.2 lc rgb '" << colour << "' dt "
+    << dash << "\n";
+  return g.str();
+}
+
+// Dotted heel-strike and toe-off lines of one run, and their key entries.
+std::string event_marks(const ModelRun& r, std::string& key) {
+  std::string g;
+  for (const ContactEvent& e : r.metrics.left_events)
+    g += vline(e.t, e.edge == ContactEdge::HeelStrike ? kStrikeColour : kToeOffColour, model_dash(r.label));
+  key += ", keyentry with lines lw 1.2 dt " + std::string(model_dash(r.label)) + " lc rgb '" + kStrikeColour +
+         "' title '" + r.label + ": heel strike'";
+  key += ", keyentry with lines lw 1.2 dt " + std::string(model_dash(r.label)) + " lc rgb '" + kToeOffColour +
+         "' title '" + r.label + ": toe-off'";
+  return g;
+}
+
+// `plot` of one column against t for each run.
+std::string curves(const std::vector<const ModelRun*>& runs, const std::string& column, const std::string& what) {
+  std::ostringstream g;
+  g << "plot ";
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    g << (i ? ", " : "") << gp_quoted(csv_name(*runs[i])) << " using " << series_column("t") << ':'
+      << series_column(column) << " with lines lw 2 lc rgb '" << model_colour(runs[i]->label) << "' title "
+      << gp_quoted(runs[i]->label + (what.empty() ? "" : ": " + what));
+  return g.str();
+}
+
+std::string fig4(const std::vector<const ModelRun*>& runs, const std::string& terminal) {
+  std::ostringstream g;
+  g << header(terminal, "fig4.png", "Fig. 4: left knee angle and CoM height, with the left knee state transitions");
+  std::string key;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const ModelRun& r = *runs[k];
+    // Labels of the two models at opposite ends of the panel, so they do not overlap.
+    const bool top = k == 0;
+    for (const KneeTransition& tr : r.metrics.left_knee_transitions) {
+      g << vline(tr.t, model_colour(r.label), "2");
+      g << "set label " << gp_quoted(knee_state_name(tr.to)) << " at " << tr.t << ", graph "
+        << (top ? "0.98 rotate by 90 right" : "0.02 rotate by 90 left") << " offset -0.6,0 tc rgb '"
+        << model_colour(r.label) << "' font ',8'\n";
+    }
+    key += ", keyentry with lines lw 1.2 dt 2 lc rgb '" + std::string(model_colour(r.label)) + "' title '" +
+           r.label + ": knee state change'";
+  }
+  g << "set ylabel 'left knee angle [rad]'\nset xlabel 't [s]'\n" << curves(runs, "knee_l", "l_leg_kny") << key
+    << "\nunset label\n"
+    << "set ylabel 'CoM height [m]'\n" << curves(runs, "com_z", "CoM z") << "\nunset multiplot\n";
+  return g.str();
+}
+
+std::string fig5(const std::vector<const ModelRun*>& runs, const std::string& terminal) {
+  std::ostringstream g;
+  g << header(terminal, "fig5.png", "Fig. 5: left toe joint angle and torque (heel strike / toe-off dotted)");
+  std::string key;
+  for (const ModelRun* r : runs) g << event_marks(*r, key);
+  g << "set ylabel 'left toe angle [rad]'\nset xlabel 't [s]'\n" << curves(runs, "toe_l", "l_leg_toe") << key << '\n'
+    << "set ylabel 'left toe torque [N m]'\n" << curves(runs, "toe_tau_l", "l_leg_toe") << "\nunset multiplot\n";
+  return g.str();
+}
+
+std::string fig6(const std::vector<const ModelRun*>& runs, const std::string& terminal) {
+  std::ostringstream g;
+  g << header(terminal, "fig6.png", "Fig. 6: left foot ground reaction force (heel strike / toe-off dotted)");
+  std::string key;
+  for (const ModelRun* r : runs) g << event_marks(*r, key);
+  g << "set ylabel 'left foot GRF x (forward) [N]'\nset xlabel 't [s]'\n" << curves(runs, "grf_l_x", "") << key
+    << '\n'
+    << "set ylabel 'left foot GRF z (up) [N]'\n" << curves(runs, "grf_l_z", "") << "\nunset multiplot\n";
+  return g.str();
+}
+
+// Writes `name`.gp, runs gnuplot on it in out_dir, checks `name`.png exists.
+void draw(const std::string& out_dir, const std::string& name, const std::string& script, PlotResult& result,
+          const std::string& caption) {
+  const std::string gp = out_dir + "/" + name + ".gp", png = out_dir + "/" + name + ".png";
+  {
+    std::ofstream f(gp);
+    if (!f || !(f << script)) throw std::runtime_error("cannot write '" + gp + "'");
+  }
+  std::remove(png.c_str());  // a stale figure must not pass for a new one
+  std::string output;
+  const int status = run_capture("cd " + sh_quoted(out_dir) + " && gnuplot " + name + ".gp 2>&1", output);
+  struct stat st {};
+  if (status != 0 || stat(png.c_str(), &st) != 0 || st.st_size == 0)
+    throw std::runtime_error("gnuplot could not draw '" + png + "' from " + name + ".gp: " +
+                             (output.empty() ? "no output" : output.substr(0, output.find('\n'))));
+  if (!output.empty()) result.notes.push_back(name + ".gp: gnuplot said: " + output.substr(0, output.find('\n')));
+  result.figures.push_back({name + ".png", caption});
+}
+
+}  // namespace
+
+std::string png_terminal() {
+  for (const char* t : {"pngcairo", "png"}) {
+    std::string ignored;
+    if (run_capture(std::string("gnuplot -e 'set terminal ") + t + "' 2>&1", ignored) == 0) return t;
+  }
+  return "";
+}
+
+PlotResult write_figures(const std::string& out_dir, const std::vector<ModelRun>& runs, const std::string& terminal) {
+  PlotResult result;
+  std::vector<const ModelRun*> all, with_toes;
+  for (const ModelRun& r : runs) {
+    all.push_back(&r);
+    if (r.series.has_toes) with_toes.push_back(&r);
+  }
+  draw(out_dir, "fig4", fig4(all, terminal), result,
+       "Fig. 4: left knee angle and CoM height vs time; dashed lines: left knee state changes (label: new state).");
+  if (with_toes.empty())
+    result.notes.push_back("fig5 (toe angle and torque) not drawn: no log has toe joints (l_leg_toe).");
+  else
+    draw(out_dir, "fig5", fig5(with_toes, terminal), result,
+         std::string("Fig. 5: left toe angle and spring torque vs time; heel strikes and toe-offs dotted.") +
+             (with_toes.size() < all.size() ? " Toe model only: the flat-foot model has no toe joint." : ""));
+  draw(out_dir, "fig6", fig6(all, terminal), result,
+       "Fig. 6: left foot GRF (sole + toe link) x and z vs time; heel strikes and toe-offs dotted.");
+  return result;
+}
+
+}  // namespace hallux::walk_report
