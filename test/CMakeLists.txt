@@ -1,11 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# hallux_gtest(name sources... LIBS libs...): one GoogleTest executable, its
-# cases registered with ctest.  HALLUX_SOURCE_DIR and HALLUX_SHARED_DIR (the
+# hallux_gtest(name SOURCES sources... LIBS libs... [PREFIX p]): one GoogleTest
+# executable, its cases registered with ctest (named p + Suite.Case, so
+# `ctest -R p` selects them).  HALLUX_SOURCE_DIR and HALLUX_SHARED_DIR (the
 # team's ../shared, absent in a user's clone) reach the tests as definitions.
 function(hallux_gtest name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(arg "" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   hallux_warnings(${name})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${arg_LIBS})
@@ -13,7 +14,7 @@ function(hallux_gtest name)
     HALLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HALLUX_BINARY_DIR="${PROJECT_BINARY_DIR}"
     HALLUX_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${arg_PREFIX}" PROPERTIES LABELS "${arg_LABELS}")
 endfunction()
 
 hallux_add_component_dirs()

@@ -115,7 +115,7 @@ WalkingWindow walking_window(const WalkSeries& w) {
   window.has_touchdown = last_touchdown != kNone;
   if (window.has_touchdown) window.last_touchdown = last_touchdown;
   window.ends_in_swing = !window.has_touchdown || last_single > last_touchdown;
-  window.samples = {first_swing, window.ends_in_swing ? s.size() : last_touchdown + 1};
+  window.samples = {first_swing, window.has_touchdown ? last_touchdown + 1 : s.size()};
   return window;
 }
 

@@ -35,7 +35,7 @@ std::string outcome_text(const ModelRun& r) {
   if (m.outcome.kind == Outcome::Completed) return "completed";
   std::string t = "**" + m.outcome.text + "**";
   if (m.analysed_end < r.series.samples.size())
-    t += "; numbers up to the last touchdown, t=" + fixed(m.t_analysed_end, 3) + " s";
+    t += "; numbers up to the unfinished step, t=" + fixed(m.t_analysed_end, 3) + " s";
   else
     t += "; numbers for the whole log (no touchdown)";
   return t;
@@ -151,8 +151,9 @@ void write_report_md(const std::string& path, const std::vector<ModelRun>& runs,
      << fixed(options.contact_hold * 1e3, 0)
      << " ms is chatter and is merged into its neighbours, and an edge is dated at the chatter's first sample.\n"
      << "* **Analysed part**: the whole log of a completed run; for one that fell, failed, was cut short or "
-        "ended mid-walk, the log up to the last touchdown (end of the last single support in WALKING_PLAN): "
-        "what was walked.\n"
+        "ended mid-walk, what was walked: the log up to the start of the step it did not finish (the first "
+        "single support in WALKING_PLAN after the last touchdown, i.e. the double support after the last "
+        "touchdown is kept).\n"
      << "* **Distance walked**: CoM x at the end of the analysed part minus CoM x at the first sample.\n"
      << "* **Walking window**: from the first tick of single support in WALKING_PLAN (first swing start) to the "
         "last tick where single support ends (last touchdown), within the analysed part.  CoM height mean, min "

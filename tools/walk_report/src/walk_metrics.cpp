@@ -37,7 +37,13 @@ WalkMetrics compute_metrics(const WalkSeries& w, const MetricOptions& options) {
   m.left_knee_transitions = knee_transitions(w, 0);
 
   m.analysed_end = s.size();
-  if (m.outcome.kind != Outcome::Completed && m.window.has_touchdown) m.analysed_end = m.window.last_touchdown + 1;
+  if (m.outcome.kind != Outcome::Completed && m.window.has_touchdown) {
+    // Keep the double support after the last touchdown, stop where the step
+    // that did not finish begins.
+    std::size_t i = m.window.last_touchdown + 1;
+    while (i < s.size() && !(s[i].has_plan && (s[i].support == 1 || s[i].support == 2))) ++i;
+    m.analysed_end = i < s.size() ? i : m.window.last_touchdown + 1;
+  }
   const std::size_t end = m.analysed_end;
   m.t_analysed_end = s[end - 1].t;
   m.distance = s[end - 1].com[0] - s.front().com[0];

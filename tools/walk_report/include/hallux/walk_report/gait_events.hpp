@@ -49,7 +49,7 @@ std::vector<KneeTransition> knee_transitions(const WalkSeries& w, int side);
 const char* knee_state_name(int state);
 
 // From the first swing start (plan support left/right single) to the last
-// touchdown (single support ending); if the log ends in a swing, to its end.
+// touchdown (single support ending); to the log's end if it never touched down.
 // `from_plan` is false when the log has no walking plan: the window is then
 // the whole run.
 struct WalkingWindow {

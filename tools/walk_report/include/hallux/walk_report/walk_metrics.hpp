@@ -36,9 +36,11 @@ struct ToeOffGrf {
 struct WalkMetrics {
   RunOutcome outcome;
   WalkingWindow window;
-  // Samples [0, analysed_end) are analysed: all of a completed run; up to the
-  // last touchdown of one that fell, failed or was cut short ("what was
-  // walked"), or all of it if it never touched down.
+  // Samples [0, analysed_end) are analysed ("what was walked"): all of a
+  // completed run; of one that fell, failed or was cut short, up to the
+  // start of the step it did not finish (the first swing after the last
+  // touchdown; the last touchdown itself if none follows), or all of it if
+  // it never touched down.
   std::size_t analysed_end = 0;
   double t_analysed_end = 0.0;
   double distance = 0.0;  // m, CoM x at analysed_end - 1 minus at the first sample
