@@ -12,9 +12,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "hallux-walk-report: per-tick CSVs, Figs. 4-6 (PNG, gnuplot) and a toe vs flat-foot table "
       "(report.md, report.csv) from the LCM logs of hallux walks"};
-  app.add_option("--toe", o.toe_log, "LCM log of the toe-model walk");
-  app.add_option("--flat", o.flat_log, "LCM log of the flat-foot walk");
-  app.add_option("--out", o.out_dir, "output directory (created if missing)")->required();
+  app.add_option("--toe", o.toe_log, "LCM log of the toe-model walk")->type_name("LOG");
+  app.add_option("--flat", o.flat_log, "LCM log of the flat-foot walk")->type_name("LOG");
+  app.add_option("--out", o.out_dir, "output directory (created if missing)")->type_name("DIR")->required();
   app.add_option("--contact-hold", o.metrics.contact_hold,
                  "s a contact change must last to count as heel strike / toe-off (shorter is chatter)")
       ->capture_default_str()

@@ -84,13 +84,17 @@ std::ofstream open_or_throw(const std::string& path) {
 void per_step_sections(std::ostream& md, const ModelRun& r) {
   const WalkMetrics& m = r.metrics;
   md << "\n### " << r.label << " (" << r.series.path << ", model " << r.series.model_name << ")\n\n";
-  md << "Left heel strikes [s]:";
-  for (const ContactEvent& e : m.left_events)
-    if (e.edge == ContactEdge::HeelStrike) md << ' ' << fixed(e.t, 3);
-  md << "  \nLeft toe-offs [s]:";
-  for (const ContactEvent& e : m.left_events)
-    if (e.edge == ContactEdge::ToeOff) md << ' ' << fixed(e.t, 3);
-  md << "\n\n";
+  for (const ContactEdge edge : {ContactEdge::HeelStrike, ContactEdge::ToeOff}) {
+    md << (edge == ContactEdge::HeelStrike ? "Left heel strikes [s]:" : "Left toe-offs [s]:");
+    int n = 0;
+    for (const ContactEvent& e : m.left_events) {
+      if (e.edge != edge) continue;
+      md << ' ' << fixed(e.t, 3);
+      ++n;
+    }
+    md << (n ? "" : " none") << "  \n";
+  }
+  md << '\n';
   if (!m.knee_peaks.empty()) {
     md << "| heel strike [s] | 2nd knee peak [rad] | at [s] | window ended by |\n|---|---|---|---|\n";
     for (const KneePeak& p : m.knee_peaks)

@@ -58,7 +58,7 @@ std::string header(const std::string& terminal, const std::string& png, const st
 std::string vline(double t, const char* colour, const char* dash) {
   std::ostringstream g;
   g.precision(9);
-  g << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead lw 1.2 lc rgb '" << colour << "' dt "
+  g << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead lw 2 lc rgb '" << colour << "' dt "
     << dash << "\n";
   return g.str();
 }
@@ -68,9 +68,9 @@ std::string event_marks(const ModelRun& r, std::string& key) {
   std::string g;
   for (const ContactEvent& e : r.metrics.left_events)
     g += vline(e.t, e.edge == ContactEdge::HeelStrike ? kStrikeColour : kToeOffColour, model_dash(r.label));
-  key += ", keyentry with lines lw 1.2 dt " + std::string(model_dash(r.label)) + " lc rgb '" + kStrikeColour +
+  key += ", keyentry with lines lw 2 dt " + std::string(model_dash(r.label)) + " lc rgb '" + kStrikeColour +
          "' title '" + r.label + ": heel strike'";
-  key += ", keyentry with lines lw 1.2 dt " + std::string(model_dash(r.label)) + " lc rgb '" + kToeOffColour +
+  key += ", keyentry with lines lw 2 dt " + std::string(model_dash(r.label)) + " lc rgb '" + kToeOffColour +
          "' title '" + r.label + ": toe-off'";
   return g;
 }

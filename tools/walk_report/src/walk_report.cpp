@@ -41,7 +41,12 @@ ReportResult make_walk_report(const ReportOptions& options, std::ostream& progre
     if (path.empty()) continue;
     progress << "reading " << label << " log " << path << " ...\n" << std::flush;
     result.runs.push_back(analyse_log(label, path, options.metrics));
-    progress << "  " << summary(result.runs.back()) << '\n';
+    const ModelRun& run = result.runs.back();
+    progress << "  " << summary(run) << '\n';
+    // Swapped logs give a report that looks plausible: say so.
+    if (run.series.has_toes != (run.label == std::string("toe")))
+      progress << "  warning: the --" << label << " log's model '" << run.series.model_name << "' "
+               << (run.series.has_toes ? "has" : "has no") << " toe joints: are --toe and --flat swapped?\n";
   }
 
   std::error_code ec;
