@@ -87,12 +87,14 @@ WalkMetrics compute_metrics(const WalkSeries& w, const MetricOptions& options) {
     g.t_strike = s[stance.begin].t;
     g.t_toe_off = s[stance.end].t;  // the first sample off the ground
     const double t_from = g.t_toe_off - options.toe_off_fraction * (g.t_toe_off - g.t_strike);
-    g.fx = g.fz = -1e300;
+    bool any = false;
     for (std::size_t i = stance.begin; i < stance.end; ++i) {
       if (s[i].t < t_from) continue;
-      g.fx = std::max(g.fx, s[i].grf_left[0]);
-      g.fz = std::max(g.fz, s[i].grf_left[1]);
+      g.fx = any ? std::max(g.fx, s[i].grf_left[0]) : s[i].grf_left[0];
+      g.fz = any ? std::max(g.fz, s[i].grf_left[1]) : s[i].grf_left[1];
+      any = true;
     }
+    if (!any) continue;  // a stance of a sample or two (only with --contact-hold 0)
     m.toe_off.push_back(g);
     m.toe_off_fx_max = std::isnan(m.toe_off_fx_max) ? g.fx : std::max(m.toe_off_fx_max, g.fx);
     m.toe_off_fz_max = std::isnan(m.toe_off_fz_max) ? g.fz : std::max(m.toe_off_fz_max, g.fz);

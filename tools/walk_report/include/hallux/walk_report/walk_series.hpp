@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,7 +18,7 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr double kNaN = std::nan("");
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Sample {
   long long tick = 0;
