@@ -75,6 +75,18 @@ std::string event_marks(const ModelRun& r, std::string& key) {
   return g;
 }
 
+// Where a run fell, failed or was cut short: a solid grey line and its name.
+std::string outcome_marks(const std::vector<const ModelRun*>& runs) {
+  std::ostringstream g;
+  for (const ModelRun* r : runs) {
+    if (r->metrics.outcome.kind == Outcome::Completed) continue;
+    g << vline(r->metrics.outcome.t, "#555555", "1");
+    g << "set label " << gp_quoted(r->label + ": " + to_string(r->metrics.outcome.kind)) << " at "
+      << r->metrics.outcome.t << ", graph 0.5 rotate by 90 center offset -0.8,0 tc rgb '#555555' font ',8'\n";
+  }
+  return g.str();
+}
+
 // `plot` of one column against t for each run.
 std::string curves(const std::vector<const ModelRun*>& runs, const std::string& column, const std::string& what) {
   std::ostringstream g;
@@ -100,11 +112,12 @@ std::string fig4(const std::vector<const ModelRun*>& runs, const std::string& te
         << (top ? "0.98 rotate by 90 right" : "0.02 rotate by 90 left") << " offset -0.6,0 tc rgb '"
         << model_colour(r.label) << "' font ',8'\n";
     }
-    key += ", keyentry with lines lw 1.2 dt 2 lc rgb '" + std::string(model_colour(r.label)) + "' title '" +
+    if (!r.metrics.left_knee_transitions.empty())
+      key += ", keyentry with lines lw 1.2 dt 2 lc rgb '" + std::string(model_colour(r.label)) + "' title '" +
            r.label + ": knee state change'";
   }
-  g << "set ylabel 'left knee angle [rad]'\nset xlabel 't [s]'\n" << curves(runs, "knee_l", "l_leg_kny") << key
-    << "\nunset label\n"
+  g << outcome_marks(runs) << "set ylabel 'left knee angle [rad]'\nset xlabel 't [s]'\n"
+    << curves(runs, "knee_l", "l_leg_kny") << key << "\nunset label\n"
     << "set ylabel 'CoM height [m]'\n" << curves(runs, "com_z", "CoM z") << "\nunset multiplot\n";
   return g.str();
 }
@@ -114,7 +127,7 @@ std::string fig5(const std::vector<const ModelRun*>& runs, const std::string& te
   g << header(terminal, "fig5.png", "Fig. 5: left toe joint angle and torque (heel strike / toe-off dotted)");
   std::string key;
   for (const ModelRun* r : runs) g << event_marks(*r, key);
-  g << "set ylabel 'left toe angle [rad]'\nset xlabel 't [s]'\n" << curves(runs, "toe_l", "l_leg_toe") << key << '\n'
+  g << outcome_marks(runs) << "set ylabel 'left toe angle [rad]'\nset xlabel 't [s]'\n" << curves(runs, "toe_l", "l_leg_toe") << key << '\n'
     << "set ylabel 'left toe torque [N m]'\n" << curves(runs, "toe_tau_l", "l_leg_toe") << "\nunset multiplot\n";
   return g.str();
 }
@@ -124,7 +137,7 @@ std::string fig6(const std::vector<const ModelRun*>& runs, const std::string& te
   g << header(terminal, "fig6.png", "Fig. 6: left foot ground reaction force (heel strike / toe-off dotted)");
   std::string key;
   for (const ModelRun* r : runs) g << event_marks(*r, key);
-  g << "set ylabel 'left foot GRF x (forward) [N]'\nset xlabel 't [s]'\n" << curves(runs, "grf_l_x", "") << key
+  g << outcome_marks(runs) << "set ylabel 'left foot GRF x (forward) [N]'\nset xlabel 't [s]'\n" << curves(runs, "grf_l_x", "") << key
     << '\n'
     << "set ylabel 'left foot GRF z (up) [N]'\n" << curves(runs, "grf_l_z", "") << "\nunset multiplot\n";
   return g.str();
