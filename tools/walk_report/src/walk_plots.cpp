@@ -127,7 +127,8 @@ std::string fig5(const std::vector<const ModelRun*>& runs, const std::string& te
   g << header(terminal, "fig5.png", "Fig. 5: left toe joint angle and torque (heel strike / toe-off dotted)");
   std::string key;
   for (const ModelRun* r : runs) g << event_marks(*r, key);
-  g << outcome_marks(runs) << "set ylabel 'left toe angle [rad]'\nset xlabel 't [s]'\n" << curves(runs, "toe_l", "l_leg_toe") << key << '\n'
+  g << outcome_marks(runs) << "set ylabel 'left toe angle [rad]'\nset xlabel 't [s]'\n"
+    << curves(runs, "toe_l", "l_leg_toe") << key << '\n'
     << "set ylabel 'left toe torque [N m]'\n" << curves(runs, "toe_tau_l", "l_leg_toe") << "\nunset multiplot\n";
   return g.str();
 }
@@ -137,8 +138,8 @@ std::string fig6(const std::vector<const ModelRun*>& runs, const std::string& te
   g << header(terminal, "fig6.png", "Fig. 6: left foot ground reaction force (heel strike / toe-off dotted)");
   std::string key;
   for (const ModelRun* r : runs) g << event_marks(*r, key);
-  g << outcome_marks(runs) << "set ylabel 'left foot GRF x (forward) [N]'\nset xlabel 't [s]'\n" << curves(runs, "grf_l_x", "") << key
-    << '\n'
+  g << outcome_marks(runs) << "set ylabel 'left foot GRF x (forward) [N]'\nset xlabel 't [s]'\n"
+    << curves(runs, "grf_l_x", "") << key << '\n'
     << "set ylabel 'left foot GRF z (up) [N]'\n" << curves(runs, "grf_l_z", "") << "\nunset multiplot\n";
   return g.str();
 }
