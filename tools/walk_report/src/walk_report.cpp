@@ -27,8 +27,8 @@ ReportResult make_walk_report(const ReportOptions& options, std::ostream& progre
   // Check every input before the slow part, so a typo fails at once.
   for (const std::string* p : {&options.toe_log, &options.flat_log})
     if (!p->empty() && !std::filesystem::is_regular_file(*p))
-      throw InputError(std::string(p == &options.toe_log ? "--toe" : "--flat") + ": cannot read '" + *p +
-                       "': no such file");
+      throw InputError(std::string(p == &options.toe_log ? "--toe" : "--flat") + ": cannot read '" + *p + "': " +
+                       (std::filesystem::exists(*p) ? "not a file" : "no such file"));
   std::string terminal;
   if (options.plots) {
     terminal = png_terminal();
