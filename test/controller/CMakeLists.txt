@@ -9,3 +9,5 @@ hallux_gtest(controller_process_tests SOURCES process_test.cpp LIBS hallux_lcmty
 add_dependencies(controller_process_tests hallux-plant hallux-controller)
 hallux_gtest(controller_push_tests SOURCES push_test.cpp
              LIBS hallux_controller_node hallux_plant_node LABELS controller)
+# Knee state machine and foot modes on a synthetic gait.
+hallux_gtest(controller_walking_state_tests SOURCES walking_state_test.cpp LIBS hallux_controller LABELS controller)
