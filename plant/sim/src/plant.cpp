@@ -64,8 +64,9 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
 double Plant::default_step() const {
   // 0.5 ms holds standing, but in the walk a flat foot landing at 0.5 ms made
   // the sole contact diverge (18 kN in 10 ms, flat model, t = 5.3 s); at
-  // 0.25 ms the same walk completes.
-  return 0.25e-3;
+  // 0.25 ms the same walk completes.  implicit_toe is the option to run the
+  // toe model at 0.5 ms (standing only so far).
+  return options().implicit_toe ? 0.5e-3 : 0.25e-3;
 }
 
 double Plant::integrator_step() const { return options().tick / substeps_; }
