@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--w-pelvis", copt.w_pelvis, "")->capture_default_str();
   app.add_option("--knee-straight", copt.knee.knee[1], "rad")->capture_default_str();
   bool no_toe_off = false, implicit_toe = false;
-  double integrator_step = 0.0;
+  double integrator_step = 0.0, toe_stiffness = 0.0;
+  app.add_option("--toe-stiffness", toe_stiffness, "N m/rad (0: the plant's default), plant and controller");
   app.add_flag("--no-toe-off", no_toe_off, "never roll onto the toes / front edge");
   app.add_flag("--implicit-toe", implicit_toe, "plant: semi-implicit toe stepping");
   app.add_option("--integrator-step", integrator_step, "plant step, s (0: automatic)");
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   popt.model_path = robot.source;
   popt.implicit_toe = implicit_toe;
   popt.integrator_step = integrator_step;
+  if (toe_stiffness > 0.0) popt.toe_stiffness = toe_stiffness;
   plant::Plant plant(robot, popt);
   const model::RobotPose start = model::solve_standing_pose(robot, {}).pose;
   plant.reset(start);
@@ -90,7 +92,7 @@ int main(int argc, char** argv) {
     csv.open(csv_path);
     csv << "t,com_x,com_y,com_z,icp_x,icp_y,icp_ref_x,icp_ref_y,cmp_x,cmp_y,knee_l,knee_r,knee_des_l,knee_des_r,"
            "kstate_l,kstate_r,mode_l,mode_r,fz_l,fz_r,fx_l,fx_r,plant_fz_l,plant_fz_r,toe_l,toe_r,foot_lx,foot_lz,"
-           "foot_rx,foot_rz,pelvis_z,qp_ok,tau_max,tau_max_joint,vdot_max\n";
+           "foot_rx,foot_rz,pelvis_z,qp_ok,tau_max,tau_max_joint,vdot_max,measured_cmp_x,measured_cmp_y\n";
   }
   const int kl = robot.find_joint("l_leg_kny"), kr = robot.find_joint("r_leg_kny");
   controller::RobotStateInput in;
@@ -133,7 +135,10 @@ int main(int argc, char** argv) {
       int jmax = 0;
       for (int j = 0; j < robot.num_joints(); ++j)
         if (std::abs(tau[j]) > std::abs(tau[jmax])) jmax = j;
-      csv << tau[jmax] << ',' << robot.joints[jmax].name << ',' << out.vdot.cwiseAbs().maxCoeff() << '\n';
+      csv << tau[jmax] << ',' << robot.joints[jmax].name << ',' << out.vdot.cwiseAbs().maxCoeff() << ',';
+      if (out.have_measured_cmp) csv << out.measured_cmp.x() << ',' << out.measured_cmp.y();
+      else csv << ',';
+      csv << '\n';
     }
     if (print_every > 0 && k % print_every == 0) {
       std::printf("t %.3f %s sup %d sw %d ph %.2f | modes %s/%s knees %s %.2f/%.2f %s %.2f/%.2f | com (%.3f %.3f %.3f) "

@@ -52,12 +52,25 @@ bool StateDecoder::decode(const robot_state_t& msg, RobotStateInput& out, std::s
   for (int s = 0; s < 2; ++s) {
     out.foot_contact[s] = msg.foot_contact[s];
     out.toe_contact[s] = msg.toe_contact[s];
+    for (int k = 0; k < 6; ++k) {
+      out.foot_wrench[s][k] = msg.foot_wrench[s][k];
+      out.toe_wrench[s][k] = msg.toe_wrench[s][k];
+    }
   }
   if (!out.q.allFinite() || !out.qd.allFinite() || !out.base.matrix().allFinite() || !out.base_omega.allFinite() ||
-      !out.base_velocity.allFinite()) {
+      !out.base_velocity.allFinite() || !out.foot_wrench[0].allFinite() || !out.foot_wrench[1].allFinite() ||
+      !out.toe_wrench[0].allFinite() || !out.toe_wrench[1].allFinite()) {
     error = "ROBOT_STATE has non-finite values (tick " + std::to_string(msg.tick) + ")";
     return false;
   }
+  return true;
+}
+
+bool measured_cmp(const RobotStateInput& state, const Eigen::Vector3d& com, double min_fz, Eigen::Vector2d& cmp) {
+  const Eigen::Vector3d f = state.foot_wrench[0].head<3>() + state.foot_wrench[1].head<3>();
+  if (!(f.z() > min_fz)) return false;
+  // r_cmp = x_com - f_xy / f_z * z_com
+  cmp = com.head<2>() - f.head<2>() / f.z() * com.z();
   return true;
 }
 

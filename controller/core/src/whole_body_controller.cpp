@@ -75,7 +75,10 @@ void WholeBodyController::update_walking_state(const RobotStateInput& state) {
     const bool contact = state.foot_contact[side] || state.toe_contact[side];
     // The last tick's desired CMP against this foot's pivot line.
     const Eigen::Vector3d cmp(out_.icp.cmp_unclamped.x(), out_.icp.cmp_unclamped.y(), 0.0);
-    const bool ready = (foot_hold_[side].inverse() * cmp).x() >= pivot_x_[side] - options_.toe_off_cmp_distance;
+    const bool other_loaded =
+        state.vertical_load(1 - side) >= options_.toe_off_min_other_load * dyn_.mass() * options_.gravity;
+    const bool ready =
+        other_loaded && (foot_hold_[side].inverse() * cmp).x() >= pivot_x_[side] - options_.toe_off_cmp_distance;
     ev[side] = feet_[side].update(side, cmd, contact, ready, t);
     if (ev[side].liftoff) {
       const Eigen::Isometry3d X = dyn_.link_pose(model_.foot_link[side]);
@@ -123,14 +126,14 @@ void WholeBodyController::add_foot_tasks(std::vector<TaskRows>& motion, double t
       case FootMode::Support:
         motion.push_back(still_link_task(foot_names[s], dyn_, foot, foot_hold_[s], o.kp_foot, o.kd_foot, o.w_foot));
         if (toe >= 0)
-          motion.push_back(still_link_task(toe_names[s], dyn_, toe, toe_hold_[s], o.kp_foot, o.kd_foot, o.w_foot));
+          motion.push_back(still_link_task(toe_names[s], dyn_, toe, toe_hold_[s], o.kp_toe_link, o.kd_foot, o.w_foot));
         break;
       case FootMode::ToeOff:
         // Toe model: the toe link stays flat where it is, so the point on the
         // toe axis keeps its place, roll and yaw, and the foot's pitch about
         // the axis is free.  Flat foot: the same about the sole's front edge.
         if (toe >= 0)
-          motion.push_back(still_link_task(toe_names[s], dyn_, toe, toe_hold_[s], o.kp_foot, o.kd_foot, o.w_foot));
+          motion.push_back(still_link_task(toe_names[s], dyn_, toe, toe_hold_[s], o.kp_toe_link, o.kd_foot, o.w_foot));
         else
           motion.push_back(pivot_task(foot_names[s], dyn_, foot, front_edge_[s], foot_hold_[s] * front_edge_[s],
                                       o.kp_foot, o.kd_foot, o.w_foot));
@@ -163,14 +166,20 @@ void WholeBodyController::add_foot_tasks(std::vector<TaskRows>& motion, double t
   }
 }
 
-PrivilegedPosture WholeBodyController::privileged_targets(const RobotStateInput& state) const {
+PrivilegedPosture WholeBodyController::privileged_targets(const RobotStateInput& state) {
   const int nj = model_.num_joints();
   PrivilegedPosture p;
   p.q = nominal_.q;
   p.kp = Eigen::VectorXd::Constant(nj, options_.kp_posture);
   p.kd = Eigen::VectorXd::Constant(nj, options_.kd_posture);
   p.weight = Eigen::VectorXd::Constant(dyn_.nv(), options_.w_posture);
-  if (!out_.walking) return p;
+  const double dt = last_tick_ >= 0 ? std::max(0.0, (state.tick - last_tick_) * 1e-3) : 0.0;
+  last_tick_ = state.tick;
+  if (!out_.walking) {
+    for (int s = 0; s < 2; ++s)
+      if (knee_joint_[s] >= 0) knee_target_[s] = state.q[knee_joint_[s]];  // a walk starts from where the knee is
+    return p;
+  }
   p.extra = Eigen::VectorXd::Zero(dyn_.nv());
   for (int s = 0; s < 2; ++s) {
     const int k = knee_joint_[s];
@@ -181,7 +190,13 @@ PrivilegedPosture WholeBodyController::privileged_targets(const RobotStateInput&
     // Bending a knee whose foot is flat on the ground only drops the pelvis:
     // the Bent knee waits until the foot rolls onto its toes or lifts.
     if (feet_[s].mode() == FootMode::Support) target = std::min(target, options_.knee.knee[2]);
-    p.q[k] = std::max(target, model_.joints[k].lower + options_.knee_limit_margin);
+    target = std::max(target, model_.joints[k].lower + options_.knee_limit_margin);
+    const int toe = model_.toe_joint[s];
+    if (feet_[s].mode() == FootMode::ToeOff && toe >= 0 && state.q[toe] < -options_.max_toe_off_angle)
+      target = std::min(target, knee_target_[s]);  // the heel has risen far enough
+    const double step = options_.knee_target_rate * dt;
+    knee_target_[s] += std::clamp(target - knee_target_[s], -step, step);
+    p.q[k] = knee_target_[s];
     p.kp[k] = straight ? options_.kp_knee_straight : options_.kp_knee_bent;
     p.kd[k] = straight ? options_.kd_knee_straight : options_.kd_knee_bent;
     p.weight[dyn_.joint_v(k)] = options_.w_knee;
@@ -225,13 +240,13 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
   // --- ICP feedback -> desired momentum rate ---
   out_.com = dyn_.com();
   out_.com_velocity = dyn_.com_velocity();
+  out_.have_measured_cmp = measured_cmp(state, out_.com, 50.0, out_.measured_cmp);
   const Vector6 momentum = A * dyn_.v();
   std::vector<Eigen::Vector2d> support_points;
   Eigen::Vector2d support_centre = Eigen::Vector2d::Zero();
   int n_centre = 0;
   for (const ContactPointState& p : contacts_.points()) {
     if (!p.active) continue;
-    support_centre += p.position.head<2>();
     ++n_centre;
     // A toe point in full support can only push as hard as the toe spring
     // holds it: for the CMP it counts at the toe hinge (seen: the CMP on the
@@ -243,6 +258,10 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
       support_points.push_back(p.position.head<2>());
     }
   }
+  // The standing ICP goes over the mean of the points as the CMP sees them
+  // (toe points at the hinge): 1.7 cm behind the sole centre on the toe
+  // model, which leaves the CMP 4 cm of room forwards instead of 2.3 cm.
+  for (const Eigen::Vector2d& q : support_points) support_centre += q;
   if (n_centre > 0) support_centre /= static_cast<double>(n_centre);
   const SupportPolygon support(support_points);
   IcpReference ref;
@@ -270,8 +289,14 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
   formulation_.reset(n);
   Vector6 wm;
   wm << Eigen::Vector3d::Constant(options_.w_angular_momentum), Eigen::Vector3d::Constant(options_.w_linear_momentum);
-  if (out_.walking) wm[5] = options_.w_linear_momentum_z_walking;
-  formulation_.add_task(momentum_rate_task(A, Adot_v, out_.icp.hdot_des, wm));
+  Vector6 hdot_des = out_.icp.hdot_des;
+  if (out_.walking) {
+    // No height target while walking (the knees set it); only the vertical
+    // velocity is damped, lightly, so a toe-off cannot ask for 2.7 m g.
+    wm[5] = options_.w_linear_momentum_z_walking;
+    hdot_des[5] = -dyn_.mass() * options_.kd_height_walking * out_.com_velocity.z();
+  }
+  formulation_.add_task(momentum_rate_task(A, Adot_v, hdot_des, wm));
 
   std::vector<TaskRows> motion;
   motion.push_back(orientation_task("pelvis", dyn_, 0, pelvis_des_, options_.kp_pelvis, options_.kd_pelvis,

@@ -23,7 +23,18 @@ struct RobotStateInput {
   Eigen::VectorXd q, qd;                                    // model joint order
   bool foot_contact[2] = {true, true};
   bool toe_contact[2] = {true, true};
+  // Ground wrench on each foot's heel part (sole excluding the toe link):
+  // fx fy fz mx my mz, world axes, moment about the world origin.
+  Eigen::Matrix<double, 6, 1> foot_wrench[2] = {Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 1>::Zero()};
+  Eigen::Matrix<double, 6, 1> toe_wrench[2] = {Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 1>::Zero()};
+  double vertical_load(int side) const { return foot_wrench[side][2] + toe_wrench[side][2]; }
 };
+
+// The CMP measured by the foot force sensors without the toe links (paper,
+// sec. III-B): the point on the ground (z = 0) where the line of the summed
+// heel-part force through the CoM meets it.  False when the heel parts carry
+// less than `min_fz` N.
+bool measured_cmp(const RobotStateInput& state, const Eigen::Vector3d& com, double min_fz, Eigen::Vector2d& cmp);
 
 class StateDecoder {
  public:

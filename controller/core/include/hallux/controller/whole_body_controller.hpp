@@ -52,6 +52,11 @@ struct ControllerOptions {
   double w_vdot_toe = 1e-8;        // passive toe: its acceleration is the dynamics', not to be regularised
   double w_foot = 1e4;             // feet in contact: zero spatial acceleration
   double kp_foot = 100.0;          // 1/s^2, pulls a creeping foot back (guess)
+  // The toe link on the ground is held by the ground and its passive joint:
+  // pulling it to its touchdown pose fought the foot's hold when the toe had
+  // landed bent (after the walk the CoP stayed 3.4 cm behind the desired CMP
+  // and the toe model fell forwards), so it is only kept from accelerating.
+  double kp_toe_link = 0.0;
   double kd_foot = 0.0;            // 1/s; > 0 feeds the feet's contact chatter back through the 1 ms hold (seen: 29 rad/s^2 ankle-roll demands)
   double w_pelvis = 50.0, kp_pelvis = 150.0, kd_pelvis = 25.0;
   double w_chest = 20.0, kp_chest = 150.0, kd_chest = 25.0;
@@ -63,11 +68,20 @@ struct ControllerOptions {
   // The swing starts where the foot really is (rolled onto its toes, not
   // flat as planned) and blends onto the plan over this fraction of the swing.
   double swing_blend_phase = 0.3;
-  double w_linear_momentum_z_walking = 0.0;  // paper: vertical momentum left free, height from the knees
+  // Paper: the vertical momentum is left free and the knees set the height.
+  // Entirely free, toe-offs asked for 4 kN (2.7 m g) and runs diverged; a
+  // light damping of the vertical CoM velocity (no height target) stays.
+  double w_linear_momentum_z_walking = 0.01;
+  double kd_height_walking = 10.0;  // 1/s (a guess)
   KneeStateParameters knee;                  // paper's states, fractions and angles
   double knee_limit_margin = 0.05;           // rad above the knee's lower limit (0): the stop is not in the QP's model
   double kp_knee_straight = 150.0, kd_knee_straight = 20.0;
   double kp_knee_bent = 100.0, kd_knee_bent = 15.0;
+  // The knee's privileged target moves towards its state's angle at most this
+  // fast (the paper's code base ramps its straightening at 1 rad/s); a step
+  // to Bent's 1.5 rad on a foot pivoting on its toes flung the heel up to a
+  // -1 rad toe angle in 30 ms and the walk diverged (a guess).
+  double knee_target_rate = 4.0;  // rad/s
   double w_knee = 2.0;                       // privileged row weight of the knees while walking (20 fought the momentum task)
   double knee_coupling = -0.5;               // hip and ankle pitch follow -0.5 x the knee's acceleration (paper's code base)
   FootModeParameters feet;
@@ -76,6 +90,13 @@ struct ControllerOptions {
   // or the flat sole's front edge), in the foot's x (a guess; the paper's code
   // base used 0.05 m for the CoP).
   double toe_off_cmp_distance = 0.03;
+  // ... and the other foot carries at least this share of the weight: rolling
+  // onto one toe link while the leading foot had not taken load put 3 kN on
+  // that toe and the run diverged (a guess).
+  double toe_off_min_other_load = 0.3;
+  // Toe-off angle beyond which the knee stops bending further (the paper's
+  // code base caps toe-off at 45 deg); the toe angle is negative, heel up.
+  double max_toe_off_angle = 0.6;  // rad
   double rho_min = 0.0;            // N per basis vector
   double null_space_damping = 1e-3;
   int qp_max_iterations = 300;
@@ -103,6 +124,8 @@ struct ControllerOutput {
   KneeState knee_state[2] = {KneeState::Straight, KneeState::Straight};
   bool walking = false;             // a walking command is being followed
   double knee_desired[2] = {0.0, 0.0};
+  bool have_measured_cmp = false;   // the heel parts carry weight
+  Eigen::Vector2d measured_cmp = Eigen::Vector2d::Zero();  // from the heel-part wrenches (toe links excluded)
   double equality_residual = 0.0;   // max |A_eq x - b_eq|
   double id_base_residual = 0.0;    // max |tau_base| of inverse dynamics (should be ~0)
   int qp_iterations = 0;
@@ -149,7 +172,7 @@ class WholeBodyController {
   void update_walking_state(const RobotStateInput& state);
   void set_active_contacts();
   void add_foot_tasks(std::vector<TaskRows>& motion, double t);
-  PrivilegedPosture privileged_targets(const RobotStateInput& state) const;
+  PrivilegedPosture privileged_targets(const RobotStateInput& state);
 
   model::RobotModel model_;
   ControllerOptions options_;
@@ -171,7 +194,9 @@ class WholeBodyController {
   int knee_joint_[2] = {-1, -1}, hip_pitch_joint_[2] = {-1, -1}, ankle_pitch_joint_[2] = {-1, -1};
   Eigen::Vector3d front_edge_[2];  // centre of the sole's front edge, foot link frame
   double pivot_x_[2] = {0.0, 0.0};   // foot frame x of the toe-off pivot line
-  Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];  // actual minus planned foot pose at lift-off
+  Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];
+  double knee_target_[2] = {0.0, 0.0};  // rate-limited privileged knee angle
+  long long last_tick_ = -1;  // actual minus planned foot pose at lift-off
   Eigen::Vector2d standing_centre_ = Eigen::Vector2d::Zero();
   bool have_standing_centre_ = false;
   Eigen::Isometry3d foot_hold_[2], toe_hold_[2];
