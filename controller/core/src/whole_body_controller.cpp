@@ -59,7 +59,17 @@ WholeBodyController::WholeBodyController(const model::RobotModel& model, const C
       if (c.foot == side && !c.on_toe && c.sole_point().x() > front - 1e-6) sum += c.sole_point(), ++n;
     front_edge_[side] = sum / std::max(n, 1);
     pivot_x_[side] = front_edge_[side].x();
-    if (model_.toe_joint[side] >= 0) pivot_x_[side] = model_.joints[model_.toe_joint[side]].origin.translation().x();
+    if (model_.toe_joint[side] >= 0) {
+      pivot_x_[side] = model_.joints[model_.toe_joint[side]].origin.translation().x();
+      double lever = 0.0;  // mean distance of the toe link's sole points ahead of its joint
+      int m = 0;
+      for (const model::ContactPoint& c : model_.contacts)
+        if (c.foot == side && c.on_toe) lever += c.sole_point().x(), ++m;
+      lever = m > 0 ? lever / m : 0.03;
+      const double weight = dyn_.mass() * options_.gravity;
+      toe_off_angle_limit_[side] = std::min(
+          options_.max_toe_off_angle, options_.toe_off_load_fraction * weight * lever / std::max(options_.toe_stiffness, 1e-6));
+    }
   }
 }
 
@@ -192,7 +202,7 @@ PrivilegedPosture WholeBodyController::privileged_targets(const RobotStateInput&
     if (feet_[s].mode() == FootMode::Support) target = std::min(target, options_.knee.knee[2]);
     target = std::max(target, model_.joints[k].lower + options_.knee_limit_margin);
     const int toe = model_.toe_joint[s];
-    if (feet_[s].mode() == FootMode::ToeOff && toe >= 0 && state.q[toe] < -options_.max_toe_off_angle)
+    if (feet_[s].mode() == FootMode::ToeOff && toe >= 0 && state.q[toe] < -toe_off_angle_limit_[s])
       target = std::min(target, knee_target_[s]);  // the heel has risen far enough
     const double step = options_.knee_target_rate * dt;
     knee_target_[s] += std::clamp(target - knee_target_[s], -step, step);

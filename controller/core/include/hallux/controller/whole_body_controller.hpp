@@ -96,7 +96,12 @@ struct ControllerOptions {
   double toe_off_min_other_load = 0.3;
   // Toe-off angle beyond which the knee stops bending further (the paper's
   // code base caps toe-off at 45 deg); the toe angle is negative, heel up.
+  // Also capped where the spring's torque k |theta| equals the whole weight
+  // pressing at the middle of the toe link's sole: past that only ground
+  // forces above m g can hold the toe link flat (seen with k = 1000: 8 kN
+  // asked at a 0.13 rad toe-off and the run diverged).
   double max_toe_off_angle = 0.6;  // rad
+  double toe_off_load_fraction = 1.0;
   double rho_min = 0.0;            // N per basis vector
   double null_space_damping = 1e-3;
   int qp_max_iterations = 300;
@@ -196,6 +201,7 @@ class WholeBodyController {
   double pivot_x_[2] = {0.0, 0.0};   // foot frame x of the toe-off pivot line
   Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];
   double knee_target_[2] = {0.0, 0.0};  // rate-limited privileged knee angle
+  double toe_off_angle_limit_[2] = {0.0, 0.0};
   long long last_tick_ = -1;  // actual minus planned foot pose at lift-off
   Eigen::Vector2d standing_centre_ = Eigen::Vector2d::Zero();
   bool have_standing_centre_ = false;
