@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--swing-height", gait.swing_height, "m")->capture_default_str();
   app.add_option("--print-every", print_every, "ticks between lines (0: none)")->capture_default_str();
   app.add_option("--csv", csv_path, "per-tick CSV output");
-  app.add_option("--k-icp", copt.icp.k_icp, "")->capture_default_str();
+  app.add_option("--k-icp", copt.icp.k_icp_walking, "walking ICP gain")->capture_default_str();
   app.add_option("--w-swing", copt.w_swing, "")->capture_default_str();
   app.add_option("--kp-swing", copt.kp_swing, "")->capture_default_str();
   app.add_option("--kd-swing", copt.kd_swing, "")->capture_default_str();

@@ -292,8 +292,10 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
     ref.com_height = nominal_com_height_;
   }
   out_.icp_reference = ref.icp;
+  IcpGains gains = options_.icp;
+  if (out_.walking) gains.k_icp = gains.k_icp_walking;
   out_.icp = icp_feedback(out_.com, out_.com_velocity, momentum.head<3>(), dyn_.mass(), options_.gravity, ref,
-                          support, options_.icp);
+                          support, gains);
 
   // --- formulation ---
   formulation_.reset(n);

@@ -15,6 +15,7 @@ struct IcpGains {
   // at omega * k_icp.  IHMC used 2.5 parallel / 1.5 orthogonal; one gain here
   // (a guess in that range, tuned on pushes).
   double k_icp = 2.0;
+  double k_icp_walking = 2.5;      // IHMC's parallel gain; 2.0 lost the ICP after touchdowns with stiff toes
   double cmp_margin = 0.01;        // m kept from the support polygon edge
   double kp_height = 100.0;        // 1/s^2, CoM height PD (a guess)
   double kd_height = 20.0;         // 1/s
