@@ -268,10 +268,12 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
       support_points.push_back(p.position.head<2>());
     }
   }
-  // The standing ICP goes over the mean of the points as the CMP sees them
-  // (toe points at the hinge): 1.7 cm behind the sole centre on the toe
-  // model, which leaves the CMP 4 cm of room forwards instead of 2.3 cm.
-  for (const Eigen::Vector2d& q : support_points) support_centre += q;
+  // The standing ICP goes over the mean of the sole points (the standing
+  // pose's CoM).  Over the mean as the CMP sees them (toe points at the
+  // hinge, 1.7 cm further back) left more room forwards, but moving there
+  // from the standing pose made the toe model's feet slip 2 cm in 10 s.
+  for (const ContactPointState& p : contacts_.points())
+    if (p.active) support_centre += p.position.head<2>();
   if (n_centre > 0) support_centre /= static_cast<double>(n_centre);
   const SupportPolygon support(support_points);
   IcpReference ref;
