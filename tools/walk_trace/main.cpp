@@ -5,6 +5,7 @@
 // LCM nodes (hallux-walk, tools/hallux); this one has no touchdown replanning.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -99,6 +100,8 @@ int main(int argc, char** argv) {
   std::string err;
   const long long ticks = static_cast<long long>(duration * 1000 + 0.5);
   int failures = 0;
+  double swing_err2 = 0.0, swing_sig2 = 0.0;
+  long long swing_n = 0;
   for (long long k = 0; k < ticks; ++k) {
     const double t = k * 1e-3;
     plant.fill_state(msg);
@@ -164,7 +167,21 @@ int main(int argc, char** argv) {
         std::printf("   swing err (%.3f %.3f %.3f)\n", e.x(), e.y(), e.z());
       }
     }
-    plant.step(tau);
+    // Swing-leg joints in free motion: do the commanded accelerations happen?
+    if (cmd.swing_side >= 0 && cmd.swing_phase > 0.1 && cmd.swing_phase < 0.9 && out.qp_ok) {
+      const std::string prefix = cmd.swing_side == 0 ? "l_leg_" : "r_leg_";
+      const Eigen::VectorXd qd0 = in.qd;
+      const Eigen::VectorXd vd = out.vdot;
+      plant.step(tau);
+      const Eigen::VectorXd qd1 = plant.joint_velocities();
+      for (int j = 0; j < robot.num_joints(); ++j) {
+        if (robot.joints[j].name.rfind(prefix, 0) != 0 || robot.joints[j].is_toe) continue;
+        const double realised = (qd1[j] - qd0[j]) / 1e-3, e = realised - vd[wbc.dynamics().joint_v(j)];
+        swing_err2 += e * e, swing_sig2 += realised * realised, ++swing_n;
+      }
+    } else {
+      plant.step(tau);
+    }
     if (plant.pose().base.translation().z() < 0.55) {
       std::printf("FELL at t %.3f (pelvis z %.3f)\n", t, plant.pose().base.translation().z());
       return 3;
@@ -174,5 +191,9 @@ int main(int argc, char** argv) {
   const Eigen::Vector3d fr = plant.link_pose(robot.foot_link[1]).translation();
   std::printf("end t %.2f: feet L (%.3f %.3f) R (%.3f %.3f), QP failures %d\n", duration, fl.x(), fl.y(), fr.x(), fr.y(),
               failures);
+  if (swing_n > 0)
+    std::printf("swing-leg joints, 10-90 %% of swing: commanded vs realised acceleration RMS error %.3f rad/s^2, "
+                "realised RMS %.3f rad/s^2\n",
+                std::sqrt(swing_err2 / swing_n), std::sqrt(swing_sig2 / swing_n));
   return 0;
 }
