@@ -4,10 +4,14 @@
 
 #include <csignal>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
+#include "hallux/plant/final_state.hpp"
 #include "hallux/plant/plant_node.hpp"
+#include "hallux/plant/push_spec.hpp"
 
 namespace {
 hallux::plant::PlantNode* g_node = nullptr;
@@ -22,8 +26,11 @@ int main(int argc, char** argv) {
       "hallux-plant: Simbody simulation of Atlas v3 on an LCM bus.\n"
       "Publishes ROBOT_STATE every 1 ms tick and integrates tick k once JOINT_COMMAND for tick k\n"
       "arrives (lockstep), or against the wall clock with the newest command held (realtime).\n"
-      "Exit codes: 0 finished or stopped, 1 error, 2 no command from a peer, 3 the robot fell."};
-  std::string model_name = "toe", lcm_url, mode = "lockstep";
+      "Exit codes: 0 finished or stopped, 1 error, 2 no command (or, with --wait-for-plan, no plan) from a\n"
+      "peer, 3 the robot fell (pelvis below --fall-height, or a foot in planned support slid more than\n"
+      "--slide-limit)."};
+  std::string model_name = "toe", lcm_url, mode = "lockstep", final_state;
+  std::vector<std::string> pushes;
   plant::PlantOptions popt;
   plant::PlantNodeOptions nopt;
   model::StandingPoseOptions pose_opt;
@@ -46,6 +53,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--fall-height", nopt.fall_height, "pelvis height, m, below which the robot has fallen")
       ->capture_default_str();
+  app.add_option("--slide-limit", nopt.slide_limit,
+                 "m a foot the plan has in support may slide before the run ends as a fall (0 = off)")
+      ->capture_default_str();
+  app.add_flag("--wait-for-plan", nopt.wait_for_plan,
+               "lockstep: step tick k only after WALKING_PLAN(k) too, so the controller always has plan k-1 "
+               "at tick k (tools/hallux sets it when a planner runs)");
+  app.add_option("--push", pushes, "push at a simulated time, T:FX,FY,FZ:DURATION[:BODY] (s, N, s; default body the "
+                                   "pelvis), e.g. 2.5:400,0,0:0.1; may be repeated");
+  app.add_option("--resend-after", nopt.resend_after, "lockstep: wall s before an unanswered state is sent again")
+      ->capture_default_str();
+  app.add_option("--final-state", final_state, "write the final state as text (17 digits) to FILE");
   app.add_option("--state-every", nopt.state_every, "realtime: publish state every n ticks")->capture_default_str();
   app.add_flag("--quiet", nopt.quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
@@ -53,6 +71,7 @@ int main(int argc, char** argv) {
   popt.contact.dynamic_friction = std::min(popt.contact.dynamic_friction, popt.contact.static_friction);
 
   try {
+    for (const std::string& p : pushes) nopt.pushes.push_back(plant::parse_push(p));
     popt.model_path = model::resolve_model(model_name);
     const model::RobotModel robot = model::load_urdf(popt.model_path);
     const model::StandingPoseResult standing = model::solve_standing_pose(robot, pose_opt);
@@ -73,6 +92,7 @@ int main(int argc, char** argv) {
                    plant.integrator_step() * 1e3, nopt.duration);
     const plant::RunEnd end = node.run();
     g_node = nullptr;
+    if (!final_state.empty()) plant::write_final_state_file(plant, final_state);
     return static_cast<int>(end);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-plant: %s\n", e.what());

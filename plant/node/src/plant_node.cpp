@@ -1,7 +1,9 @@
 #include "hallux/plant/plant_node.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <thread>
 
 #include "hallux/robot_state_t.hpp"
@@ -37,15 +39,44 @@ const char* to_string(RunEnd end) {
 
 PlantNode::PlantNode(lcm::LCM& lcm, Plant& plant, const RobotPose& initial,
                      const PlantNodeOptions& options)
-    : lcm_(lcm), plant_(plant), initial_(initial), options_(options), checker_(plant.model()) {
+    : lcm_(lcm), plant_(plant), initial_(initial), options_(options), checker_(plant.model()),
+      slide_(plant.model(), options.slide_limit) {
+  for (const ScheduledPush& p : options_.pushes) {
+    const int link = p.body.empty() ? 0 : plant_.model().find_link(p.body);
+    if (link < 0) throw std::invalid_argument("push on unknown body '" + p.body + "': use a URDF link name");
+    if (!(p.duration > 0.0) || !(p.time >= 0.0) || !p.force.allFinite() || !p.point.allFinite())
+      throw std::invalid_argument("push at t=" + std::to_string(p.time) +
+                                  " s needs a time >= 0, a duration > 0 and finite force and point");
+    push_links_.push_back(link);
+  }
   command_sub_ = lcm_.subscribe(options_.command_channel, &PlantNode::on_command, this);
   control_sub_ = lcm_.subscribe(options_.control_channel, &PlantNode::on_control, this);
+  plan_sub_ = lcm_.subscribe(options_.plan_channel, &PlantNode::on_plan, this);
   plant_.reset(initial_);
 }
 
 PlantNode::~PlantNode() {
   lcm_.unsubscribe(command_sub_);
   lcm_.unsubscribe(control_sub_);
+  lcm_.unsubscribe(plan_sub_);
+}
+
+void PlantNode::on_plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* msg) {
+  if (msg->tick < plan_tick_) return;  // an old one (re-sent state answered late)
+  plan_tick_ = msg->tick;
+  plan_support_ = msg->support;
+}
+
+bool PlantNode::inputs_ready() const {
+  return have_command_ && (!options_.wait_for_plan || plan_tick_ >= plant_.tick());
+}
+
+void PlantNode::apply_scheduled_pushes() {
+  for (size_t i = 0; i < options_.pushes.size(); ++i) {
+    const ScheduledPush& p = options_.pushes[i];
+    if (std::llround(p.time / plant_.options().tick) == plant_.tick())
+      plant_.push(push_links_[i], p.force, p.point, p.duration);
+  }
 }
 
 void PlantNode::publish_status(int8_t level, const std::string& code, const std::string& message) {
@@ -85,6 +116,7 @@ void PlantNode::on_control(const lcm::ReceiveBuffer*, const std::string&, const 
     case sim_control_t::RESET:
       plant_.reset(initial_);
       have_command_ = false;
+      slide_.reset();
       break;
     case sim_control_t::PAUSE: paused_ = true; break;
     case sim_control_t::RESUME: paused_ = false; break;
@@ -111,12 +143,16 @@ void PlantNode::on_control(const lcm::ReceiveBuffer*, const std::string&, const 
 }
 
 void PlantNode::publish_state() {
+  const auto t0 = Clock::now();
   robot_state_t msg;
   plant_.fill_state(msg);
   lcm_.publish(options_.state_channel, &msg);
+  timing_.state_seconds += seconds_since(t0);
 }
 
 bool PlantNode::step_with_command() {
+  const auto t0 = Clock::now();
+  apply_scheduled_pushes();
   const RobotPose pose = plant_.pose();
   const Eigen::VectorXd tau = checker_.torques(command_, pose.q, plant_.joint_velocities());
   try {
@@ -127,12 +163,15 @@ bool PlantNode::step_with_command() {
                        e.what() + " (lower --integrator-step or the command's gains)");
     return false;
   }
+  // The support of the plan for the tick just stepped (lockstep with a planner: exactly plan k).
+  slide_message_ = slide_.update(plant_, plan_support_);
+  timing_.step_seconds += seconds_since(t0);
   return true;
 }
 
 RunEnd PlantNode::check_end() const {
   if (stop_requested_ || stop_from_bus_) return RunEnd::Stopped;
-  if (plant_.link_pose(0).translation().z() < options_.fall_height) return RunEnd::Fell;
+  if (plant_.link_pose(0).translation().z() < options_.fall_height || !slide_message_.empty()) return RunEnd::Fell;
   if (options_.duration > 0 && plant_.time() >= options_.duration - 1e-9) return RunEnd::Finished;
   return RunEnd::Error;  // "not ended"
 }
@@ -141,16 +180,25 @@ RunEnd PlantNode::run() {
   const auto wall_start = Clock::now();
   const RunEnd end = options_.realtime ? run_realtime() : run_lockstep();
   const double wall = seconds_since(wall_start);
-  char line[256];
+  char line[320];
   if (end == RunEnd::Fell) {
-    std::snprintf(line, sizeof line, "fell at t=%.3f s (root height %.3f m below %.2f m)", plant_.time(),
-                  plant_.link_pose(0).translation().z(), options_.fall_height);
+    const double z = plant_.link_pose(0).translation().z();
+    if (z < options_.fall_height)
+      std::snprintf(line, sizeof line, "fell at t=%.3f s (pelvis z %.3f m, below %.2f m)", plant_.time(), z,
+                    options_.fall_height);
+    else
+      std::snprintf(line, sizeof line, "fell at t=%.3f s: %s", plant_.time(), slide_message_.c_str());
+    end_message_ = line;
     publish_status(status_t::FATAL, "fell", line);
+  } else if (end == RunEnd::PeerSilent || end == RunEnd::Error) {
+    end_message_ = last_error_;
   }
   std::snprintf(line, sizeof line,
-                "%s at t=%.3f s after %.2f s wall (%.1fx real time), %lld commands rejected, %lld deadline misses",
+                "%s at t=%.3f s after %.2f s wall (%.1fx real time), %lld commands rejected, %lld deadline misses, "
+                "%lld states re-sent",
                 to_string(end), plant_.time(), wall, plant_.time() / std::max(wall, 1e-9), rejected_,
-                deadline_misses_);
+                deadline_misses_, timing_.states_resent);
+  if (end_message_.empty()) end_message_ = line;
   const bool ok = end == RunEnd::Finished || end == RunEnd::Stopped;
   publish_status(ok ? status_t::OK : status_t::FATAL, "end", line);  // prints when not ok
   if (ok && !options_.quiet) std::fprintf(stderr, "hallux-plant: %s\n", line);
@@ -165,21 +213,29 @@ RunEnd PlantNode::run_lockstep() {
     publish_state();
     have_command_ = false;
     auto waiting_since = Clock::now(), last_send = waiting_since;
-    while (!have_command_ || paused_) {
+    while (!inputs_ready() || paused_) {
       if (stop_requested_ || stop_from_bus_) return RunEnd::Stopped;
       lcm_.handleTimeout(static_cast<int>(options_.resend_after * 1000));
       if (paused_) waiting_since = Clock::now();
-      if (have_command_ && !paused_) break;
+      if (inputs_ready() && !paused_) break;
       if (seconds_since(waiting_since) > options_.peer_timeout) {
-        publish_status(status_t::FATAL, "peer_silent",
-                       "no valid JOINT_COMMAND for tick " + std::to_string(plant_.tick()) + " in " +
-                           seconds_text(options_.peer_timeout) +
-                           ": is the controller running on the same --lcm-url?" +
-                           (last_error_.empty() ? "" : " Last rejection: " + last_error_));
+        if (!have_command_)
+          publish_status(status_t::FATAL, "peer_silent",
+                         "no valid JOINT_COMMAND for tick " + std::to_string(plant_.tick()) + " in " +
+                             seconds_text(options_.peer_timeout) +
+                             ": is the controller running on the same --lcm-url?" +
+                             (last_error_.empty() ? "" : " Last rejection: " + last_error_));
+        else
+          publish_status(status_t::FATAL, "peer_silent",
+                         "no WALKING_PLAN for tick " + std::to_string(plant_.tick()) + " in " +
+                             seconds_text(options_.peer_timeout) +
+                             ": is the planner running on the same --lcm-url? (the plant waits for it: "
+                             "--wait-for-plan)");
         return RunEnd::PeerSilent;
       }
       if (seconds_since(last_send) > options_.resend_after) {  // the peer may have missed it
         publish_state();
+        ++timing_.states_resent;
         last_send = Clock::now();
       }
     }

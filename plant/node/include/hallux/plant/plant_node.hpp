@@ -2,18 +2,40 @@
 // hallux-plant's loop on an LCM bus: publish ROBOT_STATE for tick k, take
 // JOINT_COMMAND for tick k, integrate, repeat.  Works on any LCM provider
 // (udpm between processes, memq:// inside one process).
+//
+// With a planner on the bus (wait_for_plan) lockstep also waits for
+// WALKING_PLAN(k) before stepping tick k.  Then state k+1 leaves only after
+// plan k has been delivered, so the controller, which answers state k+1 with
+// the newest plan it has handled, always uses plan k, in one process and across
+// processes alike (a loopback multicast datagram reaches every listener before
+// the sender's next one).  Without it a slow planner could make the
+// controller answer with plan k-1 and the run would depend on timing.
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <Eigen/Core>
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "hallux/joint_command_t.hpp"
 #include "hallux/plant/command_check.hpp"
 #include "hallux/plant/plant.hpp"
+#include "hallux/plant/slide_watch.hpp"
 #include "hallux/sim_control_t.hpp"
+#include "hallux/walking_plan_t.hpp"
 
 namespace hallux::plant {
+
+// A push the plant applies by itself at a given time (deterministic, unlike
+// a SIM_CONTROL push whose arrival tick depends on the sender).
+struct ScheduledPush {
+  double time = 0.0;                  // s of simulated time; applied before the tick that starts there
+  std::string body;                   // URDF link; empty = the root (pelvis)
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N, world axes
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // m, body frame
+  double duration = 0.1;              // s
+};
 
 struct PlantNodeOptions {
   bool realtime = false;            // false: lockstep (deterministic)
@@ -26,7 +48,18 @@ struct PlantNodeOptions {
   std::string command_channel = "JOINT_COMMAND";
   std::string control_channel = "SIM_CONTROL";
   std::string status_channel = "STATUS";
+  std::string plan_channel = "WALKING_PLAN";
+  bool wait_for_plan = false;       // lockstep: step tick k only after WALKING_PLAN(k) too (see above)
+  double slide_limit = 0.05;        // m a foot in planned support may slide before the run ends as a fall; <= 0 off
+  std::vector<ScheduledPush> pushes;
   bool quiet = false;               // no progress lines on stderr
+};
+
+// Wall time spent by the node, for benchmarks and the walk runner.
+struct PlantNodeTiming {
+  double step_seconds = 0.0;        // integrating (Plant::step)
+  double state_seconds = 0.0;       // building and publishing ROBOT_STATE
+  long long states_resent = 0;      // lockstep: states published again after resend_after
 };
 
 // Why a run ended; the process exit code is the enum value.
@@ -44,10 +77,20 @@ class PlantNode {
   long long rejected_commands() const { return rejected_; }
   long long deadline_misses() const { return deadline_misses_; }
   const std::string& last_error() const { return last_error_; }
+  // Why the run ended, one line: "fell at t=... s (pelvis z ... m, below ... m)",
+  // "foot slid ... m at t=...", "peer silent ...", "finished at t=...".
+  const std::string& end_message() const { return end_message_; }
+  const PlantNodeTiming& timing() const { return timing_; }
+  double max_slide() const { return slide_.max_slide(); }
+  // walking_plan_t.support of the newest plan (-1 before any).
+  int plan_support() const { return plan_support_; }
 
  private:
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const joint_command_t* cmd);
   void on_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* msg);
+  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* msg);
+  bool inputs_ready() const;
+  void apply_scheduled_pushes();
   void publish_state();
   void publish_status(int8_t level, const std::string& code, const std::string& message);
   bool step_with_command();
@@ -62,6 +105,7 @@ class PlantNode {
   CommandChecker checker_;
   lcm::Subscription* command_sub_ = nullptr;
   lcm::Subscription* control_sub_ = nullptr;
+  lcm::Subscription* plan_sub_ = nullptr;
   joint_command_t command_;        // latest valid command
   bool have_command_ = false;      // a valid command for the current tick (lockstep) / ever (realtime)
   long long rejected_ = 0;
@@ -69,6 +113,13 @@ class PlantNode {
   bool paused_ = false;
   bool stop_from_bus_ = false;
   std::string last_error_;
+  std::string end_message_;
+  std::string slide_message_;      // set when a support foot slid too far
+  std::vector<int> push_links_;    // per scheduled push
+  SlideWatch slide_;
+  int64_t plan_tick_ = -1;         // tick of the newest WALKING_PLAN
+  int plan_support_ = -1;
+  PlantNodeTiming timing_;
   std::atomic<bool> stop_requested_{false};
 };
 
