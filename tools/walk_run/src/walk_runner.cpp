@@ -115,6 +115,9 @@ WalkResult run_walk(const WalkOptions& options) {
   if (options.on_running) options.on_running(&plant_node);
   result.plant_end = plant_node.run();
   if (options.on_running) options.on_running(nullptr);
+  // Deliver what the plant published last (its "end" STATUS) to the nodes and the log.
+  while (lcm.handleTimeout(0) > 0) {
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   result.end_time = plant.time();
@@ -142,7 +145,7 @@ WalkResult run_walk(const WalkOptions& options) {
     case plant::RunEnd::Finished:
       result.end = WalkEnd::Completed;
       std::snprintf(line, sizeof line,
-                    "completed at t=%.3f s (plan ends %.3f s, %d steps): feet %.3f / %.3f m from the planned final "
+                    "t=%.3f s (plan ends %.3f s, %d steps): feet %.3f / %.3f m from the planned final "
                     "footholds, pelvis z %.3f m",
                     result.end_time, result.plan_end_time, result.planned_steps, result.foot_error(0),
                     result.foot_error(1), result.base.translation().z());

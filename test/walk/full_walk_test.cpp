@@ -1,0 +1,62 @@
+// The paper's experiment, in one process: both models walk the 5 steps of
+// 0.5 m and the closing step without falling, and end within 5 cm of the
+// planned final footholds with the feet together.
+//
+// Gated: it fails until the controller walks (issue 5), so it runs only with
+// HALLUX_WALK_TESTS=1 (ctest label "walk": HALLUX_WALK_TESTS=1 ctest -L walk).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "hallux/walk/walk_runner.hpp"
+
+namespace hallux {
+namespace {
+
+constexpr double kFinalTolerance = 0.05;  // m
+
+bool enabled() {
+  const char* v = std::getenv("HALLUX_WALK_TESTS");
+  return v && std::string(v) == "1";
+}
+
+// Lift-offs seen in the records: a foot with neither its sole nor its toe
+// link in contact for more than 0.1 s after having stood.
+int swings(const std::vector<walk::TickRecord>& records, int side) {
+  int count = 0, airborne_ticks = 0;
+  for (const walk::TickRecord& r : records) {
+    const bool down = r.foot_contact[side] || r.toe_contact[side];
+    airborne_ticks = down ? 0 : airborne_ticks + 1;
+    if (airborne_ticks == 100) ++count;
+  }
+  return count;
+}
+
+class FullWalk : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FullWalk, CompletesThePaperWalkAndEndsWithTheFeetTogetherWherePlanned) {
+  if (!enabled()) GTEST_SKIP() << "set HALLUX_WALK_TESTS=1 to run the full walk (fails until the controller walks)";
+  walk::WalkOptions o;
+  o.model = GetParam();
+  const walk::WalkResult r = walk::run_walk(o);
+  ASSERT_EQ(r.end, walk::WalkEnd::Completed) << o.model << ": " << r.message;
+  EXPECT_GE(r.end_time, r.plan_end_time + 1.0) << "ran past the plan's end";
+  EXPECT_EQ(r.planned_steps, 6) << "5 steps and the closing step";
+  // 3 left steps (1, 3, 5) and 3 right ones (2, 4, closing).
+  EXPECT_EQ(swings(r.records, 0), 3) << o.model;
+  EXPECT_EQ(swings(r.records, 1), 3) << o.model;
+  EXPECT_LT(r.final_position_error(), kFinalTolerance) << o.model << ": " << r.message;
+  for (int side = 0; side < 2; ++side)
+    EXPECT_LT(r.foot_error(side), kFinalTolerance) << o.model << " side " << side << ": " << r.message;
+  // Feet together: side by side (the closing step), at the planned width.
+  EXPECT_LT(std::abs(r.feet[0].position.x() - r.feet[1].position.x()), kFinalTolerance) << o.model;
+  const double width = (r.planned_final[0].xy() - r.planned_final[1].xy()).norm();
+  EXPECT_NEAR((r.feet[0].xy() - r.feet[1].xy()).norm(), width, kFinalTolerance) << o.model;
+  EXPECT_GT(r.base.translation().z(), 0.7) << o.model << ": standing at the end";
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, FullWalk, ::testing::Values("toe", "flat"));
+
+}  // namespace
+}  // namespace hallux

@@ -1,0 +1,51 @@
+#pragma once
+// Helpers for the walk tests: run tools/hallux, read files.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+
+namespace hallux::test {
+
+namespace fs = std::filesystem;
+
+// A fresh directory for one test's files.
+inline fs::path scratch_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hallux-walk-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+inline std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a shell command; returns (exit code, stdout + stderr).
+inline std::pair<int, std::string> run_command(const std::string& cmd) {
+  std::string out;
+  FILE* pipe = ::popen((cmd + " 2>&1").c_str(), "r");
+  char buf[512];
+  while (pipe && std::fgets(buf, sizeof buf, pipe)) out += buf;
+  const int rc = pipe ? ::pclose(pipe) : -1;
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+// tools/hallux with the built programs, a private namespace and quiet processes.
+inline std::string launcher(const std::string& model, double duration, const fs::path& dir,
+                            const std::string& plant_args, const std::string& extra = "") {
+  return std::string(HALLUX_SOURCE_DIR) + "/tools/hallux --bin " + HALLUX_BINARY_DIR + "/bin --model " + model +
+         " --duration " + std::to_string(duration) + " --log-dir " + dir.string() + " --log-name run.lcmlog " +
+         extra + " --plant-args '--quiet " + plant_args + "' plant planner controller";
+}
+
+}  // namespace hallux::test
