@@ -194,10 +194,10 @@ RunEnd PlantNode::run() {
     end_message_ = last_error_;
   }
   std::snprintf(line, sizeof line,
-                "%s at t=%.3f s after %.2f s wall (%.1fx real time), %lld commands rejected, %lld deadline misses, "
-                "%lld states re-sent",
-                to_string(end), plant_.time(), wall, plant_.time() / std::max(wall, 1e-9), rejected_,
-                deadline_misses_, timing_.states_resent);
+                "%s at t=%.3f s after %.2f s wall (%.1fx real time; integrating %.2f s, states %.2f s), "
+                "%lld commands rejected, %lld deadline misses, %lld states re-sent",
+                to_string(end), plant_.time(), wall, plant_.time() / std::max(wall, 1e-9), timing_.step_seconds,
+                timing_.state_seconds, rejected_, deadline_misses_, timing_.states_resent);
   if (end_message_.empty()) end_message_ = line;
   const bool ok = end == RunEnd::Finished || end == RunEnd::Stopped;
   publish_status(ok ? status_t::OK : status_t::FATAL, "end", line);  // prints when not ok
