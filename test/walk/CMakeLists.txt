@@ -1,6 +1,6 @@
 # The walk's plumbing: the in-process runner, its match with the three
 # processes, falls.  They start real processes (tools/hallux, private network namespace).
-hallux_gtest(walk_run_tests SOURCES runner_test.cpp lockstep_match_test.cpp fall_test.cpp slide_watch_test.cpp
+hallux_gtest(walk_run_tests SOURCES runner_test.cpp lockstep_match_test.cpp fall_test.cpp slide_watch_test.cpp realtime_test.cpp
              LIBS hallux_walk_run LABELS "walk_run;integration")
 add_dependencies(walk_run_tests hallux-plant hallux-planner hallux-controller hallux-log-summary)
 # The paper's full walk; skipped unless HALLUX_WALK_TESTS=1 (fails until the controller walks).

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers for the walk tests: run tools/hallux, read files.
 
+#include <lcm/lcm-cpp.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <utility>
+
+#include "hallux/status_t.hpp"
 
 namespace hallux::test {
 
@@ -46,6 +49,20 @@ inline std::string launcher(const std::string& model, double duration, const fs:
   return std::string(HALLUX_SOURCE_DIR) + "/tools/hallux --bin " + HALLUX_BINARY_DIR + "/bin --model " + model +
          " --duration " + std::to_string(duration) + " --log-dir " + dir.string() + " --log-name run.lcmlog " +
          extra + " --plant-args '--quiet " + plant_args + "' plant planner controller";
+}
+
+// The plant's "end" STATUS message in a log ("" when there is none).
+inline std::string plant_end_message(const std::string& log_path) {
+  lcm::LogFile log(log_path, "r");
+  std::string message;
+  while (log.good()) {
+    const lcm::LogEvent* e = log.readNextEvent();
+    if (!e) break;
+    if (e->channel != "STATUS") continue;
+    status_t s;
+    if (s.decode(e->data, 0, e->datalen) > 0 && s.process == "hallux-plant" && s.code == "end") message = s.message;
+  }
+  return message;
 }
 
 }  // namespace hallux::test
