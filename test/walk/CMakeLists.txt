@@ -2,6 +2,6 @@
 # processes, falls.  They start real processes (tools/hallux, private network namespace).
 hallux_gtest(walk_run_tests SOURCES runner_test.cpp lockstep_match_test.cpp fall_test.cpp slide_watch_test.cpp realtime_test.cpp
              LIBS hallux_walk_run LABELS "walk_run;integration")
-add_dependencies(walk_run_tests hallux-plant hallux-planner hallux-controller hallux-log-summary)
+add_dependencies(walk_run_tests hallux-plant hallux-planner hallux-controller hallux-log-summary hallux-logger)
 # The paper's full walk; skipped unless HALLUX_WALK_TESTS=1 (fails until the controller walks).
 hallux_gtest(walk_full_tests SOURCES full_walk_test.cpp LIBS hallux_walk_run LABELS walk)

@@ -104,8 +104,8 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
   std::stringstream text;
   text << in.rdbuf();
   const std::string output = text.str();
-  // hallux-plant's end line: "<end> at t=T s after W s wall (Rx real time; integrating I s, states S s)"
-  const std::regex end_line(R"(hallux-plant: (\w[\w ]*) at t=([0-9.]+) s after ([0-9.]+) s wall \(([0-9.]+)x real time; integrating ([0-9.]+) s, states ([0-9.]+) s\))");
+  // hallux-plant's end line: "<end> at t=T s after W s wall (Rx real time; integrating I s, states S s, publishing P s)"
+  const std::regex end_line(R"(hallux-plant: (\w[\w ]*) at t=([0-9.]+) s after ([0-9.]+) s wall \(([0-9.]+)x real time; integrating ([0-9.]+) s, states ([0-9.]+) s, publishing ([0-9.]+) s\))");
   std::smatch m;
   std::printf("three processes (udpm in a private namespace, lockstep%s): exit %d\n", log ? ", lcm-logger" : "", rc);
   if (!std::regex_search(output, m, end_line)) {
@@ -122,9 +122,10 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
               "%.0f ticks/s, %.0f us per tick\n",
               m[1].str().c_str(), t, wall, launcher_wall, t / std::max(wall, 1e-9), t * 1000 / std::max(wall, 1e-9),
               wall / std::max(t * 1000, 1.0) * 1e6);
-  std::printf("  plant %.1f %% (its own clock), CPU of planner %.1f %%, controller %.1f %%%s; the rest, %.1f %% "
-              "(wall - plant - controller: messaging and waking up; the planner runs beside the controller)\n",
-              plant * w, planner * w, controller * w,
+  std::printf("  plant %.1f %% (its own clock; publishing ROBOT_STATE another %.1f %%), CPU of planner %.1f %%, "
+              "controller %.1f %%%s; the rest, %.1f %% (wall - plant - controller: messaging, waking up, waiting "
+              "for the CPU; the planner runs beside the controller)\n",
+              plant * w, std::stod(m[7]) * w, planner * w, controller * w,
               log ? (", lcm-logger " + std::to_string(static_cast<int>(logger * w + 0.5)) + " %").c_str() : "",
               std::max(0.0, 100.0 - (plant + controller) * w));
   fs::remove_all(dir);

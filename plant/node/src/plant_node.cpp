@@ -146,8 +146,10 @@ void PlantNode::publish_state() {
   const auto t0 = Clock::now();
   robot_state_t msg;
   plant_.fill_state(msg);
+  const auto t1 = Clock::now();
+  timing_.state_seconds += std::chrono::duration<double>(t1 - t0).count();
   lcm_.publish(options_.state_channel, &msg);
-  timing_.state_seconds += seconds_since(t0);
+  timing_.publish_seconds += seconds_since(t1);
 }
 
 bool PlantNode::step_with_command() {
@@ -194,10 +196,10 @@ RunEnd PlantNode::run() {
     end_message_ = last_error_;
   }
   std::snprintf(line, sizeof line,
-                "%s at t=%.3f s after %.2f s wall (%.1fx real time; integrating %.2f s, states %.2f s), "
-                "%lld commands rejected, %lld deadline misses, %lld states re-sent",
+                "%s at t=%.3f s after %.2f s wall (%.1fx real time; integrating %.2f s, states %.2f s, "
+                "publishing %.2f s), %lld commands rejected, %lld deadline misses, %lld states re-sent",
                 to_string(end), plant_.time(), wall, plant_.time() / std::max(wall, 1e-9), timing_.step_seconds,
-                timing_.state_seconds, rejected_, deadline_misses_, timing_.states_resent);
+                timing_.state_seconds, timing_.publish_seconds, rejected_, deadline_misses_, timing_.states_resent);
   if (end_message_.empty()) end_message_ = line;
   const bool ok = end == RunEnd::Finished || end == RunEnd::Stopped;
   publish_status(ok ? status_t::OK : status_t::FATAL, "end", line);  // prints when not ok

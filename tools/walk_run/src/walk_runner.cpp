@@ -132,7 +132,7 @@ WalkResult run_walk(const WalkOptions& options) {
 
   WalkTiming& t = result.timing;
   t.wall = wall;
-  t.plant = plant_node.timing().step_seconds + plant_node.timing().state_seconds;
+  t.plant = plant_node.timing().step_seconds + plant_node.timing().state_seconds;  // publishing is messaging
   t.planner = planner_clock.seconds();
   t.controller = controller_clock.seconds();
   t.recording = recorder.seconds() + (log ? log->seconds() : 0.0);

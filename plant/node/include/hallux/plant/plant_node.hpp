@@ -58,7 +58,8 @@ struct PlantNodeOptions {
 // Wall time spent by the node, for benchmarks and the walk runner.
 struct PlantNodeTiming {
   double step_seconds = 0.0;        // integrating (Plant::step)
-  double state_seconds = 0.0;       // building and publishing ROBOT_STATE
+  double state_seconds = 0.0;       // building ROBOT_STATE
+  double publish_seconds = 0.0;     // publishing it (over udpm this includes waking the receivers)
   long long states_resent = 0;      // lockstep: states published again after resend_after
 };
 
