@@ -5,3 +5,4 @@ hallux_gtest(walk_run_tests SOURCES runner_test.cpp lockstep_match_test.cpp fall
 add_dependencies(walk_run_tests hallux-plant hallux-planner hallux-controller hallux-log-summary hallux-logger)
 # The paper's full walk; skipped unless HALLUX_WALK_TESTS=1 (fails until the controller walks).
 hallux_gtest(walk_full_tests SOURCES full_walk_test.cpp LIBS hallux_walk_run LABELS walk)
+add_dependencies(walk_full_tests hallux-plant hallux-planner hallux-controller hallux-logger)

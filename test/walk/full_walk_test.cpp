@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hallux/walk/walk_runner.hpp"
+#include "walk_test_support.hpp"
 
 namespace hallux {
 namespace {
@@ -54,6 +55,24 @@ TEST_P(FullWalk, CompletesThePaperWalkAndEndsWithTheFeetTogetherWherePlanned) {
   const double width = (r.planned_final[0].xy() - r.planned_final[1].xy()).norm();
   EXPECT_NEAR((r.feet[0].xy() - r.feet[1].xy()).norm(), width, kFinalTolerance) << o.model;
   EXPECT_GT(r.base.translation().z(), 0.7) << o.model << ": standing at the end";
+}
+
+// The whole walk as three processes (tools/hallux) ends in the state the
+// in-process runner ends in, to the last bit.
+TEST_P(FullWalk, ThreeProcessesEndInTheSameStateAsOneProcess) {
+  if (!enabled()) GTEST_SKIP() << "set HALLUX_WALK_TESTS=1 to run the full walk (fails until the controller walks)";
+  const test::fs::path dir = test::scratch_dir("full-" + GetParam());
+  walk::WalkOptions o;
+  o.model = GetParam();
+  o.record_ticks = false;
+  o.final_state_path = (dir / "in-process.txt").string();
+  const walk::WalkResult r = walk::run_walk(o);
+  ASSERT_EQ(r.end, walk::WalkEnd::Completed) << o.model << ": " << r.message;
+  const auto [rc, out] = test::run_command(test::launcher(
+      o.model, r.duration, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string()));
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_EQ(test::read_text(dir / "in-process.txt"), test::read_text(dir / "processes.txt"));
+  test::fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, FullWalk, ::testing::Values("toe", "flat"));
