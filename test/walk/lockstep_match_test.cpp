@@ -68,7 +68,7 @@ TEST_P(LockstepMatch, InProcessAndThreeProcessesEndInTheSameState) {
   EXPECT_EQ(r.timing.ticks, 2500);
 
   const auto [rc, out] = test::run_command(
-      test::launcher(model, kSeconds, dir, "--final-state " + (dir / "processes.txt").string()));
+      test::launcher(model, kSeconds, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string()));
   ASSERT_EQ(rc, 0) << out;
 
   const std::string in_process = test::read_text(dir / "in-process.txt");

@@ -44,11 +44,14 @@ inline std::pair<int, std::string> run_command(const std::string& cmd) {
 }
 
 // tools/hallux with the built programs, a private namespace and quiet processes.
+// States are re-sent only after 1 s without an answer (loopback drops nothing):
+// hallux-controller computes a re-sent state again, which would make the run
+// depend on a stall of more than the default 50 ms on a busy machine.
 inline std::string launcher(const std::string& model, double duration, const fs::path& dir,
                             const std::string& plant_args, const std::string& extra = "") {
   return std::string(HALLUX_SOURCE_DIR) + "/tools/hallux --bin " + HALLUX_BINARY_DIR + "/bin --model " + model +
          " --duration " + std::to_string(duration) + " --log-dir " + dir.string() + " --log-name run.lcmlog " +
-         extra + " --plant-args '--quiet " + plant_args + "' plant planner controller";
+         extra + " --plant-args '--quiet --resend-after 1 " + plant_args + "' plant planner controller";
 }
 
 // The plant's "end" STATUS message in a log ("" when there is none).

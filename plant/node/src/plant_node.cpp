@@ -116,6 +116,7 @@ void PlantNode::on_control(const lcm::ReceiveBuffer*, const std::string&, const 
     case sim_control_t::RESET:
       plant_.reset(initial_);
       have_command_ = false;
+      plan_tick_ = -1;  // tick 0 again: wait for its plan
       slide_.reset();
       break;
     case sim_control_t::PAUSE: paused_ = true; break;
