@@ -23,7 +23,7 @@ TEST(WalkFall, ImpossiblePushInProcessEndsAsFell) {
   o.duration = 5.0;
   o.pushes = {impossible_push()};
   const walk::WalkResult r = walk::run_walk(o);
-  EXPECT_EQ(r.end, walk::WalkEnd::Fell) << r.message;
+  EXPECT_STREQ(walk::to_string(r.end), "fell") << r.message;
   EXPECT_EQ(walk::exit_code(r), 3);
   EXPECT_EQ(r.message.rfind("fell at t=", 0), 0u) << r.message;
   EXPECT_GT(r.end_time, 0.5);

@@ -41,7 +41,7 @@ TEST_P(FullWalk, CompletesThePaperWalkAndEndsWithTheFeetTogetherWherePlanned) {
   walk::WalkOptions o;
   o.model = GetParam();
   const walk::WalkResult r = walk::run_walk(o);
-  ASSERT_EQ(r.end, walk::WalkEnd::Completed) << o.model << ": " << r.message;
+  ASSERT_STREQ(walk::to_string(r.end), "completed") << o.model << ": " << r.message;
   EXPECT_GE(r.end_time, r.plan_end_time + 1.0) << "ran past the plan's end";
   EXPECT_EQ(r.planned_steps, 6) << "5 steps and the closing step";
   // 3 left steps (1, 3, 5) and 3 right ones (2, 4, closing).
@@ -67,7 +67,7 @@ TEST_P(FullWalk, ThreeProcessesEndInTheSameStateAsOneProcess) {
   o.record_ticks = false;
   o.final_state_path = (dir / "in-process.txt").string();
   const walk::WalkResult r = walk::run_walk(o);
-  ASSERT_EQ(r.end, walk::WalkEnd::Completed) << o.model << ": " << r.message;
+  ASSERT_STREQ(walk::to_string(r.end), "completed") << o.model << ": " << r.message;
   const auto [rc, out] = test::run_command(test::launcher(
       o.model, r.duration, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string()));
   ASSERT_EQ(rc, 0) << out;

@@ -64,7 +64,7 @@ TEST_P(LockstepMatch, InProcessAndThreeProcessesEndInTheSameState) {
   o.final_state_path = (dir / "in-process.txt").string();
   o.log_path = (dir / "in-process.lcmlog").string();
   const walk::WalkResult r = walk::run_walk(o);
-  ASSERT_EQ(r.end, walk::WalkEnd::Completed) << r.message;
+  ASSERT_STREQ(walk::to_string(r.end), "completed") << r.message;
   EXPECT_EQ(r.timing.ticks, 2500);
 
   const auto [rc, out] = test::run_command(
@@ -91,6 +91,30 @@ TEST_P(LockstepMatch, InProcessAndThreeProcessesEndInTheSameState) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, LockstepMatch, ::testing::Values("flat", "toe"));
+
+// tools/hallux --toe-stiffness/--toe-damping reach plant and controller alike,
+// as WalkOptions' do: the same state, and not the one of the default spring.
+TEST(LockstepMatchToe, ToeSpringOptionsReachPlantAndControllerAlike) {
+  const test::fs::path dir = test::scratch_dir("spring");
+  walk::WalkOptions o;
+  o.model = "toe";
+  o.duration = 0.5;
+  o.record_ticks = false;
+  o.final_state_path = (dir / "default.txt").string();
+  walk::run_walk(o);
+  o.toe_stiffness = 200.0;
+  o.toe_damping = 0.4;
+  o.final_state_path = (dir / "soft.txt").string();
+  walk::run_walk(o);
+  const auto [rc, out] = test::run_command(test::launcher(
+      "toe", 0.5, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string(),
+      "--no-log --toe-stiffness 200 --toe-damping 0.4"));
+  ASSERT_EQ(rc, 0) << out;
+  const std::string soft = test::read_text(dir / "soft.txt");
+  EXPECT_EQ(soft, test::read_text(dir / "processes.txt"));
+  EXPECT_NE(soft, test::read_text(dir / "default.txt")) << "the spring must make a difference";
+  test::fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace hallux

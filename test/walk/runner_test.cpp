@@ -26,7 +26,7 @@ TEST(WalkRunner, RecordsEveryTickWithItsSupportAndTheWeightOnTheFeet) {
   walk::WalkOptions o = standing_start("toe", 1.0);
   o.log_path = (dir / "walk.lcmlog").string();
   const walk::WalkResult r = walk::run_walk(o);
-  ASSERT_EQ(r.end, walk::WalkEnd::Completed) << r.message;
+  ASSERT_STREQ(walk::to_string(r.end), "completed") << r.message;
   ASSERT_EQ(r.records.size(), 1000u);
   const double weight = 147.674 * 9.81;
   for (const walk::TickRecord& rec : r.records) {
@@ -60,7 +60,7 @@ TEST(WalkRunner, RecordsEveryTickWithItsSupportAndTheWeightOnTheFeet) {
 
 TEST(WalkRunner, ReportsThePlansFootholdsAndWhereTheFeetAre) {
   const walk::WalkResult r = walk::run_walk(standing_start("flat", 0.3));
-  ASSERT_EQ(r.end, walk::WalkEnd::Completed) << r.message;
+  ASSERT_STREQ(walk::to_string(r.end), "completed") << r.message;
   EXPECT_EQ(r.planned_steps, 6);
   // 5 steps of 0.5 m from feet side by side, then the closing step beside the last.
   for (int side = 0; side < 2; ++side) {
