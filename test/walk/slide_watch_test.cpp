@@ -61,6 +61,18 @@ TEST(SlideWatch, AFootOutOfSupportMayMoveAndIsAnchoredAgain) {
   EXPECT_NE(right.update(s.plant, kRightSingle).find("right foot"), std::string::npos);
 }
 
+TEST(SlideWatch, AFootOffTheGroundIsNotSliding) {
+  Standing s;
+  plant::SlideWatch watch(s.robot, 0.05);
+  s.plant.reset(s.shifted(0.0, 0.0));
+  watch.update(s.plant, kStanding);
+  // Lifted 5 cm (no load) and carried 10 cm on while the plan still says support.
+  model::RobotPose up = s.shifted(0.10, 0.0);
+  up.base.translation().z() += 0.05;
+  s.plant.reset(up);
+  EXPECT_EQ(watch.update(s.plant, kStanding), "");
+}
+
 TEST(SlideWatch, RollingAboutTheFrontEdgeIsNoSlide) {
   Standing s;
   plant::SlideWatch watch(s.robot, 0.01);

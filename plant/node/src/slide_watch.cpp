@@ -6,7 +6,8 @@
 
 namespace hallux::plant {
 
-SlideWatch::SlideWatch(const model::RobotModel& model, double limit) : model_(model), limit_(limit) {
+SlideWatch::SlideWatch(const model::RobotModel& model, double limit, double load_fraction)
+    : model_(model), limit_(limit), load_fraction_(load_fraction) {
   for (int i = 0; i < static_cast<int>(model.contacts.size()); ++i) feet_[model.contacts[i].foot].points.push_back(i);
 }
 
@@ -23,21 +24,22 @@ Eigen::Vector2d SlideWatch::point_xy(const Plant& plant, int contact) const {
 std::string SlideWatch::update(const Plant& plant, int support) {
   if (limit_ <= 0) return "";
   const bool in_support[2] = {support == 0 || support == 1 || support == 3, support == 0 || support == 2 || support == 3};
-  FootWrenches wrenches;
-  bool have_wrenches = false;
+  if (!in_support[0] && !in_support[1]) {
+    for (Foot& f : feet_) f.anchored = false;
+    return "";
+  }
+  const FootWrenches wrenches = plant.foot_wrenches();
+  const double threshold = load_fraction_ * model_.total_mass() * plant.options().gravity;
   for (int side = 0; side < 2; ++side) {
     Foot& f = feet_[side];
     if (!in_support[side] || f.points.empty()) {
       f.anchored = false;
       continue;
     }
+    // Only a foot that carries load is measured: one lifting off a little
+    // before the plan's swing starts, dragging its toe, is not sliding.
+    if (wrenches.foot[side][2] <= threshold && wrenches.toe[side][2] <= threshold) continue;
     if (!f.anchored) {
-      if (!have_wrenches) {  // only while some foot waits for its anchor
-        wrenches = plant.foot_wrenches();
-        have_wrenches = true;
-      }
-      const double threshold = plant.options().contact.contact_threshold;
-      if (wrenches.foot[side][2] <= threshold && wrenches.toe[side][2] <= threshold) continue;
       f.anchor.clear();
       for (int p : f.points) f.anchor.push_back(point_xy(plant, p));
       f.anchored = true;

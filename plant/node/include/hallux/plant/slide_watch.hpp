@@ -4,8 +4,11 @@
 // support and in measured contact; its slide is the *smallest* horizontal
 // displacement of any of its sole points since then.  A foot rolling over its
 // heel, its toe link or the front edge of its sole keeps some point still; a
-// foot that slides moves them all.  The anchor is dropped when the plan stops
-// counting the foot as support (it swings).
+// foot that slides moves them all.  It is measured only while it carries at
+// least load_fraction of the robot's weight (seen: a toe-model foot dragged
+// 5.4 cm in the last ms before the plan's swing, under a few newtons, in a walk
+// that then completed), and the anchor is dropped when the plan stops
+// counting the foot as support.
 
 #include <Eigen/Core>
 #include <string>
@@ -18,7 +21,7 @@ namespace hallux::plant {
 class SlideWatch {
  public:
   // limit in m; <= 0 never reports.
-  SlideWatch(const model::RobotModel& model, double limit);
+  SlideWatch(const model::RobotModel& model, double limit, double load_fraction = 0.1);
 
   // `support` is walking_plan_t.support (0 double, 1 left, 2 right, 3
   // standing; anything else: no foot in support).  Returns "" or why the
@@ -38,6 +41,7 @@ class SlideWatch {
 
   const model::RobotModel& model_;
   double limit_;
+  double load_fraction_;
   Foot feet_[2];
   double max_slide_ = 0.0;
 };
