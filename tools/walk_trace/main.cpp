@@ -17,6 +17,7 @@
 #include "hallux/plant/plant.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/walking_plan_t.hpp"
+#include "tick_timing.hpp"
 
 int main(int argc, char** argv) {
   using namespace hallux;
@@ -50,7 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--w-posture", copt.w_posture, "")->capture_default_str();
   app.add_option("--w-pelvis", copt.w_pelvis, "")->capture_default_str();
   app.add_option("--knee-straight", copt.knee.knee[1], "rad")->capture_default_str();
-  bool no_toe_off = false, implicit_toe = false;
+  bool no_toe_off = false, implicit_toe = false, timing = false;
+  app.add_flag("--timing", timing, "print controller tick time p50/p99 by part at the end");
   double integrator_step = 0.0;
   app.add_flag("--no-toe-off", no_toe_off, "never roll onto the toes / front edge");
   app.add_flag("--implicit-toe", implicit_toe, "plant: semi-implicit toe stepping");
@@ -97,6 +99,7 @@ int main(int argc, char** argv) {
   std::string err;
   const long long ticks = static_cast<long long>(duration * 1000 + 0.5);
   int failures = 0;
+  tools::TickTiming timing_all, timing_walk;
   for (long long k = 0; k < ticks; ++k) {
     const double t = k * 1e-3;
     plant.fill_state(msg);
@@ -113,6 +116,8 @@ int main(int argc, char** argv) {
     wbc.set_walking_command(cmd);
     const controller::ControllerOutput& out = wbc.update(in);
     if (!out.qp_ok) ++failures;
+    timing_all.add(out);
+    if (out.walking) timing_walk.add(out);
     Eigen::VectorXd tau = out.tau;
     for (int j = 0; j < robot.num_joints(); ++j) tau[j] += out.kp[j] * (out.q_des[j] - in.q[j]) - out.kd[j] * in.qd[j];
     const plant::FootWrenches fw = plant.foot_wrenches();
@@ -169,5 +174,9 @@ int main(int argc, char** argv) {
   const Eigen::Vector3d fr = plant.link_pose(robot.foot_link[1]).translation();
   std::printf("end t %.2f: feet L (%.3f %.3f) R (%.3f %.3f), QP failures %d\n", duration, fl.x(), fl.y(), fr.x(), fr.y(),
               failures);
+  if (timing) {
+    timing_all.print("controller tick time, whole run");
+    timing_walk.print("controller tick time, while walking");
+  }
   return 0;
 }
