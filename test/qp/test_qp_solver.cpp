@@ -269,6 +269,52 @@ TEST(QpSolver, WarmStartOnPerturbedRandomProblem) {
   }
 }
 
+// Variables that H couples to nothing (the controller's contact multipliers,
+// only regularised) are factorised apart; the solution must be the one of
+// the same problem with a negligible coupling, which takes the dense path.
+TEST(QpSolver, UncoupledVariablesGiveTheDenseSolution) {
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    synthetic::RandomSpec spec;
+    spec.n = 40 + static_cast<int>(seed % 4) * 20;
+    spec.mi = static_cast<int>(seed % 3) * 4;
+    spec.n_lower = spec.n / 2 + static_cast<int>(seed % 5) * 4;
+    spec.n_upper = seed % 2 ? 5 : 0;
+    spec.seed = seed;
+    Eigen::VectorXd x0;
+    QpProblem p = synthetic::random_feasible_problem(spec, &x0);
+    // Every other variable from a seed-dependent offset loses its couplings
+    // (a principal submatrix plus a positive diagonal: still definite).
+    std::vector<int> loose;
+    for (int j = static_cast<int>(seed % 3); j < spec.n; j += 2) loose.push_back(j);
+    for (int j : loose) {
+      const double d = p.H(j, j);
+      p.H.row(j).setZero();
+      p.H.col(j).setZero();
+      p.H(j, j) = d;
+    }
+    QpProblem coupled = p;
+    for (int j : loose) {
+      const int k = (j + 1) % spec.n;
+      coupled.H(j, k) = coupled.H(k, j) = 1e-14 * std::sqrt(p.H(j, j) * p.H(k, k));
+    }
+    QpSolver solver, dense;
+    QpResult r, ref;
+    solver.solve(p, r);
+    expect_kkt(p, r, ("uncoupled seed " + std::to_string(seed)).c_str());
+    EXPECT_LE(r.objective, objective(p, x0) + 1e-9 * std::abs(objective(p, x0)));
+    ASSERT_EQ(dense.solve(coupled, ref), QpStatus::Optimal);
+    EXPECT_LT((r.x - ref.x).lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + inf_norm(ref.x))) << seed;
+    // Warm start from that solve on a moved gradient (dropped guesses included).
+    p.g += 1e-2 * p.g.norm() / std::sqrt(static_cast<double>(spec.n)) * Eigen::VectorXd::Ones(spec.n);
+    QpResult warm, cold;
+    solver.solve(p, warm);
+    expect_kkt(p, warm, ("uncoupled warm seed " + std::to_string(seed)).c_str());
+    QpSolver fresh;
+    ASSERT_EQ(fresh.solve(p, cold), QpStatus::Optimal);
+    EXPECT_LT((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + inf_norm(cold.x))) << seed;
+  }
+}
+
 TEST(QpSolver, WrongWarmStartStillOptimal) {
   synthetic::RandomSpec spec;
   spec.mi = 8;

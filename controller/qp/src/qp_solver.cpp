@@ -207,10 +207,12 @@ double QpSolver::householder_on_null_space() {
   v = d2;
   v[0] -= alpha;
   const double beta = 1.0 / (sigma * (sigma + std::abs(d0)));
-  auto J2 = J_.rightCols(m);
-  w_.noalias() = J2 * v;
-  w_ *= beta;
-  J2.noalias() -= w_ * v.transpose();
+  // Rows above row0_ of the null-space basis are zero (see row0_).
+  auto J2 = J_.bottomRightCorner(n_ - row0_, m);
+  auto w = w_.head(n_ - row0_);
+  w.noalias() = J2 * v;
+  w *= beta;
+  J2.noalias() -= w * v.transpose();
   d2.setZero();
   d2[0] = alpha;
   return alpha;
@@ -279,6 +281,7 @@ void QpSolver::drop_active(int k) {
       jb[i] = -s * va + c * vb;
     }
   }
+  row0_ = std::min(row0_, k);  // column q-1 of J, now in J2, may be non-zero from row k on
   in_active_[active_[k].id] = 0;
   active_.erase(active_.begin() + k);
   for (int j = k; j < q - 1; ++j) u_[j] = u_[j + 1];
@@ -328,24 +331,40 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
     if (!bound_taken_[j]) perm_.push_back(j);
   for (int c = 0; c < n; ++c) pos_[perm_[c]] = c;
 
-  if (nb == 0) {
-    factor_ = p.H;
-  } else {
-    for (int c = 0; c < n; ++c)
-      for (int r = 0; r <= c; ++r) factor_(r, c) = p.H(perm_[r], perm_[c]);
+  // A variable whose column of H has no off-diagonal entry (the controller's
+  // contact multipliers: only their regularisation touches them) has a
+  // diagonal column and row in U and in J, whatever the order; only the
+  // others are factorised, as one compact matrix.  Skips n^3 work on zeros.
+  dense_.clear();
+  for (int c = 0; c < n; ++c) {
+    const int j = perm_[c];
+    bool diagonal = true;
+    for (int i = 0; i < n && diagonal; ++i) diagonal = i == j || (p.H(i, j) == 0.0 && p.H(j, i) == 0.0);
+    if (!diagonal) dense_.push_back(c);
   }
+  const int m = static_cast<int>(dense_.size());
   double max_diag = 0.0;
   for (int j = 0; j < n; ++j) max_diag = std::max(max_diag, p.H(j, j));
+  for (int c = 0; c < n; ++c) {
+    const double pivot = p.H(perm_[c], perm_[c]);
+    if (!(pivot > 0.0)) {
+      fail(result, QpStatus::NotConvex, "H is not positive definite");
+      return false;
+    }
+  }
+  auto F = factor_.topLeftCorner(m, m);
+  for (int b = 0; b < m; ++b)
+    for (int a = 0; a <= b; ++a) F(a, b) = p.H(perm_[dense_[a]], perm_[dense_[b]]);
 
   // H = U U' from the last column backwards: column j of U is column j of H
   // minus the already known columns to its right (one matrix-vector product
   // per column; Eigen's blocked LLT is twice as slow at this size).
-  for (int j = n - 1; j >= 0; --j) {
-    const int t = n - 1 - j;
-    auto col = factor_.col(j).head(j + 1);
+  for (int j = m - 1; j >= 0; --j) {
+    const int t = m - 1 - j;
+    auto col = F.col(j).head(j + 1);
     if (t > 0) {
-      tmp_.head(t) = factor_.row(j).tail(t).transpose();
-      col.noalias() -= factor_.block(0, j + 1, j + 1, t) * tmp_.head(t);
+      tmp_.head(t) = F.row(j).tail(t).transpose();
+      col.noalias() -= F.block(0, j + 1, j + 1, t) * tmp_.head(t);
     }
     const double pivot = col[j];
     if (!(pivot > 0.0)) {
@@ -363,17 +382,28 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
   }
 
   // J = U^-T row by row: U' J = I gives J(i, 0:i) = -U(0:i, i)' J(0:i, 0:i)
-  // / U(i, i), a triangular matrix-vector product.
-  J_.setZero();
-  for (int i = 0; i < n; ++i) {
-    const double inv = 1.0 / factor_(i, i);
-    J_(i, i) = inv;
+  // / U(i, i), a triangular matrix-vector product; first on the compact
+  // dense part (in Jc), then scattered into J with the diagonal variables.
+  auto Jc = Jc_.topLeftCorner(m, m);
+  for (int i = 0; i < m; ++i) {
+    const double inv = 1.0 / F(i, i);
+    Jc(i, i) = inv;
     if (i > 0) {
-      tmp_.head(i).noalias() =
-          J_.topLeftCorner(i, i).transpose().triangularView<Eigen::Upper>() * factor_.col(i).head(i);
-      J_.row(i).head(i) = -inv * tmp_.head(i).transpose();
+      tmp_.head(i).noalias() = Jc.topLeftCorner(i, i).transpose().triangularView<Eigen::Upper>() * F.col(i).head(i);
+      Jc.row(i).head(i) = -inv * tmp_.head(i).transpose();
     }
   }
+  J_.setZero();
+  for (int c = 0; c < n; ++c) {
+    const double pivot = p.H(perm_[c], perm_[c]);
+    if (!(pivot > 1e-14 * max_diag)) {
+      fail(result, QpStatus::NotConvex, "H is singular to working precision");
+      return false;
+    }
+    J_(c, c) = 1.0 / std::sqrt(pivot);
+  }
+  for (int b = 0; b < m; ++b)
+    for (int a = b; a < m; ++a) J_(dense_[a], dense_[b]) = Jc(a, b);
 
   active_.clear();
   std::fill(in_active_.begin(), in_active_.end(), 0);
@@ -385,6 +415,7 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
     in_active_[id] = 1;
   }
   q_ = nb;
+  row0_ = nb;  // J lower triangular: its columns from nb on are zero above row nb
   return true;
 }
 
@@ -442,6 +473,7 @@ QpStatus QpSolver::solve(const QpProblem& p, QpResult& result) {
   J_.resize(n, n);
   R_.resize(n, n);
   factor_.resize(n, n);
+  Jc_.resize(n, n);
   x_.resize(n);
   g_.resize(n);
   u_.resize(n + 1);
@@ -457,6 +489,7 @@ QpStatus QpSolver::solve(const QpProblem& p, QpResult& result) {
   eq_res_.resize(me_);
   ineq_res_.resize(mi_);
   if (static_cast<int>(perm_.capacity()) < n) perm_.reserve(n);
+  if (static_cast<int>(dense_.capacity()) < n) dense_.reserve(n);
   pos_.resize(n);
   if (static_cast<int>(active_.capacity()) < n) active_.reserve(n);
   if (static_cast<int>(warm_bounds_.capacity()) < n) warm_bounds_.reserve(n);

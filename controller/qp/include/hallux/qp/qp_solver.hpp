@@ -142,11 +142,17 @@ class QpSolver {
   // of the active set, and J' H J = I.
   Eigen::MatrixXd J_;
   Eigen::MatrixXd R_;        // upper-left q_ x q_ block is used
-  Eigen::MatrixXd factor_;   // permuted H, then U in its upper triangle
+  Eigen::MatrixXd factor_;   // permuted H of the dense variables, then U in its upper triangle
+  Eigen::MatrixXd Jc_;       // U^-T of the dense variables (compact)
   Eigen::MatrixXd At_, Ct_;  // A_eq', C_ineq': constraint rows as columns
   Eigen::VectorXd x_, g_, u_, d_, r_, w_, v_, tmp_;
   Eigen::VectorXd ineq_norm_, eq_norm_, ineq_res_, eq_res_;
   std::vector<int> perm_, pos_;
+  std::vector<int> dense_;   // positions of the variables with off-diagonal H entries
+  // Rows 0..row0_-1 of every J column from row0_ on are zero (J starts lower
+  // triangular; reflections keep it; a removal at k lowers it to k), so the
+  // null-space updates skip them.
+  int row0_ = 0;
   std::vector<Active> active_;
   std::vector<char> in_active_;
   std::vector<char> bound_taken_;
