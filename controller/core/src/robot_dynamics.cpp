@@ -1,5 +1,6 @@
 #include "hallux/controller/robot_dynamics.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -82,6 +83,12 @@ void RobotDynamics::build() {
   unit_.resize(nv_);
   column_.resize(nv_);
   body_forces_.resize(matter_.getNumBodies());
+  m_rows_.setZero(nv_, nv_);
+  m_row_valid_.assign(nv_, 0);
+  link_jacobian_.assign(model_.links.size(), Matrix6X::Zero(6, nv_));
+  link_bias_.assign(model_.links.size(), Vector6::Zero());
+  link_valid_.assign(model_.links.size(), 0);
+  bias_.setZero(nv_);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   set_state(base, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(model_.num_joints()),
             Eigen::VectorXd::Zero(model_.num_joints()));
@@ -107,6 +114,9 @@ void RobotDynamics::set_state(const Eigen::Isometry3d& base, const Eigen::Vector
   for (int j = 0; j < model_.num_joints(); ++j) u[joint_v_[j]] = qd[j];
   for (int i = 0; i < nv_; ++i) v_[i] = u[i];
   system_.realize(state_, SimTK::Stage::Velocity);
+  std::fill(m_row_valid_.begin(), m_row_valid_.end(), 0);
+  std::fill(link_valid_.begin(), link_valid_.end(), 0);
+  have_bias_ = false;
 }
 
 Eigen::Isometry3d RobotDynamics::link_pose(int link) const {
@@ -134,13 +144,21 @@ void RobotDynamics::mass_matrix(Eigen::MatrixXd& M) const {
 
 void RobotDynamics::mass_matrix_rows(const std::vector<int>& rows, Eigen::MatrixXd& out) const {
   out.resize(static_cast<int>(rows.size()), nv_);
-  unit_ = 0;
-  for (size_t k = 0; k < rows.size(); ++k) {
-    unit_[rows[k]] = 1.0;
-    matter_.multiplyByM(state_, unit_, column_);  // column = row by symmetry
-    unit_[rows[k]] = 0.0;
-    for (int c = 0; c < nv_; ++c) out(static_cast<int>(k), c) = column_[c];
+  for (size_t k = 0; k < rows.size(); ++k) out.row(static_cast<int>(k)) = mass_matrix_row(rows[k]);
+}
+
+// Row i of M (= column i: M is symmetric), one O(n) multiplyByM; kept until
+// the next set_state (the equations of motion and the centroidal momentum
+// matrix both want the base rows).
+Eigen::MatrixXd::ConstRowXpr RobotDynamics::mass_matrix_row(int i) const {
+  if (!m_row_valid_[i]) {
+    unit_ = 0;
+    unit_[i] = 1.0;
+    matter_.multiplyByM(state_, unit_, column_);
+    for (int c = 0; c < nv_; ++c) m_rows_(i, c) = column_[c];
+    m_row_valid_[i] = 1;
   }
+  return static_cast<const Eigen::MatrixXd&>(m_rows_).row(i);
 }
 
 void RobotDynamics::add_gravity(SimTK::Vector_<SimTK::SpatialVec>& forces) const {
@@ -162,15 +180,30 @@ void RobotDynamics::coriolis_forces(Eigen::VectorXd& c) const {
 }
 
 void RobotDynamics::bias_forces(Eigen::VectorXd& h) const {
-  body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-  add_gravity(body_forces_);
-  udot_ = 0;
-  matter_.calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
-  h.resize(nv_);
-  for (int i = 0; i < nv_; ++i) h[i] = residual_[i];
+  if (!have_bias_) {
+    body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+    add_gravity(body_forces_);
+    udot_ = 0;
+    matter_.calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
+    for (int i = 0; i < nv_; ++i) bias_[i] = residual_[i];
+    have_bias_ = true;
+  }
+  h = bias_;
 }
 
 void RobotDynamics::frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const {
+  if (point.isZero(0.0)) {  // the link origin: built once per state
+    if (!(link_valid_[link] & 1)) {
+      build_frame_jacobian(link, point, link_jacobian_[link]);
+      link_valid_[link] |= 1;
+    }
+    J = link_jacobian_[link];
+    return;
+  }
+  build_frame_jacobian(link, point, J);
+}
+
+void RobotDynamics::build_frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const {
   J.setZero(6, nv_);
   const Eigen::Isometry3d X = link_pose(link);
   const Eigen::Vector3d p = X * point;
@@ -197,10 +230,16 @@ void RobotDynamics::simbody_frame_jacobian(int link, const Eigen::Vector3d& poin
 }
 
 Vector6 RobotDynamics::frame_bias(int link, const Eigen::Vector3d& point) const {
+  const bool origin = point.isZero(0.0);
+  if (origin && (link_valid_[link] & 2)) return link_bias_[link];
   const SimTK::SpatialVec b =
       matter_.calcBiasForFrameJacobian(state_, bodies_[link].getMobilizedBodyIndex(), to_vec3(point));
   Vector6 out;
   out << to_eigen(b[0]), to_eigen(b[1]);
+  if (origin) {
+    link_bias_[link] = out;
+    link_valid_[link] |= 2;
+  }
   return out;
 }
 
@@ -214,18 +253,20 @@ void RobotDynamics::centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) con
   // Rows 0-5 of M are the generalised momentum conjugate to (omega, v) of the
   // Free base: angular momentum about the pelvis origin o and linear
   // momentum.  About the CoM c: L_c = L_o - (c - o) x P.  The same shift takes
-  // the base rows of C v (the momentum rate at vdot = 0) to Adot v.
-  static const std::vector<int> base_rows = {0, 1, 2, 3, 4, 5};
-  Eigen::MatrixXd Mb;
-  mass_matrix_rows(base_rows, Mb);
-  Eigen::VectorXd c;
-  coriolis_forces(c);
-  const Eigen::Matrix3d S = skew(com() - link_pose(0).translation());
+  // the base rows of C v (the momentum rate at vdot = 0) to Adot v.  C v's
+  // base rows are those of the bias h = C v - (generalised gravity) plus
+  // gravity's base force, (c - o) x m g and m g: no second dynamics pass.
+  const Eigen::Vector3d r = com() - link_pose(0).translation();
+  const Eigen::Matrix3d S = skew(r);
   A.resize(6, nv_);
-  A.topRows<3>() = Mb.topRows<3>() - S * Mb.bottomRows<3>();
-  A.bottomRows<3>() = Mb.bottomRows<3>();
-  Adot_v.head<3>() = c.head<3>() - S * c.segment<3>(3);
-  Adot_v.tail<3>() = c.segment<3>(3);
+  for (int i = 0; i < 6; ++i) A.row(i) = mass_matrix_row(i);
+  A.topRows<3>() -= S * A.bottomRows<3>();
+  if (!have_bias_) bias_forces(column_h_);
+  const Eigen::Vector3d weight(0.0, 0.0, -mass_ * gravity_);
+  const Eigen::Vector3d c_ang = bias_.head<3>() + r.cross(weight);
+  const Eigen::Vector3d c_lin = bias_.segment<3>(3) + weight;
+  Adot_v.head<3>() = c_ang - S * c_lin;
+  Adot_v.tail<3>() = c_lin;
 }
 
 Vector6 RobotDynamics::centroidal_momentum() const {

@@ -56,15 +56,18 @@ class RobotDynamics {
 
   // Full mass matrix (Simbody calcM: O(n^2), ~40 us for Atlas).
   void mass_matrix(Eigen::MatrixXd& M) const;
-  // Rows `rows` of M (M is symmetric: columns from M e_i, O(n) each).
+  // Rows `rows` of M (M is symmetric: columns from M e_i, O(n) each; each
+  // row is computed once per set_state).
   void mass_matrix_rows(const std::vector<int>& rows, Eigen::MatrixXd& out) const;
-  // h = C(q,v) v + g(q): M vdot + h = tau + J' f.
+  Eigen::MatrixXd::ConstRowXpr mass_matrix_row(int i) const;
+  // h = C(q,v) v + g(q): M vdot + h = tau + J' f (once per set_state).
   void bias_forces(Eigen::VectorXd& h) const;
   // C(q,v) v alone (no gravity).
   void coriolis_forces(Eigen::VectorXd& c) const;
 
   // 6 x nv Jacobian of a frame on `link` with origin `point` (link frame),
-  // built from the joint axes (no Simbody call); rows angular, linear.
+  // built from the joint axes (no Simbody call); rows angular, linear.  At
+  // the link origin it and frame_bias are kept until the next set_state.
   void frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const;
   // Jdot v of that frame (Simbody calcBiasForFrameJacobian).
   Vector6 frame_bias(int link, const Eigen::Vector3d& point) const;
@@ -92,6 +95,7 @@ class RobotDynamics {
  private:
   void build();
   void add_gravity(SimTK::Vector_<SimTK::SpatialVec>& forces) const;
+  void build_frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const;
 
   model::RobotModel model_;
   double gravity_;
@@ -107,6 +111,14 @@ class RobotDynamics {
   // scratch (mutable: const queries reuse them)
   mutable SimTK::Vector zero_mobility_, udot_, residual_, unit_, column_;
   mutable SimTK::Vector_<SimTK::SpatialVec> body_forces_;
+  // per-state caches, invalidated by set_state
+  mutable Eigen::MatrixXd m_rows_;          // rows of M computed so far
+  mutable std::vector<char> m_row_valid_;
+  mutable std::vector<Matrix6X> link_jacobian_;  // origin frame Jacobian per link
+  mutable std::vector<Vector6> link_bias_;       // origin Jdot v per link
+  mutable std::vector<char> link_valid_;         // bit 0: Jacobian, bit 1: bias
+  mutable Eigen::VectorXd bias_, column_h_;
+  mutable bool have_bias_ = false;
 };
 
 }  // namespace hallux::controller
