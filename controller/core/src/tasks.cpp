@@ -129,11 +129,22 @@ TaskRows regularisation_task(const std::string& name, int col, int size, double 
 }
 
 void null_space_projector(const Eigen::MatrixXd& J, double lambda, Eigen::MatrixXd& N) {
-  const int n = static_cast<int>(J.cols());
-  Eigen::MatrixXd JJt = J * J.transpose();
-  JJt.diagonal().array() += lambda * lambda;
-  const Eigen::LLT<Eigen::MatrixXd> llt(JJt);
-  N = Eigen::MatrixXd::Identity(n, n) - J.transpose() * llt.solve(J);
+  // With L L' = J J' + lambda^2 I and B = L^-1 J, J^+ J = B'B: N = I - B'B,
+  // built as a symmetric rank-m update (half the products of J' (LL')^-1 J).
+  // Scratch per thread: no heap allocation once the sizes have been seen.
+  thread_local Eigen::MatrixXd G, B;
+  thread_local Eigen::LLT<Eigen::MatrixXd> llt;
+  const Eigen::Index m = J.rows(), n = J.cols();
+  G.setZero(m, m);
+  G.selfadjointView<Eigen::Lower>().rankUpdate(J);
+  G.diagonal().array() += lambda * lambda;
+  llt.compute(G);
+  B = J;
+  llt.matrixL().solveInPlace(B);
+  N.setIdentity(n, n);
+  N.selfadjointView<Eigen::Lower>().rankUpdate(B.transpose(), -1.0);
+  for (Eigen::Index c = 1; c < n; ++c)
+    for (Eigen::Index r = 0; r < c; ++r) N(r, c) = N(c, r);
 }
 
 }  // namespace hallux::controller

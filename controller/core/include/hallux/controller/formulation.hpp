@@ -41,7 +41,11 @@ class Formulation {
   std::vector<TaskRows> tasks_;
   std::vector<EqualityRows> equalities_;
   Eigen::VectorXd lower_, upper_;
-  mutable Eigen::MatrixXd WJ_;  // build() scratch
+  void add_task_product(const TaskRows& t, qp::QpProblem& p) const;
+  // build() scratch: no allocation once sized
+  mutable std::vector<int> cols_;
+  mutable Eigen::MatrixXd SJ_, G_;
+  mutable Eigen::VectorXd Wb_, gk_;
 };
 
 }  // namespace hallux::controller
