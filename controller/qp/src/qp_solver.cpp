@@ -234,6 +234,73 @@ bool QpSolver::add_structural(const QpProblem& p, int id, double sign) {
   return true;
 }
 
+// All equalities at once, with the same reflections add_structural() would
+// apply one by one, but on D = J' A_eq' (whose later columns each reflection
+// updates, n x me) instead of J, and J updated once at the end in compact
+// WY form: J <- J (I - V T V').  One pass of two matrix products over J
+// instead of two matrix-vector passes per equality.
+void QpSolver::add_equalities() {
+  if (me_ == 0) return;
+  const int n = n_, q0 = q_;
+  D_.noalias() = J_.transpose() * At_;
+  int k = 0;  // reflections kept
+  for (int i = 0; i < me_; ++i) {
+    const int q = q_, m = n - q;
+    auto d = D_.col(i);
+    double alpha = 0.0, beta = 0.0;
+    bool reflect = false;
+    if (m == 1) {
+      alpha = d[q];
+    } else if (m > 1) {
+      const double sigma = d.segment(q, m).norm();
+      if (sigma > 0.0) {
+        const double d0 = d[q];
+        alpha = d0 >= 0.0 ? -sigma : sigma;
+        beta = 1.0 / (sigma * (sigma + std::abs(d0)));
+        reflect = true;
+      }
+    }
+    const double dnorm = std::sqrt(d.head(q).squaredNorm() + alpha * alpha);
+    if (!(std::abs(alpha) > options_.dependence_tol * dnorm)) continue;  // dependent: skipped
+    if (reflect) {
+      auto v = V_.col(k);
+      v.head(q).setZero();
+      v.segment(q, m) = d.segment(q, m);
+      v[q] -= alpha;
+      // T(0:k, k) = -beta T(0:k, 0:k) V(:, 0:k)' v, T(k, k) = beta.
+      if (k > 0) {
+        tmp_.head(k).noalias() = V_.leftCols(k).bottomRows(n - q0).transpose() * v.tail(n - q0);
+        T_.col(k).head(k).noalias() = T_.topLeftCorner(k, k).triangularView<Eigen::Upper>() * tmp_.head(k);
+        T_.col(k).head(k) *= -beta;
+      }
+      T_(k, k) = beta;
+      T_.col(k).tail(me_ - k - 1).setZero();
+      // The later equalities' D columns see the same reflection.
+      const int rest = me_ - i - 1;
+      if (rest > 0) {
+        auto D2 = D_.block(q, i + 1, m, rest);
+        tmp_.head(rest).noalias() = D2.transpose() * v.segment(q, m);
+        D2.noalias() -= (beta * v.segment(q, m)) * tmp_.head(rest).transpose();
+      }
+      ++k;
+    }
+    R_.col(q).head(q) = d.head(q);
+    R_(q, q) = alpha;
+    active_.push_back({ids_.equality(i), 1.0});
+    in_active_[ids_.equality(i)] = 1;
+    ++q_;
+    ++iterations_;
+  }
+  if (k == 0) return;
+  // Columns q0.. of J, rows row0_.. (the rows above are zero there).
+  const int rows = n - row0_, cols = n - q0;
+  auto Jb = J_.block(row0_, q0, rows, cols);
+  const auto Vb = V_.block(q0, 0, cols, k);
+  W_.topLeftCorner(rows, k).noalias() = Jb * Vb;
+  Y_.topLeftCorner(rows, k).noalias() = W_.topLeftCorner(rows, k) * T_.topLeftCorner(k, k);  // T upper, below zero
+  Jb.noalias() -= Y_.topLeftCorner(rows, k) * Vb.transpose();
+}
+
 // x and u from scratch for the current active set: with x = J y the problem
 // becomes min 1/2 y'y + (J'g)'y s.t. R' y1 = b_A, so y1 = R^-T b_A,
 // y2 = -J2' g, and H x + g = N_A u gives u = R^-1 (y1 + J1' g).
@@ -483,6 +550,11 @@ QpStatus QpSolver::solve(const QpProblem& p, QpResult& result) {
   v_.resize(n);
   tmp_.resize(n);
   At_.resize(n, me_);
+  D_.resize(n, me_);
+  V_.resize(n, me_);
+  T_.resize(me_, me_);
+  W_.resize(n, me_);
+  Y_.resize(n, me_);
   Ct_.resize(n, mi_);
   eq_norm_.resize(me_);
   ineq_norm_.resize(mi_);
@@ -511,7 +583,7 @@ QpStatus QpSolver::solve(const QpProblem& p, QpResult& result) {
 
   // Equalities are always active.  A dependent one is skipped here; if it is
   // inconsistent the main loop will find it violated and report Infeasible.
-  for (int i = 0; i < me_; ++i) add_structural(p, ids_.equality(i), 1.0);
+  add_equalities();
   if (options_.warm_start && warm_n_ == n && warm_me_ == me_ && warm_mi_ == mi_) {
     for (int id : warm_) {
       if (id >= ids_.inequality(0) && id < ids_.inequality(mi_) && !in_active_[id])
