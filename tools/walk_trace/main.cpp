@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
     plant.step(tau);
     if (plant.pose().base.translation().z() < 0.55) {
       std::printf("FELL at t %.3f (pelvis z %.3f)\n", t, plant.pose().base.translation().z());
+      if (timing) timing_walk.print("controller tick time, while walking (up to the fall)");
       return 3;
     }
   }
