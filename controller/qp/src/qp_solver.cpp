@@ -234,6 +234,23 @@ bool QpSolver::add_structural(const QpProblem& p, int id, double sign) {
   return true;
 }
 
+// out(:, 0:k) = J X(:, 0:k) (or J' X) for J as factorize() left it: diagonal
+// on the uncoupled variables, the compact Jc on the others.
+void QpSolver::initial_J_product(const Eigen::MatrixXd& X, int k, bool transpose, Eigen::MatrixXd& out) {
+  const int m = static_cast<int>(dense_.size());
+  for (int c = 0; c < n_; ++c) out.row(c).head(k) = J_(c, c) * X.row(c).head(k);
+  if (m == 0) return;
+  auto Xs = Xs_.topLeftCorner(m, k);
+  auto Ys = Ys_.topLeftCorner(m, k);
+  for (int a = 0; a < m; ++a) Xs.row(a) = X.row(dense_[a]).head(k);
+  const auto Jc = Jc_.topLeftCorner(m, m);
+  if (transpose)
+    Ys.noalias() = Jc.transpose().triangularView<Eigen::Upper>() * Xs;
+  else
+    Ys.noalias() = Jc.triangularView<Eigen::Lower>() * Xs;
+  for (int a = 0; a < m; ++a) out.row(dense_[a]).head(k) = Ys.row(a);
+}
+
 // All equalities at once, with the same reflections add_structural() would
 // apply one by one, but on D = J' A_eq' (whose later columns each reflection
 // updates, n x me) instead of J, and J updated once at the end in compact
@@ -242,7 +259,7 @@ bool QpSolver::add_structural(const QpProblem& p, int id, double sign) {
 void QpSolver::add_equalities() {
   if (me_ == 0) return;
   const int n = n_, q0 = q_;
-  D_.noalias() = J_.transpose() * At_;
+  initial_J_product(At_, me_, true, D_);
   int k = 0;  // reflections kept
   for (int i = 0; i < me_; ++i) {
     const int q = q_, m = n - q;
@@ -296,8 +313,8 @@ void QpSolver::add_equalities() {
   const int rows = n - row0_, cols = n - q0;
   auto Jb = J_.block(row0_, q0, rows, cols);
   const auto Vb = V_.block(q0, 0, cols, k);
-  W_.topLeftCorner(rows, k).noalias() = Jb * Vb;
-  Y_.topLeftCorner(rows, k).noalias() = W_.topLeftCorner(rows, k) * T_.topLeftCorner(k, k);  // T upper, below zero
+  initial_J_product(V_, k, false, W_);  // = J V: J is still the factorisation's, V is zero above q0
+  Y_.topLeftCorner(rows, k).noalias() = W_.block(row0_, 0, rows, k) * T_.topLeftCorner(k, k);  // T upper, below zero
   Jb.noalias() -= Y_.topLeftCorner(rows, k) * Vb.transpose();
 }
 
@@ -555,6 +572,8 @@ QpStatus QpSolver::solve(const QpProblem& p, QpResult& result) {
   T_.resize(me_, me_);
   W_.resize(n, me_);
   Y_.resize(n, me_);
+  Xs_.resize(n, me_);
+  Ys_.resize(n, me_);
   Ct_.resize(n, mi_);
   eq_norm_.resize(me_);
   ineq_norm_.resize(mi_);

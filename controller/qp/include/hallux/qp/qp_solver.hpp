@@ -119,6 +119,7 @@ class QpSolver {
   bool factorize(const QpProblem& p, QpResult& result);
   bool add_structural(const QpProblem& p, int id, double sign);
   void add_equalities();
+  void initial_J_product(const Eigen::MatrixXd& X, int k, bool transpose, Eigen::MatrixXd& out);
   void solve_on_active_set(const QpProblem& p);
   void drop_active(int k);
   double residual(const QpProblem& p, int id) const;
@@ -147,6 +148,7 @@ class QpSolver {
   Eigen::MatrixXd Jc_;       // U^-T of the dense variables (compact)
   Eigen::MatrixXd At_, Ct_;  // A_eq', C_ineq': constraint rows as columns
   Eigen::MatrixXd D_, V_, T_, W_, Y_;  // add_equalities(): J'A_eq', reflectors, WY factor, J V, J V T
+  Eigen::MatrixXd Xs_, Ys_;            // initial_J_product() scratch
   Eigen::VectorXd x_, g_, u_, d_, r_, w_, v_, tmp_;
   Eigen::VectorXd ineq_norm_, eq_norm_, ineq_res_, eq_res_;
   std::vector<int> perm_, pos_;
