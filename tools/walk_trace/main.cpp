@@ -18,6 +18,7 @@
 #include "hallux/plant/plant.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/walking_plan_t.hpp"
+#include "tick_timing.hpp"
 
 int main(int argc, char** argv) {
   using namespace hallux;
@@ -51,7 +52,8 @@ int main(int argc, char** argv) {
   app.add_option("--w-posture", copt.w_posture, "")->capture_default_str();
   app.add_option("--w-pelvis", copt.w_pelvis, "")->capture_default_str();
   app.add_option("--knee-straight", copt.knee.knee[1], "rad")->capture_default_str();
-  bool no_toe_off = false, implicit_toe = false;
+  bool no_toe_off = false, implicit_toe = false, timing = false;
+  app.add_flag("--timing", timing, "print controller tick time p50/p99 by part at the end");
   double integrator_step = 0.0, toe_stiffness = 0.0;
   app.add_option("--toe-stiffness", toe_stiffness, "N m/rad (0: the plant's default), plant and controller");
   app.add_flag("--no-toe-off", no_toe_off, "never roll onto the toes / front edge");
@@ -102,6 +104,7 @@ int main(int argc, char** argv) {
   int failures = 0;
   double swing_err2 = 0.0, swing_sig2 = 0.0;
   long long swing_n = 0;
+  tools::TickTiming timing_all, timing_walk;
   for (long long k = 0; k < ticks; ++k) {
     const double t = k * 1e-3;
     plant.fill_state(msg);
@@ -118,6 +121,8 @@ int main(int argc, char** argv) {
     wbc.set_walking_command(cmd);
     const controller::ControllerOutput& out = wbc.update(in);
     if (!out.qp_ok) ++failures;
+    timing_all.add(out);
+    if (out.walking) timing_walk.add(out);
     Eigen::VectorXd tau = out.tau;
     for (int j = 0; j < robot.num_joints(); ++j) tau[j] += out.kp[j] * (out.q_des[j] - in.q[j]) - out.kd[j] * in.qd[j];
     const plant::FootWrenches fw = plant.foot_wrenches();
@@ -184,6 +189,7 @@ int main(int argc, char** argv) {
     }
     if (plant.pose().base.translation().z() < 0.55) {
       std::printf("FELL at t %.3f (pelvis z %.3f)\n", t, plant.pose().base.translation().z());
+      if (timing) timing_walk.print("controller tick time, while walking (up to the fall)");
       return 3;
     }
   }
@@ -195,5 +201,9 @@ int main(int argc, char** argv) {
     std::printf("swing-leg joints, 10-90 %% of swing: commanded vs realised acceleration RMS error %.3f rad/s^2, "
                 "realised RMS %.3f rad/s^2\n",
                 std::sqrt(swing_err2 / swing_n), std::sqrt(swing_sig2 / swing_n));
+  if (timing) {
+    timing_all.print("controller tick time, whole run");
+    timing_walk.print("controller tick time, while walking");
+  }
   return 0;
 }
