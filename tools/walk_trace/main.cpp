@@ -54,7 +54,9 @@ int main(int argc, char** argv) {
   app.add_option("--knee-straight", copt.knee.knee[1], "rad")->capture_default_str();
   bool no_toe_off = false, implicit_toe = false, timing = false;
   app.add_flag("--timing", timing, "print controller tick time p50/p99 by part at the end");
-  double integrator_step = 0.0, toe_stiffness = 0.0;
+  double integrator_step = 0.0, toe_stiffness = 0.0, dissipation = -1.0, toe_damping = -1.0;
+  app.add_option("--toe-damping", toe_damping, "N m s/rad (<0: the plant's default), plant and controller");
+  app.add_option("--contact-dissipation", dissipation, "plant Hunt-Crossley dissipation, s/m (<0: default)");
   app.add_option("--toe-stiffness", toe_stiffness, "N m/rad (0: the plant's default), plant and controller");
   app.add_flag("--no-toe-off", no_toe_off, "never roll onto the toes / front edge");
   app.add_flag("--implicit-toe", implicit_toe, "plant: semi-implicit toe stepping");
@@ -69,6 +71,8 @@ int main(int argc, char** argv) {
   popt.implicit_toe = implicit_toe;
   popt.integrator_step = integrator_step;
   if (toe_stiffness > 0.0) popt.toe_stiffness = toe_stiffness;
+  if (dissipation >= 0.0) popt.contact.dissipation = dissipation;
+  if (toe_damping >= 0.0) popt.toe_damping = toe_damping;
   plant::Plant plant(robot, popt);
   const model::RobotPose start = model::solve_standing_pose(robot, {}).pose;
   plant.reset(start);
@@ -102,6 +106,10 @@ int main(int argc, char** argv) {
   std::string err;
   const long long ticks = static_cast<long long>(duration * 1000 + 0.5);
   int failures = 0;
+  std::vector<Eigen::Vector2d> anchor[2];
+  bool anchored[2] = {false, false};
+  double max_slide = 0.0, max_slide_t = 0.0;
+  int max_slide_foot = 0;
   double swing_err2 = 0.0, swing_sig2 = 0.0;
   long long swing_n = 0;
   tools::TickTiming timing_all, timing_walk;
@@ -126,6 +134,18 @@ int main(int argc, char** argv) {
     Eigen::VectorXd tau = out.tau;
     for (int j = 0; j < robot.num_joints(); ++j) tau[j] += out.kp[j] * (out.q_des[j] - in.q[j]) - out.kd[j] * in.qd[j];
     const plant::FootWrenches fw = plant.foot_wrenches();
+    // Slide per stance: the least-moved sole point since the stance began.
+    for (int f = 0; f < 2; ++f) {
+      const bool stance = out.foot_mode[f] == controller::FootMode::Support || out.foot_mode[f] == controller::FootMode::ToeOff;
+      std::vector<Eigen::Vector2d> pts;
+      for (const model::ContactPoint& c : robot.contacts)
+        if (c.foot == f) pts.push_back((plant.link_pose(c.link) * c.sole_point()).head<2>());
+      if (!stance) { anchored[f] = false; continue; }
+      if (!anchored[f]) { anchor[f] = pts; anchored[f] = true; continue; }
+      double least = 1e9;
+      for (size_t i = 0; i < pts.size(); ++i) least = std::min(least, (pts[i] - anchor[f][i]).norm());
+      if (least > max_slide) max_slide = least, max_slide_t = t, max_slide_foot = f;
+    }
     const Eigen::Vector3d fl = plant.link_pose(robot.foot_link[0]).translation();
     const Eigen::Vector3d fr = plant.link_pose(robot.foot_link[1]).translation();
     const int tl = robot.toe_joint[0], tr = robot.toe_joint[1];
@@ -197,6 +217,8 @@ int main(int argc, char** argv) {
   const Eigen::Vector3d fr = plant.link_pose(robot.foot_link[1]).translation();
   std::printf("end t %.2f: feet L (%.3f %.3f) R (%.3f %.3f), QP failures %d\n", duration, fl.x(), fl.y(), fr.x(), fr.y(),
               failures);
+  std::printf("largest slide of a stance foot (least-moved sole point since its touchdown): %.3f m, %s foot at t %.3f\n",
+              max_slide, max_slide_foot == 0 ? "left" : "right", max_slide_t);
   if (swing_n > 0)
     std::printf("swing-leg joints, 10-90 %% of swing: commanded vs realised acceleration RMS error %.3f rad/s^2, "
                 "realised RMS %.3f rad/s^2\n",

@@ -58,6 +58,13 @@ void ControllerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, con
     publish_status(msg->tick, msg->utime, status_t::ERROR, "bad_state", error, 0.0);
     return;
   }
+  // The plant re-sends a state when a command is late: answer it with the
+  // command already computed, so the controller's state (foot modes, knee
+  // machine, warm start) advances once per tick however often it is asked.
+  if (msg->tick == last_command_.tick && sent_ > 0) {
+    lcm_.publish(options_.command_channel, &last_command_);
+    return;
+  }
   const ControllerOutput& out = controller_.update(state_);
   const model::RobotModel& m = controller_.model();
   joint_command_t cmd;
@@ -76,6 +83,7 @@ void ControllerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, con
   for (int s = 0; s < 2; ++s)
     cmd.knee_state[s] = out.walking ? static_cast<int8_t>(out.knee_state[s]) : static_cast<int8_t>(-1);
   lcm_.publish(options_.command_channel, &cmd);
+  last_command_ = cmd;
   ++sent_;
   if (!out.qp_ok) {
     ++fallbacks_;

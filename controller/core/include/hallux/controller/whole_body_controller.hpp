@@ -37,7 +37,7 @@ namespace hallux::controller {
 // figures are in NOTES-reference-parameters.md; its units differ).
 struct ControllerOptions {
   double gravity = 9.81;
-  double mu = 0.7;                 // QP friction (plant 0.9: a margin)
+  double mu = 0.7;                 // QP friction (plant 0.9: a margin; 0.5 made the toe-off slide more)
   double toe_stiffness = 300.0;    // N m/rad, must match the plant's spring
   double toe_damping = 0.5;        // N m s/rad, must match the plant's damper
   bool compensate_joint_damping = true;  // add the URDF viscous damping back
@@ -50,6 +50,7 @@ struct ControllerOptions {
   double w_rho = 1e-5;             // paper's code base
   double w_vdot = 0.005;           // paper's code base (joint acceleration)
   double w_vdot_toe = 1e-8;        // passive toe: its acceleration is the dynamics', not to be regularised
+  bool quasi_static_toe = false;   // toe on the ground: its row without the toe link's inertia (see update())
   double w_foot = 1e4;             // feet in contact: zero spatial acceleration
   double kp_foot = 100.0;          // 1/s^2, pulls a creeping foot back (guess)
   // The toe link on the ground is held by the ground and its passive joint:

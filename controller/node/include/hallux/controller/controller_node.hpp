@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hallux/controller/whole_body_controller.hpp"
+#include "hallux/joint_command_t.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/status_t.hpp"
 #include "hallux/walking_plan_t.hpp"
@@ -47,6 +48,7 @@ class ControllerNode {
   ControllerNodeOptions options_;
   StateDecoder decoder_;
   WalkingPlanDecoder plan_decoder_;
+  joint_command_t last_command_;  // answer to a re-sent state
   std::string last_plan_error_;
   RobotStateInput state_;
   lcm::Subscription* state_sub_ = nullptr;
