@@ -32,6 +32,8 @@ WalkPreview preview_walk(const model::RobotModel& robot, const model::RobotPose&
   WalkPreview p;
   p.end_time = plan.end_time();
   p.steps = static_cast<int>(plan.steps().size());
+  p.footsteps = plan.steps();
+  p.phases = plan.phases();
   const std::vector<planner::Foothold>& last = plan.feet_before(p.steps);
   for (const planner::Foothold& f : last) p.final_feet[f.side] = f;
   return p;

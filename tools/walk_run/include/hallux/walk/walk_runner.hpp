@@ -9,6 +9,7 @@
 
 #include "hallux/model/robot_model.hpp"
 #include "hallux/model/robot_pose.hpp"
+#include "hallux/planner/walking_plan.hpp"
 #include "hallux/walk/walk_options.hpp"
 #include "hallux/walk/walk_result.hpp"
 
@@ -20,6 +21,8 @@ struct WalkPreview {
   double end_time = 0.0;           // s
   int steps = 0;                   // closing step included
   planner::Foothold final_feet[2];
+  std::vector<planner::Footstep> footsteps;  // closing step included
+  std::vector<planner::Phase> phases;  // transfers and swings with their times (the toe fit picks stances from them)
 };
 WalkPreview preview_walk(const model::RobotModel& robot, const model::RobotPose& start,
                          const planner::GaitParameters& gait);
