@@ -1,0 +1,16 @@
+# Tests of tools/fit_toe/fit (hallux_fit_toe) and hallux-fit-toe.
+# fit: no simulation; fit_sim: real walks (about a minute); fit_long: the
+# synthetic recovery, only with HALLUX_FIT_LONG_TESTS=1.
+hallux_gtest(fit_toe_residual_test SOURCES residual_test.cpp LIBS hallux_fit_toe LABELS fit)
+hallux_gtest(fit_toe_simulation_test SOURCES simulation_test.cpp LIBS hallux_fit_toe LABELS fit_sim)
+# Reads shared/data/human_grf; skips itself in a clone without shared/.
+hallux_gtest(fit_toe_human_data_test SOURCES human_data_test.cpp LIBS hallux_fit_toe LABELS fit_sim)
+hallux_gtest(fit_toe_recovery_test SOURCES recovery_test.cpp LIBS hallux_fit_toe LABELS fit_long)
+
+add_test(NAME fit_toe_exe_help COMMAND hallux-fit-toe --help)
+set_tests_properties(fit_toe_exe_help PROPERTIES LABELS fit
+                     PASS_REGULAR_EXPRESSION "hallux-fit-toe.*--start-stiffness")
+add_test(NAME fit_toe_exe_missing_file COMMAND hallux-fit-toe ${CMAKE_CURRENT_BINARY_DIR}/no_such_grf.mot
+         --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(fit_toe_exe_missing_file PROPERTIES LABELS fit
+                     PASS_REGULAR_EXPRESSION "hallux-fit-toe: .*no_such_grf.mot")

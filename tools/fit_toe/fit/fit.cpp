@@ -1,0 +1,176 @@
+#include "fit/fit.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace hallux::fit_toe {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// x = (ln k[, ln b]) -> spring.  Log parameters: the stiffness range spans two
+// decades and a relative step means the same thing anywhere in it.
+ToeSpring spring_of(const double* x, const FitOptions& o) {
+  ToeSpring s = o.start;
+  s.stiffness = std::exp(x[0]);
+  if (o.fit_damping) s.damping = std::exp(x[1]);
+  return s;
+}
+
+class SpringCost : public ceres::CostFunction {
+ public:
+  SpringCost(Evaluator& e, const FitOptions& o) : e_(e), o_(o), np_(o.fit_damping ? 2 : 1) {
+    set_num_residuals(static_cast<int>(2 * e.human().percent.size()));
+    mutable_parameter_block_sizes()->push_back(np_);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const double* x = parameters[0];
+    // Point 0 is x; then x + h e_j (and x - h e_j) for each parameter, all at once.
+    std::vector<ToeSpring> points{spring_of(x, o_)};
+    if (jacobians && jacobians[0]) {
+      for (int j = 0; j < np_; ++j)
+        for (double sign : o_.central ? std::vector<double>{1, -1} : std::vector<double>{1}) {
+          double xp[2] = {x[0], np_ > 1 ? x[1] : 0.0};
+          xp[j] += sign * o_.log_step;
+          points.push_back(spring_of(xp, o_));
+        }
+    }
+    const std::vector<Evaluated> ev = e_.evaluate(points);
+    const Eigen::Index m = num_residuals();
+    Eigen::Map<Eigen::VectorXd>(residuals, m) = ev[0].r;
+    if (jacobians && jacobians[0]) {
+      // Row-major m x np.
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(jacobians[0], m, np_);
+      for (int j = 0; j < np_; ++j) {
+        if (o_.central)
+          J.col(j) = (ev[1 + 2 * j].r - ev[2 + 2 * j].r) / (2 * o_.log_step);
+        else
+          J.col(j) = (ev[1 + j].r - ev[0].r) / o_.log_step;
+      }
+    }
+    return true;
+  }
+
+ private:
+  Evaluator& e_;
+  const FitOptions& o_;
+  int np_;
+};
+
+class Progress : public ceres::IterationCallback {
+ public:
+  Progress(Evaluator& e, const FitOptions& o, const double* x, FitResult& r, std::ostream* out, Clock::time_point t0)
+      : e_(e), o_(o), x_(x), r_(r), out_(out), t0_(t0) {}
+
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    const Evaluator::Stats st = e_.take_stats();
+    FitIteration it;
+    it.iteration = s.iteration;
+    it.spring = spring_of(x_, o_);
+    it.cost = s.cost;
+    it.simulations = st.simulations;
+    it.falls = st.falls;
+    it.seconds_per_simulation = st.simulations ? st.wall_s / st.simulations : 0.0;
+    it.wall_s = std::chrono::duration<double>(Clock::now() - t0_).count();
+    r_.iterations.push_back(it);
+    if (out_) {
+      char line[300];
+      std::snprintf(line, sizeof line,
+                    "iter %2d  k %8.2f N m/rad  b %6.3f N m s/rad  cost %.6g  %s  %d sims (%d fell), "
+                    "%.1f s/sim, %.0f s so far\n",
+                    it.iteration, it.spring.stiffness, it.spring.damping, it.cost,
+                    s.step_is_successful ? "step ok  " : "step back", it.simulations, it.falls,
+                    it.seconds_per_simulation, it.wall_s);
+      *out_ << line << std::flush;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  Evaluator& e_;
+  const FitOptions& o_;
+  const double* x_;
+  FitResult& r_;
+  std::ostream* out_;
+  Clock::time_point t0_;
+};
+
+}  // namespace
+
+FitResult fit_toe_spring(Evaluator& evaluator, const FitOptions& o, std::ostream* progress) {
+  const auto t0 = Clock::now();
+  FitResult result;
+  // The start as Ceres will see it (exp(ln k) may differ from k in the last
+  // bit, and a walk is sensitive enough for that to show in the cost).
+  {
+    const double x0[2] = {std::log(o.start.stiffness), std::log(o.start.damping)};
+    result.start = spring_of(x0, o);
+  }
+  result.at_start = evaluator.evaluate(result.start);
+  if (progress)
+    *progress << "start  k " << result.start.stiffness << " N m/rad  b " << result.start.damping << " N m s/rad  cost "
+              << result.at_start.cost << " (" << result.at_start.sim.message << ")\n";
+
+  ToeSpring first = result.start;
+  if (o.scan > 0) {
+    // Bracket: log-spaced stiffnesses over the bounds, all in parallel; the
+    // best (or the start, if better) seeds Ceres.
+    std::vector<ToeSpring> grid;
+    for (int i = 0; i < o.scan; ++i) {
+      const double f = o.scan > 1 ? static_cast<double>(i) / (o.scan - 1) : 0.5;
+      const double xg[2] = {std::log(o.stiffness_min) + f * std::log(o.stiffness_max / o.stiffness_min),
+                            std::log(o.start.damping)};
+      grid.push_back(spring_of(xg, o));
+    }
+    result.scan = evaluator.evaluate(grid);
+    for (const Evaluated& e : result.scan) {
+      if (progress)
+        *progress << "scan   k " << e.sim.spring.stiffness << "  cost " << e.cost << (e.sim.walked ? "" : "  (fell)")
+                  << "\n";
+      if (e.cost < evaluator.evaluate(first).cost) first = e.sim.spring;
+    }
+  }
+  evaluator.take_stats();
+
+  double x[2] = {std::log(first.stiffness), std::log(first.damping)};
+  ceres::Problem problem;
+  problem.AddResidualBlock(new SpringCost(evaluator, o), nullptr, x);
+  problem.SetParameterLowerBound(x, 0, std::log(o.stiffness_min));
+  problem.SetParameterUpperBound(x, 0, std::log(o.stiffness_max));
+  if (o.fit_damping) {
+    problem.SetParameterLowerBound(x, 1, std::log(o.damping_min));
+    problem.SetParameterUpperBound(x, 1, std::log(o.damping_max));
+  }
+
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.max_num_iterations = o.max_iterations;
+  so.function_tolerance = o.function_tolerance;
+  so.parameter_tolerance = o.parameter_tolerance;
+  so.gradient_tolerance = 1e-10;
+  // A first step of at most ~1 in ln k (a factor e): the residual is far from
+  // linear over two decades of stiffness.
+  so.initial_trust_region_radius = 1.0;
+  so.logging_type = ceres::SILENT;
+  so.update_state_every_iteration = true;  // the callback reads x
+  Progress cb(evaluator, o, x, result, progress, t0);
+  so.callbacks.push_back(&cb);
+  ceres::Solver::Summary summary;
+  if (o.max_iterations > 0) ceres::Solve(so, &problem, &summary);  // 0: the scan alone
+
+  result.fitted = spring_of(x, o);
+  result.at_fitted = evaluator.evaluate(result.fitted);
+  result.simulations = evaluator.total_simulations();
+  result.ceres_summary = summary.BriefReport();
+  result.termination = summary.message;
+  result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace hallux::fit_toe

@@ -1,0 +1,54 @@
+#pragma once
+// The toe-spring fit: Ceres least squares over ln k (and ln b), with bounds,
+// on residuals from closed-loop walks; derivatives by finite differences whose
+// simulations run in parallel.
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "fit/evaluator.hpp"
+
+namespace hallux::fit_toe {
+
+struct FitOptions {
+  ToeSpring start;                   // first guess
+  bool fit_damping = false;          // else damping stays at start.damping
+  double stiffness_min = 30.0, stiffness_max = 3000.0;  // N m/rad
+  double damping_min = 0.05, damping_max = 5.0;         // N m s/rad
+  // Difference step in ln k / ln b: 0.05 = 5 % of the value.  A walk is a
+  // hybrid system (contacts switch on 1 ms ticks, the QP's active set
+  // jumps), so its profile is smooth only at scales well above a tick's worth
+  // of parameter change; 1e-6 steps measure that noise, 5 % steps the trend.
+  double log_step = 0.05;
+  bool central = true;               // central (2 sims per parameter) or forward (1) differences
+  int scan = 0;                      // > 0: a log-spaced grid of this many stiffnesses first (parallel), start at the best
+  int max_iterations = 15;
+  double function_tolerance = 1e-3;  // relative cost change that ends the fit
+  double parameter_tolerance = 2e-3; // relative step (in ln) that ends the fit
+};
+
+struct FitIteration {
+  int iteration = 0;
+  ToeSpring spring;
+  double cost = 0.0;
+  int simulations = 0, falls = 0;
+  double seconds_per_simulation = 0.0;
+  double wall_s = 0.0;               // since the fit began
+};
+
+struct FitResult {
+  ToeSpring start, fitted;
+  Evaluated at_start, at_fitted;
+  std::vector<Evaluated> scan;       // the bracket's points, if any
+  std::vector<FitIteration> iterations;
+  int simulations = 0;
+  double wall_s = 0.0;
+  std::string ceres_summary;         // Ceres' one-line report
+  std::string termination;           // why Ceres stopped
+};
+
+// Progress (one line per iteration: parameters, cost, time per simulation)
+// goes to `progress` when not null.
+FitResult fit_toe_spring(Evaluator& evaluator, const FitOptions& options, std::ostream* progress);
+
+}  // namespace hallux::fit_toe

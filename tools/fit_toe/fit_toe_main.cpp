@@ -1,0 +1,129 @@
+// hallux-fit-toe: fits the toe spring (stiffness, optionally damping) so the
+// robot's simulated stance GRF matches a human profile; see README.md.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "fit/fit.hpp"
+#include "fit/fit_plot.hpp"
+#include "fit/human_reference.hpp"
+#include "fit_report.hpp"
+#include "grf/error.hpp"
+#include "grf_plot.hpp"
+
+namespace ft = hallux::fit_toe;
+namespace grf = hallux::grf;
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Fits the toe spring of the simulated Atlas so its stance-phase ground reaction force\n"
+      "(one foot, normalised by body weight and stance duration) matches a human profile:\n"
+      "Ceres least squares over ln(stiffness) [and ln(damping)], bounded, with finite-difference\n"
+      "derivatives whose walks run in parallel.  Human profile: the average stance of the GRF\n"
+      "files given (OpenSim .mot or CSV, read as hallux-grf-profile reads them), or the built-in\n"
+      "normal-walking reference when none is given.  Writes fit.txt, profiles.csv and fit.png\n"
+      "(gnuplot) to --out.  Exit codes: 0 fitted, 1 bad input.",
+      "hallux-fit-toe"};
+  std::vector<std::string> files;
+  std::string foot = "both", out_dir = "fit-toe", model = "toe";
+  std::optional<double> mass;
+  grf::GrfOptions gopt;
+  ft::FitOptions fo;
+  ft::ResidualOptions ro;
+  ft::RobotStanceOptions so;
+  int steps = 3, jobs = 0;
+  bool forward = false, flat = false;
+  std::optional<double> synthetic;
+  app.add_option("files", files, "human GRF files (.mot/.sto/.csv); none: the built-in reference");
+  app.add_option("--foot", foot, "human foot to average: left, right or both")->capture_default_str();
+  app.add_option("--body-mass", mass, "human body mass, kg, for every file (else header / documented value)");
+  app.add_option("--samples", gopt.samples, "grid points over 0-100 % stance")->capture_default_str()
+      ->check(CLI::Range(3, 10000));
+  app.add_option("--model", model, "robot: toe, or a URDF with toe joints")->capture_default_str();
+  app.add_option("--steps", steps, "forward steps of the fit's walk (>= 3; the left stances between its "
+                 "left swings are used)")->capture_default_str()->check(CLI::Range(3, 20));
+  app.add_option("--start-stiffness", fo.start.stiffness, "first guess, N m/rad")->capture_default_str();
+  app.add_option("--start-damping", fo.start.damping, "first guess (or fixed value), N m s/rad")->capture_default_str();
+  app.add_flag("--fit-damping", fo.fit_damping, "fit the damping too");
+  app.add_option("--stiffness-min", fo.stiffness_min, "N m/rad")->capture_default_str();
+  app.add_option("--stiffness-max", fo.stiffness_max, "N m/rad")->capture_default_str();
+  app.add_option("--damping-min", fo.damping_min, "N m s/rad")->capture_default_str();
+  app.add_option("--damping-max", fo.damping_max, "N m s/rad")->capture_default_str();
+  app.add_option("--log-step", fo.log_step, "finite-difference step in ln(parameter)")->capture_default_str();
+  app.add_flag("--forward", forward, "forward instead of central differences (half the walks per Jacobian)");
+  app.add_option("--scan", fo.scan, "log-spaced stiffness grid evaluated first (0 = none); Ceres starts at its best")
+      ->capture_default_str();
+  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")->capture_default_str();
+  app.add_option("--jobs", jobs, "walks at once (0 = cores)")->capture_default_str();
+  app.add_option("--w-vertical", ro.w_vertical, "weight of the vertical profile")->capture_default_str();
+  app.add_option("--w-fore-aft", ro.w_fore_aft, "weight of the fore-aft profile")->capture_default_str();
+  app.add_option("--fall-penalty", ro.fall_penalty, "residual of a fallen walk, BW")->capture_default_str();
+  app.add_option("--threshold", so.threshold_n, "robot contact threshold on the low-passed force, N")
+      ->capture_default_str();
+  app.add_option("--synthetic-stiffness", synthetic, "reference = the robot's own profile at this stiffness "
+                 "(and --start-damping) instead of human data: a fit that must find it again");
+  app.add_option("--lowpass", so.lowpass_hz, "zero-lag low-pass of the robot's GRF before stance search and "
+                 "resampling, Hz (the human data get 20 Hz)")->capture_default_str();
+  app.add_flag("--flat", flat, "also walk the flat-foot model and report its cost on the same reference");
+  app.add_option("--out", out_dir, "output folder")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  fo.central = !forward;
+  so.samples = gopt.samples;
+
+  try {
+    gopt.foot = grf::parse_foot(foot, "--foot");
+    gopt.body_mass_kg = mass;
+    hallux::walk::WalkOptions walk;
+    walk.model = model;
+    walk.gait.steps = steps;
+    const ft::SimulationSetup setup = ft::make_simulation_setup(walk, 0, so);
+    if (synthetic && !files.empty()) throw grf::GrfError("give GRF files or --synthetic-stiffness, not both");
+    const ft::HumanReference human = synthetic ? ft::synthetic_reference(setup, {*synthetic, fo.start.damping})
+                                               : ft::load_human_reference(files, gopt);
+    std::printf("reference: %s\n", human.description.c_str());
+    std::printf("walk: %s model, %d steps, left stances in %.2f-%.2f s (%d expected), simulated to %.2f s\n",
+                model.c_str(), steps, setup.stance.t_from, setup.stance.t_to, setup.stances_expected,
+                setup.stop_time);
+    ft::Evaluator evaluator(setup, human.profile, ro, jobs);
+    std::printf("fit: %s, step %.3f in ln, %d walks at once\n", fo.central ? "central differences" : "forward differences",
+                fo.log_step, evaluator.jobs());
+    const ft::FitResult fit = ft::fit_toe_spring(evaluator, fo, &std::cout);
+
+    std::optional<ft::Evaluated> flat_eval;
+    if (flat) {
+      hallux::walk::WalkOptions fw = walk;
+      fw.model = "flat";
+      ft::Evaluator fe(ft::make_simulation_setup(fw, 0, so), human.profile, ro, 1);
+      flat_eval = fe.evaluate(fo.start);
+      std::printf("flat feet: cost %.6g (%s)\n", flat_eval->cost, flat_eval->sim.message.c_str());
+    }
+
+    std::filesystem::create_directories(out_dir);
+    ft::write_fit_report(out_dir, human, fit, flat_eval);
+    std::printf("\nfitted: k %.2f N m/rad, b %.3f N m s/rad; cost %.6g -> %.6g (%s)\n%s\n%d walks in %.0f s wall\n",
+                fit.fitted.stiffness, fit.fitted.damping, fit.at_start.cost, fit.at_fitted.cost,
+                fit.termination.c_str(), fit.ceres_summary.c_str(), fit.simulations, fit.wall_s);
+    if (!ft::gnuplot_available()) {
+      std::fprintf(stderr, "gnuplot not found on PATH, so no fit.png (apt-get install -y gnuplot-nox)\n");
+    } else {
+      std::vector<ft::Curve> curves{
+          {"robot, start k=" + std::to_string(static_cast<int>(fit.start.stiffness)), fit.at_start.sim.profile,
+           "#1f77b4", 2},
+          {"robot, fitted k=" + std::to_string(static_cast<int>(fit.fitted.stiffness + 0.5)),
+           fit.at_fitted.sim.profile, "#d62728", 1}};
+      if (flat_eval) curves.push_back({"robot, flat feet", flat_eval->sim.profile, "#2ca02c", 4});
+      const std::string err = ft::plot_fit_png(out_dir + "/fit.png", human.profile, curves,
+                                               "toe spring fit: " + human.description.substr(0, 60));
+      if (!err.empty()) throw grf::GrfError("plotting " + out_dir + "/fit.png failed: " + err);
+    }
+    std::printf("wrote %s/fit.txt, profiles.csv, fit.png\n", out_dir.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hallux-fit-toe: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
