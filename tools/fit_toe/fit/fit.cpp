@@ -157,6 +157,10 @@ FitResult fit_toe_spring(Evaluator& evaluator, const FitOptions& o, std::ostream
   // A first step of at most ~1 in ln k (a factor e): the residual is far from
   // linear over two decades of stiffness.
   so.initial_trust_region_radius = 1.0;
+  // With bounds, Ceres would follow a rejected step with a projected line
+  // search that evaluates gradients (2 walks each, ~9 walks per rejected
+  // step); a plain projection of the step onto the bounds is enough here.
+  so.max_num_line_search_step_size_iterations = 0;
   so.logging_type = ceres::SILENT;
   so.update_state_every_iteration = true;  // the callback reads x
   Progress cb(evaluator, o, x, result, progress, t0);
