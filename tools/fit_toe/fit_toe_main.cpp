@@ -110,12 +110,17 @@ int main(int argc, char** argv) {
     if (!ft::gnuplot_available()) {
       std::fprintf(stderr, "gnuplot not found on PATH, so no fit.png (apt-get install -y gnuplot-nox)\n");
     } else {
-      std::vector<ft::Curve> curves{
-          {"robot, start k=" + std::to_string(static_cast<int>(fit.start.stiffness)), fit.at_start.sim.profile,
-           "#1f77b4", 2},
-          {"robot, fitted k=" + std::to_string(static_cast<int>(fit.fitted.stiffness + 0.5)),
-           fit.at_fitted.sim.profile, "#d62728", 1}};
-      if (flat_eval) curves.push_back({"robot, flat feet", flat_eval->sim.profile, "#2ca02c", 4});
+      auto label = [](const char* what, const ft::Evaluated& e) {
+        char l[120];
+        std::snprintf(l, sizeof l, "robot, %s k=%.0f, cost %.3g%s", what, e.sim.spring.stiffness, e.cost,
+                      e.sim.walked ? "" : " (fell: no profile)");
+        return std::string(l);
+      };
+      std::vector<ft::Curve> curves{{label("start", fit.at_start), fit.at_start.sim.profile, "#1f77b4", 2},
+                                    {label("fitted", fit.at_fitted), fit.at_fitted.sim.profile, "#d62728", 1}};
+      if (flat_eval)
+        curves.push_back({"robot, flat feet, cost " + std::to_string(flat_eval->cost).substr(0, 6),
+                          flat_eval->sim.profile, "#2ca02c", 4});
       const std::string err = ft::plot_fit_png(out_dir + "/fit.png", human.profile, curves,
                                                "toe spring fit: " + human.description.substr(0, 60));
       if (!err.empty()) throw grf::GrfError("plotting " + out_dir + "/fit.png failed: " + err);
