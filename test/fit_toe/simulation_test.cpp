@@ -62,7 +62,11 @@ TEST(FitSimulation, FallIsALargeFinitePenalty) {
   const Evaluated e = ev.evaluate(ToeSpring{60.0, 0.5});
   EXPECT_FALSE(e.sim.walked);
   EXPECT_LT(e.sim.end_time, s.stop_time);
-  EXPECT_NE(e.sim.message.find("fell"), std::string::npos) << e.sim.message;
+  // A 600 N s shove either topples the robot or makes the plant diverge on
+  // the way down; both must end the walk with a finite penalty.
+  EXPECT_TRUE(e.sim.message.find("fell") != std::string::npos ||
+              e.sim.message.find("integration failed") != std::string::npos)
+      << e.sim.message;
   EXPECT_TRUE(std::isfinite(e.cost));
   EXPECT_GT(e.cost, 1.0);  // a walking profile within 1 BW everywhere costs < 1
 }

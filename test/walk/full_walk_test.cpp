@@ -2,8 +2,10 @@
 // 0.5 m and the closing step without falling, and end within 5 cm of the
 // planned final footholds with the feet together.
 //
-// Gated: it fails until the controller walks (issue 5), so it runs only with
-// HALLUX_WALK_TESTS=1 (ctest label "walk": HALLUX_WALK_TESTS=1 ctest -L walk).
+// The flat model always runs.  The toe model is gated (HALLUX_WALK_TESTS=1
+// ctest -L walk): its stance foot slides 5-8 cm at the toe-offs and the walk
+// is sensitive to round-off, so it completes for some toe stiffnesses and
+// falls (slide > 5 cm) for others, the default 300 N m/rad among them.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -17,7 +19,8 @@ namespace {
 
 constexpr double kFinalTolerance = 0.05;  // m
 
-bool enabled() {
+bool enabled(const std::string& model) {
+  if (model == "flat") return true;
   const char* v = std::getenv("HALLUX_WALK_TESTS");
   return v && std::string(v) == "1";
 }
@@ -37,7 +40,8 @@ int swings(const std::vector<walk::TickRecord>& records, int side) {
 class FullWalk : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FullWalk, CompletesThePaperWalkAndEndsWithTheFeetTogetherWherePlanned) {
-  if (!enabled()) GTEST_SKIP() << "set HALLUX_WALK_TESTS=1 to run the full walk (fails until the controller walks)";
+  if (!enabled(GetParam()))
+    GTEST_SKIP() << "set HALLUX_WALK_TESTS=1 for the toe model's full walk (its toe-offs slide; see the top of this file)";
   walk::WalkOptions o;
   o.model = GetParam();
   const walk::WalkResult r = walk::run_walk(o);
@@ -60,7 +64,8 @@ TEST_P(FullWalk, CompletesThePaperWalkAndEndsWithTheFeetTogetherWherePlanned) {
 // The whole walk as three processes (tools/hallux) ends in the state the
 // in-process runner ends in, to the last bit.
 TEST_P(FullWalk, ThreeProcessesEndInTheSameStateAsOneProcess) {
-  if (!enabled()) GTEST_SKIP() << "set HALLUX_WALK_TESTS=1 to run the full walk (fails until the controller walks)";
+  if (!enabled(GetParam()))
+    GTEST_SKIP() << "set HALLUX_WALK_TESTS=1 for the toe model's full walk (its toe-offs slide; see the top of this file)";
   const test::fs::path dir = test::scratch_dir("full-" + GetParam());
   walk::WalkOptions o;
   o.model = GetParam();

@@ -267,17 +267,26 @@ void Plant::step(const Eigen::VectorXd& tau) {
     throw std::invalid_argument("Plant::step: " + std::to_string(tau.size()) + " torques for " +
                                 std::to_string(model().num_joints()) + " joints");
   if (!tau.allFinite()) throw std::invalid_argument("Plant::step: non-finite torque");
-  applied_tau_ = tau;
-  apply_forces(tau);
+  // A failed step leaves the last good state readable (q, u and time kept).
+  const SimTK::Vector y_before = state_.getY();
+  const double time_before = state_.getTime();
   const double t0 = static_cast<double>(tick_) * options().tick, h = options().tick / substeps_;
-  for (int k = 1; k <= substeps_; ++k)
-    substep(h, k == substeps_ ? static_cast<double>(tick_ + 1) * options().tick : t0 + k * h,
-            k == 1);
-  // Semi-explicit Euler cannot fail softly; a blow-up (gains too high for the
-  // step) shows as non-finite state, reported as the integrator did.
-  if (!SimTK::isFinite(state_.getY().normRMS()))
-    throw std::runtime_error("Plant::step: the state became non-finite at t=" + std::to_string(time()) +
-                             " s (step " + std::to_string(h) + " s)");
+  try {
+    applied_tau_ = tau;
+    apply_forces(tau);
+    for (int k = 1; k <= substeps_; ++k)
+      substep(h, k == substeps_ ? static_cast<double>(tick_ + 1) * options().tick : t0 + k * h, k == 1);
+    // Semi-explicit Euler cannot fail softly; a blow-up (gains too high for
+    // the step) shows as non-finite state, reported as the integrator did.
+    if (!SimTK::isFinite(state_.getY().normRMS()))
+      throw std::runtime_error("Plant::step: the state became non-finite at t=" + std::to_string(time()) +
+                               " s (step " + std::to_string(h) + " s)");
+  } catch (...) {
+    state_.updY() = y_before;
+    state_.setTime(time_before);
+    robot_.system().realize(state_, SimTK::Stage::Acceleration);
+    throw;
+  }
   ++tick_;
 }
 
