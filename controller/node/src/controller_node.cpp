@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "hallux/joint_command_t.hpp"
+#include "hallux/make_status.hpp"
 
 namespace hallux::controller {
 
@@ -22,15 +23,7 @@ ControllerNode::~ControllerNode() {
 
 void ControllerNode::publish_status(int64_t tick, int64_t utime, int8_t level, const std::string& code,
                                     const std::string& message, double solve_us) {
-  status_t s;
-  s.utime = utime;
-  s.tick = tick;
-  s.process = "hallux-controller";
-  s.level = level;
-  s.code = code;
-  s.message = message;
-  s.solve_time_us = solve_us;
-  s.deadline_misses = 0;
+  const status_t s = make_status(tick, utime, "hallux-controller", level, code, message, solve_us);
   lcm_.publish(options_.status_channel, &s);
   if (level >= status_t::WARN) std::fprintf(stderr, "hallux-controller: %s\n", message.c_str());
 }

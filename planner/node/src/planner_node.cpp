@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hallux/make_status.hpp"
 #include "hallux/planner/messages.hpp"
 #include "hallux/walking_plan_t.hpp"
 
@@ -21,15 +22,7 @@ PlannerNode::~PlannerNode() {
 }
 
 void PlannerNode::publish_status(int8_t level, const std::string& code, const std::string& message) {
-  status_t s;
-  s.utime = last_utime_;
-  s.tick = last_tick_;
-  s.process = "hallux-planner";
-  s.level = level;
-  s.code = code;
-  s.message = message;
-  s.solve_time_us = 0.0;
-  s.deadline_misses = 0;
+  const status_t s = make_status(last_tick_, last_utime_, "hallux-planner", level, code, message);
   lcm_.publish(options_.status_channel, &s);
   if (level >= status_t::WARN && !options_.quiet) std::fprintf(stderr, "hallux-planner: %s\n", message.c_str());
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "hallux/make_status.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/status_t.hpp"
 
@@ -80,15 +81,8 @@ void PlantNode::apply_scheduled_pushes() {
 }
 
 void PlantNode::publish_status(int8_t level, const std::string& code, const std::string& message) {
-  status_t s;
-  s.utime = static_cast<int64_t>(plant_.time() * 1e6 + 0.5);
-  s.tick = plant_.tick();
-  s.process = "hallux-plant";
-  s.level = level;
-  s.code = code;
-  s.message = message;
-  s.solve_time_us = 0.0;
-  s.deadline_misses = static_cast<int32_t>(deadline_misses_);
+  const status_t s = make_status(plant_.tick(), static_cast<int64_t>(plant_.time() * 1e6 + 0.5), "hallux-plant", level,
+                                 code, message, 0.0, static_cast<int32_t>(deadline_misses_));
   lcm_.publish(options_.status_channel, &s);
   if (level >= status_t::ERROR) last_error_ = message;
   if (level >= status_t::WARN) std::fprintf(stderr, "hallux-plant: %s\n", message.c_str());
