@@ -10,6 +10,7 @@ function(hallux_gtest name)
   add_executable(${name} ${arg_SOURCES})
   hallux_warnings(${name})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${arg_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/include)
   target_compile_definitions(${name} PRIVATE
     HALLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HALLUX_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "fit/fit.hpp"
+#include "hallux/test/shared_human_grf.hpp"
 #include "fit/human_reference.hpp"
 
 namespace fs = std::filesystem;
@@ -15,20 +16,13 @@ namespace fs = std::filesystem;
 namespace hallux::fit_toe {
 namespace {
 
-const fs::path kDir = fs::path(HALLUX_SHARED_DIR) / "data" / "human_grf";
-
 std::vector<std::string> mot_files() {
   std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(kDir))
-    if (e.path().extension() == ".mot") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
+  for (const fs::path& f : test::human_grf_files()) out.push_back(f.string());
   return out;
 }
 
-#define SKIP_WITHOUT_SHARED()                                                             \
-  if (!fs::is_directory(kDir))                                                            \
-  GTEST_SKIP() << "shared human GRF data not found at " << kDir.string()                 \
-               << " (only the team's work tree has shared/; clones skip this test)"
+#define SKIP_WITHOUT_SHARED() HALLUX_SKIP_WITHOUT_HUMAN_GRF()
 
 TEST(FitHumanData, EveryFileGoesIntoTheReferenceWithItsDocumentedMass) {
   SKIP_WITHOUT_SHARED();

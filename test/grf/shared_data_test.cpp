@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "grf/characteristics.hpp"
+#include "hallux/test/shared_human_grf.hpp"
 #include "grf/load.hpp"
 #include "grf/resample.hpp"
 
@@ -20,20 +21,9 @@ namespace fs = std::filesystem;
 namespace hallux::grf {
 namespace {
 
-const fs::path kDir = fs::path(HALLUX_SHARED_DIR) / "data" / "human_grf";
-
-std::vector<fs::path> mot_files() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(kDir))
-    if (e.path().extension() == ".mot") out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-#define SKIP_WITHOUT_SHARED()                                                              \
-  if (!fs::is_directory(kDir))                                                             \
-  GTEST_SKIP() << "shared human GRF data not found at " << kDir.string()                  \
-               << " (only the team's work tree has shared/; clones skip this test)"
+const fs::path kDir = test::human_grf_dir();
+std::vector<fs::path> mot_files() { return test::human_grf_files(); }
+#define SKIP_WITHOUT_SHARED() HALLUX_SKIP_WITHOUT_HUMAN_GRF()
 
 // Body masses as SOURCE.md states them per file (kg), written out here
 // independently of the library's table so a typo there is caught.
