@@ -59,7 +59,6 @@ int main(int argc, char** argv) {
   app.add_option("--contact-dissipation", dissipation, "plant Hunt-Crossley dissipation, s/m (<0: default)");
   app.add_option("--toe-stiffness", toe_stiffness, "N m/rad (0: the plant's default), plant and controller");
   app.add_flag("--no-toe-off", no_toe_off, "never roll onto the toes / front edge");
-  app.add_flag("--quasi-static-toe", copt.quasi_static_toe, "controller: toe row without the toe link's inertia on the ground");
   app.add_flag("--implicit-toe", implicit_toe, "plant: semi-implicit toe stepping");
   app.add_option("--integrator-step", integrator_step, "plant step, s (0: automatic)");
   CLI11_PARSE(app, argc, argv);

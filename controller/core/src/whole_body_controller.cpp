@@ -364,13 +364,6 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
       dynamics.A.row(k).setZero();
       dynamics.A(k, dyn_.joint_v(j)) = 1.0;
       dynamics.b[k] = 0.0;
-    } else if (options_.quasi_static_toe) {
-      // On the ground the toe link's inertia is dropped from its row: the
-      // ground forces on the toe link balance the spring (and gravity) at
-      // every tick.  With the inertia in, the QP planned the toe's fast
-      // (~3000 rad/s on contact) motion through a 1 ms hold, and toe-link
-      // forces alternated 0 / 4 kN tick by tick.
-      dynamics.A.row(k).head(nv).setZero();
     }
   }
   formulation_.add_equality(dynamics);
