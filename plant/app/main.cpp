@@ -9,6 +9,7 @@
 
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
+#include "hallux/plant/plant_cli.hpp"
 #include "hallux/plant/final_state.hpp"
 #include "hallux/plant/plant_node.hpp"
 #include "hallux/plant/push_spec.hpp"
@@ -41,11 +42,7 @@ int main(int argc, char** argv) {
   app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")->capture_default_str();
   app.add_option("--toe-stiffness", popt.toe_stiffness, "toe spring, N m/rad")->capture_default_str();
   app.add_option("--toe-damping", popt.toe_damping, "toe damper, N m s/rad")->capture_default_str();
-  app.add_option("--integrator-step", popt.integrator_step, "s; 0 = automatic (0.25 ms: at 0.5 ms a walking foot's touchdown diverged)")
-      ->capture_default_str();
-  app.add_flag("--implicit-toe", popt.implicit_toe,
-               "step the toe rates semi-implicitly at 0.5 ms (faster; not yet reconciled with the controller)");
-  app.add_option("--friction", popt.contact.static_friction, "static friction coefficient")->capture_default_str();
+  plant::add_plant_options(app, popt);
   app.add_option("--stance-width", pose_opt.stance_width, "initial stance, m between sole centres")
       ->capture_default_str();
   app.add_option("--pelvis-height", pose_opt.root_height, "initial pelvis height, m")->capture_default_str();

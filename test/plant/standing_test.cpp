@@ -65,6 +65,8 @@ TEST(StandingToes, RunAtHalfMillisecondWithoutToeChatter) {
   const model::RobotModel model = model::load_urdf(test::model_path("atlas_v3_toe.urdf"));
   plant::PlantOptions options;
   options.implicit_toe = true;
+  options.integrator_step = 0.5e-3;
+  options.contact.friction = plant::FrictionModel::Stribeck;
   plant::Plant plant(model, options);
   EXPECT_DOUBLE_EQ(plant.integrator_step(), 0.5e-3);
   const model::RobotPose pose = model::solve_standing_pose(model, {}).pose;

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <algorithm>
+#include <string>
 
 #include "hallux/controller/whole_body_controller.hpp"
 #include "hallux/model/model_files.hpp"
@@ -15,6 +17,7 @@
 #include "hallux/planner/footsteps.hpp"
 #include "hallux/planner/messages.hpp"
 #include "hallux/planner/walking_plan.hpp"
+#include "hallux/plant/plant_cli.hpp"
 #include "hallux/plant/plant.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/walking_plan_t.hpp"
@@ -44,6 +47,12 @@ int main(int argc, char** argv) {
   app.add_option("--kp-swing", copt.kp_swing, "")->capture_default_str();
   app.add_option("--kd-swing", copt.kd_swing, "")->capture_default_str();
   app.add_option("--w-knee", copt.w_knee, "")->capture_default_str();
+  app.add_option("--kp-foot", copt.kp_foot, "")->capture_default_str();
+  app.add_option("--kd-foot", copt.kd_foot, "")->capture_default_str();
+  app.add_option("--kp-toe-link", copt.kp_toe_link, "")->capture_default_str();
+  app.add_option("--w-toe-limit", copt.w_toe_limit, "")->capture_default_str();
+  app.add_option("--toe-off-load-share", copt.toe_off_load_share, "")->capture_default_str();
+  app.add_flag("--quasi-static-toe", copt.quasi_static_toe, "controller: toe row without the toe link's inertia");
   app.add_option("--kp-knee-straight", copt.kp_knee_straight, "")->capture_default_str();
   app.add_option("--kp-knee-bent", copt.kp_knee_bent, "")->capture_default_str();
   app.add_option("--w-z-walk", copt.w_linear_momentum_z_walking, "")->capture_default_str();
@@ -52,26 +61,22 @@ int main(int argc, char** argv) {
   app.add_option("--w-posture", copt.w_posture, "")->capture_default_str();
   app.add_option("--w-pelvis", copt.w_pelvis, "")->capture_default_str();
   app.add_option("--knee-straight", copt.knee.knee[1], "rad")->capture_default_str();
-  bool no_toe_off = false, implicit_toe = false, timing = false;
+  bool no_toe_off = false, timing = false;
   app.add_flag("--timing", timing, "print controller tick time p50/p99 by part at the end");
-  double integrator_step = 0.0, toe_stiffness = 0.0, dissipation = -1.0, toe_damping = -1.0;
+  double toe_stiffness = 0.0, toe_damping = -1.0;
   app.add_option("--toe-damping", toe_damping, "N m s/rad (<0: the plant's default), plant and controller");
-  app.add_option("--contact-dissipation", dissipation, "plant Hunt-Crossley dissipation, s/m (<0: default)");
   app.add_option("--toe-stiffness", toe_stiffness, "N m/rad (0: the plant's default), plant and controller");
   app.add_flag("--no-toe-off", no_toe_off, "never roll onto the toes / front edge");
-  app.add_flag("--implicit-toe", implicit_toe, "plant: semi-implicit toe stepping");
-  app.add_option("--integrator-step", integrator_step, "plant step, s (0: automatic)");
+  plant::PlantOptions popt;
+  plant::add_plant_options(app, popt);
   CLI11_PARSE(app, argc, argv);
   copt.toe_off = !no_toe_off;
   copt.knee.knee[0] = copt.knee.knee[1];
 
   const model::RobotModel robot = model::load_urdf(model::resolve_model(model_name));
-  plant::PlantOptions popt;
   popt.model_path = robot.source;
-  popt.implicit_toe = implicit_toe;
-  popt.integrator_step = integrator_step;
+  popt.contact.dynamic_friction = std::min(popt.contact.dynamic_friction, popt.contact.static_friction);
   if (toe_stiffness > 0.0) popt.toe_stiffness = toe_stiffness;
-  if (dissipation >= 0.0) popt.contact.dissipation = dissipation;
   if (toe_damping >= 0.0) popt.toe_damping = toe_damping;
   plant::Plant plant(robot, popt);
   const model::RobotPose start = model::solve_standing_pose(robot, {}).pose;
@@ -99,7 +104,8 @@ int main(int argc, char** argv) {
     csv.open(csv_path);
     csv << "t,com_x,com_y,com_z,icp_x,icp_y,icp_ref_x,icp_ref_y,cmp_x,cmp_y,knee_l,knee_r,knee_des_l,knee_des_r,"
            "kstate_l,kstate_r,mode_l,mode_r,fz_l,fz_r,fx_l,fx_r,plant_fz_l,plant_fz_r,toe_l,toe_r,foot_lx,foot_lz,"
-           "foot_rx,foot_rz,pelvis_z,qp_ok,tau_max,tau_max_joint,vdot_max,measured_cmp_x,measured_cmp_y\n";
+           "foot_rx,foot_rz,pelvis_z,qp_ok,tau_max,tau_max_joint,vdot_max,measured_cmp_x,measured_cmp_y,plant_toe_fz_l,"
+           "plant_toe_fz_r,toe_rate_l,toe_rate_r,tau_aky_l,tau_aky_r\n";
   }
   const int kl = robot.find_joint("l_leg_kny"), kr = robot.find_joint("r_leg_kny");
   controller::RobotStateInput in;
@@ -166,7 +172,9 @@ int main(int argc, char** argv) {
       csv << tau[jmax] << ',' << robot.joints[jmax].name << ',' << out.vdot.cwiseAbs().maxCoeff() << ',';
       if (out.have_measured_cmp) csv << out.measured_cmp.x() << ',' << out.measured_cmp.y();
       else csv << ',';
-      csv << '\n';
+      const int al = robot.find_joint("l_leg_aky"), ar = robot.find_joint("r_leg_aky");
+      csv << ',' << fw.toe[0][2] << ',' << fw.toe[1][2] << ',' << (tl >= 0 ? in.qd[tl] : 0.0) << ','
+          << (tr >= 0 ? in.qd[tr] : 0.0) << ',' << tau[al] << ',' << tau[ar] << '\n';
     }
     if (print_every > 0 && k % print_every == 0) {
       std::printf("t %.3f %s sup %d sw %d ph %.2f | modes %s/%s knees %s %.2f/%.2f %s %.2f/%.2f | com (%.3f %.3f %.3f) "

@@ -66,6 +66,7 @@ WholeBodyController::WholeBodyController(const model::RobotModel& model, const C
       for (const model::ContactPoint& c : model_.contacts)
         if (c.foot == side && c.on_toe) lever += c.sole_point().x(), ++m;
       lever = m > 0 ? lever / m : 0.03;
+      toe_lever_[side] = lever;
       const double weight = dyn_.mass() * options_.gravity;
       toe_off_angle_limit_[side] = std::min(
           options_.max_toe_off_angle, options_.toe_off_load_fraction * weight * lever / std::max(options_.toe_stiffness, 1e-6));
@@ -123,6 +124,27 @@ void WholeBodyController::set_active_contacts() {
       case FootMode::Swing:
       case FootMode::Landing: p.active = false; break;
     }
+  }
+}
+
+void WholeBodyController::add_toe_limit_tasks(std::vector<TaskRows>& motion, const RobotStateInput& state) {
+  const ControllerOptions& o = options_;
+  for (int s = 0; s < 2; ++s) {
+    const int toe = model_.toe_joint[s];
+    if (toe < 0 || feet_[s].mode() != FootMode::ToeOff || !(o.w_toe_limit > 0.0)) continue;
+    const double load = std::max(0.0, state.vertical_load(s));
+    const double cap = std::min(o.max_toe_off_angle,
+                                o.toe_off_load_share * load * toe_lever_[s] / std::max(o.toe_stiffness, 1e-6));
+    const double q = state.q[toe], qd = state.qd[toe];
+    if (q > -cap) continue;  // one-sided: inside the bound the toe is free
+    TaskRows r;
+    r.name = s == 0 ? "left_toe_limit" : "right_toe_limit";
+    r.col = 0;
+    r.J = Eigen::MatrixXd::Zero(1, dyn_.nv());
+    r.J(0, dyn_.joint_v(toe)) = 1.0;
+    r.b = Eigen::VectorXd::Constant(1, o.kp_toe_limit * (-cap - q) - o.kd_toe_limit * qd);
+    r.w = Eigen::VectorXd::Constant(1, o.w_toe_limit);
+    motion.push_back(std::move(r));
   }
 }
 
@@ -318,6 +340,7 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
   motion.push_back(orientation_task("chest", dyn_, chest_link_, chest_des_, options_.kp_chest, options_.kd_chest,
                                     options_.w_chest));
   add_foot_tasks(motion, state.tick * 1e-3);
+  add_toe_limit_tasks(motion, state);
   int motion_rows = 0;
   for (const TaskRows& t : motion) motion_rows += static_cast<int>(t.J.rows());
   Eigen::MatrixXd J_motion(motion_rows, nv);
@@ -364,6 +387,12 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
       dynamics.A.row(k).setZero();
       dynamics.A(k, dyn_.joint_v(j)) = 1.0;
       dynamics.b[k] = 0.0;
+    } else if (options_.quasi_static_toe) {
+      // On the ground the toe link's inertia is dropped from its row: the
+      // ground forces on the toe link balance the spring (and gravity) at
+      // every tick, instead of the QP planning the toe's fast contact motion
+      // (~3000 rad/s) through a 1 ms hold.
+      dynamics.A.row(k).head(nv).setZero();
     }
   }
   formulation_.add_equality(dynamics);

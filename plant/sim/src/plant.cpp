@@ -64,9 +64,8 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
 double Plant::default_step() const {
   // 0.5 ms holds standing, but in the walk a flat foot landing at 0.5 ms made
   // the sole contact diverge (18 kN in 10 ms, flat model, t = 5.3 s); at
-  // 0.25 ms the same walk completes.  implicit_toe is the option to run the
-  // toe model at 0.5 ms (standing only so far).
-  return options().implicit_toe ? 0.5e-3 : 0.25e-3;
+  // 0.25 ms the same walk completes (see PlantOptions::integrator_step).
+  return 0.25e-3;
 }
 
 double Plant::integrator_step() const { return options().tick / substeps_; }
@@ -98,6 +97,11 @@ void Plant::reset(const RobotPose& pose, const Eigen::VectorXd& qd) {
   // As SimTK::Integrator::initialize: quaternions normalised, then realised.
   robot_.system().realize(state_, SimTK::Stage::Position);
   robot_.system().projectQ(state_);
+  if (SphereGroundContact* contact = robot_.sphere_contact()) {
+    robot_.system().realize(state_, SimTK::Stage::Velocity);
+    contact->reset_anchors();
+    contact->update_anchors(state_);  // spheres touching at the start hold where they are
+  }
   robot_.system().realize(state_, SimTK::Stage::Acceleration);
 }
 
@@ -143,6 +147,10 @@ void Plant::substep(double h, double t_end, bool refresh_toe_jacobian) {
   sys.realize(s, SimTK::Stage::Position);
   sys.projectQ(s);  // no constraints: normalises the free root's quaternion
   sys.realize(s, SimTK::Stage::Velocity);
+  if (SphereGroundContact* contact = robot_.sphere_contact()) {
+    contact->update_anchors(s);
+    s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the contact forces depend on the anchors
+  }
 }
 
 // Semi-implicit treatment of the toe joints' stiff velocity-dependent forces.
@@ -191,7 +199,7 @@ void Plant::implicit_toe_correction(double h, SimTK::Vector& du, bool refresh) {
   const int nb = matter.getNumBodies(), n = s.getNU();
   const ContactOptions& c = options().contact;
   const SimTK::ContactSnapshot& contacts = robot_.tracker().getActiveContacts(s);
-  const int nf = robot_.contact().getNumContactForces(s);
+  const int nf = robot_.sphere_contact() ? 0 : robot_.contact().getNumContactForces(s);
   const int nt = static_cast<int>(toes_.size());
   // A limit stop engaging or leaving changes the joint slope within the tick:
   // rebuild then rather than damp a stop hit with a stale W.
@@ -210,6 +218,8 @@ void Plant::implicit_toe_correction(double h, SimTK::Vector& du, bool refresh) {
     toe_body_force_.resize(nb);
     toe_body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
     bool touching = false;
+    if (const SphereGroundContact* sphere_contact = robot_.sphere_contact())
+      touching = sphere_contact->add_toe_rate_damping(s, toe.side, axis, X.p(), toe_body_force_[toe.body]);
     for (int k = 0; k < nf; ++k) {
       const SimTK::ContactForce& cf = robot_.contact().getContactForce(s, k);
       const SimTK::Contact& contact = contacts.getContactById(cf.getContactId());
@@ -270,6 +280,8 @@ void Plant::step(const Eigen::VectorXd& tau) {
   // A failed step leaves the last good state readable (q, u and time kept).
   const SimTK::Vector y_before = state_.getY();
   const double time_before = state_.getTime();
+  SphereGroundContact* contact = robot_.sphere_contact();
+  if (contact) anchors_before_ = contact->anchors();
   const double t0 = static_cast<double>(tick_) * options().tick, h = options().tick / substeps_;
   try {
     applied_tau_ = tau;
@@ -284,6 +296,7 @@ void Plant::step(const Eigen::VectorXd& tau) {
   } catch (...) {
     state_.updY() = y_before;
     state_.setTime(time_before);
+    if (contact) contact->set_anchors(anchors_before_);
     robot_.system().realize(state_, SimTK::Stage::Acceleration);
     throw;
   }
@@ -382,6 +395,19 @@ FootWrenches Plant::foot_wrenches() const {
   // every force element only for the next tick's torques to invalidate them.
   robot_.system().realize(s, SimTK::Stage::Velocity);
   FootWrenches out;
+  if (const SphereGroundContact* contact = robot_.sphere_contact()) {
+    contact->sphere_forces(s, sphere_forces_);
+    for (size_t i = 0; i < sphere_forces_.size(); ++i) {
+      const SphereForce& f = sphere_forces_[i];
+      if (!f.touching) continue;
+      const ContactSphere& sp = contact->spheres()[i];
+      const Eigen::Vector3d p = to_eigen(f.point), force = to_eigen(f.force);
+      Wrench& w = sp.on_toe ? out.toe[sp.foot] : out.foot[sp.foot];
+      w.head<3>() += force;
+      w.tail<3>() += p.cross(force);
+    }
+    return out;
+  }
   const SimTK::ContactSnapshot& contacts = robot_.tracker().getActiveContacts(s);
   const int n = robot_.contact().getNumContactForces(s);
   for (int i = 0; i < n; ++i) {

@@ -1,6 +1,7 @@
 #include "hallux/plant/simbody_robot.hpp"
 
 #include "joint_forces.hpp"
+#include "hallux/plant/sphere_ground_contact.hpp"
 
 namespace hallux::plant {
 namespace {
@@ -47,9 +48,11 @@ SimbodyRobot::SimbodyRobot(const model::RobotModel& model, const PlantOptions& o
 void SimbodyRobot::add_bodies() {
   using namespace SimTK;
   const ContactMaterial material = to_material(options_.contact);
+  const bool stribeck = options_.contact.friction == FrictionModel::Stribeck;
   // Ground: HalfSpace fills x > 0 of its frame; turn it so the solid is z < 0.
-  matter_.Ground().updBody().addContactSurface(
-      Transform(Rotation(Pi / 2, YAxis)), ContactSurface(ContactGeometry::HalfSpace(), material));
+  if (stribeck)
+    matter_.Ground().updBody().addContactSurface(
+        Transform(Rotation(Pi / 2, YAxis)), ContactSurface(ContactGeometry::HalfSpace(), material));
 
   const ContactCliqueId robot_clique = ContactSurface::createNewContactClique();
   bodies_.resize(model_.links.size());
@@ -57,16 +60,20 @@ void SimbodyRobot::add_bodies() {
     Body::Rigid body(to_mass_properties(model_.links[link_index].inertial));
     for (const model::ContactPoint& c : model_.contacts) {
       if (c.link != link_index) continue;
-      ContactSurface surface(ContactGeometry::Sphere(c.radius), material);
-      surface.joinClique(robot_clique);  // no robot self-contact
-      const int ordinal = body.addContactSurface(Transform(to_vec3(c.centre)), surface);
+      int ordinal = -1;
+      if (stribeck) {
+        ContactSurface surface(ContactGeometry::Sphere(c.radius), material);
+        surface.joinClique(robot_clique);  // no robot self-contact
+        ordinal = body.addContactSurface(Transform(to_vec3(c.centre)), surface);
+      }
       contact_surfaces_.emplace_back(MobilizedBodyIndex(), ordinal);
       contact_owners_.push_back({c.foot, c.on_toe});
+      spheres_.push_back({MobilizedBodyIndex(), to_vec3(c.centre), c.radius, c.foot, c.on_toe});
     }
     return body;
   };
   auto claim_surfaces = [&](size_t from, MobilizedBodyIndex index) {
-    for (size_t i = from; i < contact_surfaces_.size(); ++i) contact_surfaces_[i].first = index;
+    for (size_t i = from; i < contact_surfaces_.size(); ++i) contact_surfaces_[i].first = spheres_[i].body = index;
   };
 
   size_t first = contact_surfaces_.size();
@@ -111,6 +118,10 @@ void SimbodyRobot::add_forces() {
   }
   joint_forces_ = new JointForces(std::move(elements));
   Force::Custom(forces_, joint_forces_);
+  if (options_.contact.friction == FrictionModel::Stiction) {
+    sphere_contact_ = new SphereGroundContact(matter_, spheres_, options_.contact);
+    Force::Custom(forces_, sphere_contact_);
+  }
 }
 
 SimTK::State SimbodyRobot::initial_state() {
@@ -118,7 +129,7 @@ SimTK::State SimbodyRobot::initial_state() {
   system_.realizeModel(s);
   joint_forces_->bind(s);
   owner_by_index_.assign(tracker_.getNumSurfaces(), SurfaceOwner{});
-  for (size_t i = 0; i < contact_surfaces_.size(); ++i) {
+  for (size_t i = 0; i < contact_surfaces_.size() && !sphere_contact_; ++i) {
     const auto index =
         tracker_.getContactSurfaceIndex(contact_surfaces_[i].first, contact_surfaces_[i].second);
     owner_by_index_[index] = contact_owners_[i];

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "bench.hpp"
+#include "hallux/plant/plant_cli.hpp"
 
 namespace {
 
@@ -33,23 +34,14 @@ int main(int argc, char** argv) {
   app.add_option("--model", model, "flat, toe, both, or a URDF path")->capture_default_str();
   app.add_option("--seconds", o.seconds, "simulated seconds timed")->capture_default_str();
   app.add_option("--settle", o.settle, "simulated seconds run before timing")->capture_default_str();
-  app.add_option("--integrator-step", o.plant.integrator_step, "s; 0 = the plant's automatic choice")
-      ->capture_default_str();
-  app.add_option("--transition-velocity", o.plant.contact.transition_velocity, "m/s, friction regularisation")
-      ->capture_default_str();
+  plant::add_plant_options(app, o.plant);
   app.add_option("--toe-damping", o.plant.toe_damping, "N m s/rad")->capture_default_str();
   app.add_option("--toe-stiffness", o.plant.toe_stiffness, "N m/rad")->capture_default_str();
-  app.add_option("--contact-dissipation", o.plant.contact.dissipation, "s/m, Hunt-Crossley")->capture_default_str();
   app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")->capture_default_str();
-  bool implicit_toe = false;
-  app.add_flag("--implicit-toe", implicit_toe,
-               "step the toe damper and toe-contact friction semi-implicitly at 0.5 ms (the plant's "
-               "--implicit-toe; default: explicit, 0.25 ms substeps on the toe model)");
   app.add_flag("--check", check, "also check that changed torques are applied, never stale (exit 2 if not)");
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");
   app.add_flag("--node-only", node_only, "run only the memq loop");
   CLI11_PARSE(app, argc, argv);
-  o.plant.implicit_toe = implicit_toe;
   if (!(o.seconds > 0.0)) {
     std::fprintf(stderr, "hallux-bench-plant: --seconds must be > 0\n");
     return 1;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "hallux/planner/config_file.hpp"
+#include "hallux/plant/plant_cli.hpp"
 #include "hallux/plant/push_spec.hpp"
 
 namespace hallux::walk {
@@ -21,8 +22,7 @@ void add_walk_options(CLI::App& app, WalkCli& cli) {
   app.add_option("--slide-limit", o.slide_limit, "m a foot in planned support may slide: else fell (0 = off)")
       ->capture_default_str();
   app.add_option("--push", cli.pushes, "T:FX,FY,FZ:DURATION[:BODY] (s, N, s; default body the pelvis); repeatable");
-  app.add_option("--integrator-step", o.plant.integrator_step, "plant, s; 0 = automatic")->capture_default_str();
-  app.add_flag("--implicit-toe", o.plant.implicit_toe, "plant: toe rates stepped semi-implicitly (see hallux-plant)");
+  plant::add_plant_options(app, o.plant);
   app.add_option("--peer-timeout", o.peer_timeout, "wall s a node may stay silent")->capture_default_str();
 }
 

@@ -50,6 +50,8 @@ struct ControllerOptions {
   double w_rho = 1e-5;             // paper's code base
   double w_vdot = 0.005;           // paper's code base (joint acceleration)
   double w_vdot_toe = 1e-8;        // passive toe: its acceleration is the dynamics', not to be regularised
+  // Toe on the ground: its row without the toe link's inertia (see update()).
+  bool quasi_static_toe = false;
   double w_foot = 1e4;             // feet in contact: zero spatial acceleration
   double kp_foot = 100.0;          // 1/s^2, pulls a creeping foot back (guess)
   // The toe link on the ground is held by the ground and its passive joint:
@@ -57,7 +59,14 @@ struct ControllerOptions {
   // landed bent (after the walk the CoP stayed 3.4 cm behind the desired CMP
   // and the toe model fell forwards), so it is only kept from accelerating.
   double kp_toe_link = 0.0;
-  double kd_foot = 0.0;            // 1/s; > 0 feeds the feet's contact chatter back through the 1 ms hold (seen: 29 rad/s^2 ankle-roll demands)
+  // 1/s.  Damps a foot in contact rocking on its toe link: with the stiction
+  // contact and kd = 0 the toe model rocked heel-up at ~14 Hz under the
+  // controller and fell within 3 s of standing (the Stribeck friction's creep
+  // had damped it); the toe walk completed in 2/5 and 1/5 perturbed runs at
+  // kd = 0 and 3, 4/5 at 8
+  // and 9/9 at 15 and 25 (hallux-walk-trace).  Under Stribeck friction a
+  // kd > 0 fed the feet's contact chatter back (29 rad/s^2 ankle-roll demands).
+  double kd_foot = 20.0;
   double w_pelvis = 50.0, kp_pelvis = 150.0, kd_pelvis = 25.0;
   double w_chest = 20.0, kp_chest = 150.0, kd_chest = 25.0;
   // privileged posture; w = 5 made the flat feet creep 6.6 mm in 10 s, 1-2 keeps both models < 3.5 mm
@@ -102,6 +111,15 @@ struct ControllerOptions {
   // asked at a 0.13 rad toe-off and the run diverged).
   double max_toe_off_angle = 0.6;  // rad
   double toe_off_load_fraction = 1.0;
+  // The same bound, live: the toe link stays flat only while the toe-off
+  // foot's measured ground force N holds the spring, N * lever >= k |theta|.
+  // Past toe_off_load_share of that the toe angle is pulled back (a joint
+  // task on the toe, which the QP can only meet by pitching the foot): without
+  // it the QP kept the bending toe link down by pushing harder (4 kN, 2.7 m g,
+  // with the other foot unloaded) and threw the robot up at lift-off.  It is a
+  // feasibility bound, not a toe trajectory: below it the toe angle is free.
+  double toe_off_load_share = 0.7;              // a guess
+  double w_toe_limit = 100.0, kp_toe_limit = 400.0, kd_toe_limit = 40.0;  // guesses
   double rho_min = 0.0;            // N per basis vector
   double null_space_damping = 1e-3;
   int qp_max_iterations = 300;
@@ -177,6 +195,7 @@ class WholeBodyController {
   void update_walking_state(const RobotStateInput& state);
   void set_active_contacts();
   void add_foot_tasks(std::vector<TaskRows>& motion, double t);
+  void add_toe_limit_tasks(std::vector<TaskRows>& motion, const RobotStateInput& state);
   PrivilegedPosture privileged_targets(const RobotStateInput& state);
 
   model::RobotModel model_;
@@ -202,6 +221,7 @@ class WholeBodyController {
   Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];
   double knee_target_[2] = {0.0, 0.0};  // rate-limited privileged knee angle
   double toe_off_angle_limit_[2] = {0.0, 0.0};
+  double toe_lever_[2] = {0.0, 0.0};  // mean distance of the toe link's sole points ahead of its joint
   long long last_tick_ = -1;  // actual minus planned foot pose at lift-off
   Eigen::Vector2d standing_centre_ = Eigen::Vector2d::Zero();
   bool have_standing_centre_ = false;

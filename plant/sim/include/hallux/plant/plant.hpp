@@ -61,7 +61,7 @@ class Plant {
   void apply_forces(const Eigen::VectorXd& tau);
   void substep(double h, double t_end, bool refresh_toe_jacobian);
   void implicit_toe_correction(double h, SimTK::Vector& du, bool refresh);
-  double default_step() const;  // 0.5 ms; 0.25 ms for toes stepped explicitly (see PlantOptions)
+  double default_step() const;  // 0.25 ms (see PlantOptions::integrator_step)
   void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null
 
   SimbodyRobot robot_;
@@ -70,6 +70,8 @@ class Plant {
   // method it wraps here.
   SimTK::State state_;
   SimTK::Vector qdot_;  // scratch for N(q) u
+  std::vector<ContactAnchor> anchors_before_;    // stiction anchors at the start of a step
+  mutable std::vector<SphereForce> sphere_forces_;  // scratch for foot_wrenches()
   int substeps_ = 1;    // per tick
   // The toe joints, for the semi-implicit toe update (see implicit_toe_correction()).
   struct ToeJoint {

@@ -7,13 +7,25 @@
 
 namespace hallux::plant {
 
+// How the foot spheres' friction is modelled (see sphere_ground_contact.hpp).
+enum class FrictionModel {
+  Stiction,  // elastic stiction: a spring-damper to a ground anchor, capped at mu N
+  Stribeck,  // Simbody's CompliantContactSubsystem: velocity-regularised, creeps under load
+};
+
 struct ContactOptions {
+  FrictionModel friction = FrictionModel::Stiction;
   double stiffness = 1e8;              // Pa, plane-strain modulus (Hertz sphere on plane)
   double dissipation = 1.0;            // s/m, Hunt-Crossley
   double static_friction = 0.9;
   double dynamic_friction = 0.8;
   double viscous_friction = 0.0;
   double transition_velocity = 0.1;    // m/s, Stribeck regularisation; lower = stiffer, slower
+  // Stiction law, per sphere.  Guesses: 0.5 mm of elastic pre-slide at 250 N
+  // tangential; the damper stays inside explicit Euler's limit for the 0.3 kg
+  // toe link at 0.25 ms (d h / m_eff < 2 with m_eff ~ 0.8 kg at its spheres).
+  double tangential_stiffness = 5e5;   // N/m
+  double tangential_damping = 1000.0;  // N s/m
   double contact_threshold = 5.0;      // N, vertical force above which a contact flag is set
 };
 
@@ -22,23 +34,20 @@ struct PlantOptions {
   double gravity = 9.81;               // m/s^2
   // s, fixed-step semi-explicit Euler; 0 = automatic: 0.25 ms (standing holds
   // at 0.5 ms and 1 ms goes unstable, but a walking flat foot's touchdown
-  // diverged at 0.5 ms).  With toes 0.5 ms needs implicit_toe: stepped explicitly at
-  // 0.5 ms the 0.3 kg toe link chatters on the friction regularisation and the
-  // toe damper (standing, the feet slipped 13-440 mm in 3-5 s, the test allows
-  // 5 mm, for transition velocities 0.1-0.5 m/s, toe damping 0-0.5, contact
-  // dissipation 0.3-1 or stiffness 3e7-1e8), so without it the automatic step
-  // is 0.25 ms; hallux-bench-plant --model toe --explicit-toe
-  // --integrator-step 5e-4 shows it.
-  // Shortened if need be to divide the tick, so each tick ends on its boundary.
+  // diverged at 0.5 ms, and so did the toe model's first touchdown with the
+  // stiction contact).  Shortened if need be to divide the tick, so each tick
+  // ends on its boundary.
   double integrator_step = 0.0;
-  // Step the toe joints' damper and toe-contact friction semi-implicitly
-  // (linearly implicit Euler in the toe rates, Plant::implicit_toe_correction),
-  // which lets the toe model run at 0.5 ms (~8x real time under a joint hold
-  // instead of ~3x).  Off by default: under the whole-body controller the toe
-  // model then slipped 10.5 mm in its 10 s standing test (limit 5 mm) and the
-  // commanded and realised accelerations parted (RMS 2.9 rad/s^2), so the
-  // controller's toe model and this step must be reconciled first.
-  bool implicit_toe = false;
+  // Step the toe joints' velocity-dependent forces linearly implicitly
+  // (Plant::implicit_toe_correction): the toe damper, the limit stop and the
+  // toe-link contact's damping (Hunt-Crossley normal term, stiction damper or
+  // Stribeck slope).  The toe link is light (I ~ 5.5e-4 kg m^2 about its
+  // axis) and its loaded contact's damping, ~1.5 c f_H per sphere a few cm
+  // from the axis, passes explicit Euler's limit (d h / I < 2) at toe-off
+  // loads: stepped explicitly the toe-link force alternated 0 / 4-8 kN tick
+  // by tick and walks diverged; implicitly the plant's toe-off forces follow
+  // the controller's to a few per cent (hallux-walk-trace).
+  bool implicit_toe = true;
   double tick = 1e-3;                  // s, one control tick
   double toe_stiffness = 300.0;        // N m/rad; a guess until hallux-fit-toe fits it
   double toe_damping = 0.5;            // N m s/rad; a guess

@@ -11,6 +11,7 @@
 
 #include "hallux/model/robot_model.hpp"
 #include "hallux/plant/plant_options.hpp"
+#include "hallux/plant/sphere_ground_contact.hpp"
 
 namespace hallux::plant {
 
@@ -45,6 +46,8 @@ class SimbodyRobot {
     return bodies_[model_.joints[joint].child_link];
   }
   SurfaceOwner surface_owner(SimTK::ContactSurfaceIndex index) const;
+  // The stiction contact element (FrictionModel::Stiction), else null.
+  SphereGroundContact* sphere_contact() const { return sphere_contact_; }
   // -d(torque)/d(qdot) of model joint j's own elements (damper, engaged limit
   // stop) in state s; 0 for a joint without any.
   double joint_rate_slope(const SimTK::State& s, int joint) const;
@@ -65,10 +68,12 @@ class SimbodyRobot {
   SimTK::CompliantContactSubsystem contact_;
   SimTK::Force::DiscreteForces discrete_;
   JointForces* joint_forces_ = nullptr;  // owned by its Force::Custom in forces_
+  SphereGroundContact* sphere_contact_ = nullptr;  // likewise; null under Stribeck friction
   std::vector<SimTK::MobilizedBody> bodies_;
   // (mobilized body, ordinal on that body) of each foot contact sphere
   std::vector<std::pair<SimTK::MobilizedBodyIndex, int>> contact_surfaces_;
   std::vector<SurfaceOwner> contact_owners_;
+  std::vector<ContactSphere> spheres_;  // the same spheres, for the stiction element
   mutable std::vector<SurfaceOwner> owner_by_index_;  // filled lazily after topology
 };
 

@@ -1,0 +1,39 @@
+#pragma once
+// The plant's numerical and foot-contact command-line options, the same in
+// every program that builds a plant (hallux-plant, hallux-walk,
+// hallux-walk-trace, hallux-bench-plant).
+
+#include <CLI/CLI.hpp>
+
+#include <map>
+#include <string>
+
+#include "hallux/plant/plant_options.hpp"
+
+namespace hallux::plant {
+
+inline void add_plant_options(CLI::App& app, PlantOptions& p) {
+  ContactOptions& c = p.contact;
+  app.add_option("--integrator-step", p.integrator_step, "plant step, s; 0 = automatic (0.25 ms)")->capture_default_str();
+  app.add_flag("!--explicit-toe", p.implicit_toe,
+               "step the toe joints' damper and toe-contact damping explicitly like the rest (the default steps "
+               "them linearly implicitly: explicitly the 0.3 kg toe link chattered on its loaded contact)");
+  static const std::map<std::string, FrictionModel> models{{"stiction", FrictionModel::Stiction},
+                                                           {"stribeck", FrictionModel::Stribeck}};
+  app.add_option("--friction-model", c.friction,
+                 "stiction (elastic stiction, holds a loaded foot) or stribeck (Simbody's velocity-regularised "
+                 "friction, creeps under load)")
+      ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
+  app.add_option("--friction", c.static_friction, "static friction coefficient")->capture_default_str();
+  app.add_option("--dynamic-friction", c.dynamic_friction, "sliding friction coefficient (at most --friction)")
+      ->capture_default_str();
+  app.add_option("--tangential-stiffness", c.tangential_stiffness, "stiction spring per sphere, N/m")
+      ->capture_default_str();
+  app.add_option("--tangential-damping", c.tangential_damping, "stiction damper per sphere, N s/m")
+      ->capture_default_str();
+  app.add_option("--transition-velocity", c.transition_velocity, "stribeck: regularisation, m/s")
+      ->capture_default_str();
+  app.add_option("--contact-dissipation", c.dissipation, "Hunt-Crossley dissipation, s/m")->capture_default_str();
+}
+
+}  // namespace hallux::plant

@@ -1,0 +1,92 @@
+#pragma once
+// The foot spheres against the ground plane z = 0 as one Simbody force
+// element, with a friction law that can hold a loaded foot still.
+//
+// Why not Simbody's CompliantContactSubsystem: its dry friction is
+// regularised in the slip velocity (Stribeck, zero at zero slip), so any
+// tangential load needs slip: at the walk's toe-off, 0.3-0.5 of the normal
+// force on a few spheres, a stance foot crept several centimetres and the toe
+// link chattered on the friction slope.  Simbody has no stiction law for
+// compliant contact, so this element pairs the same normal law (Hertz sphere
+// on a plane with Hunt-Crossley dissipation, the two surfaces of the same
+// material, so identical normal forces to the subsystem's) with an elastic
+// stiction ("bristle") law: each touching sphere has a ground anchor; the
+// tangential force is a spring-damper to the anchor, capped at mu_s N while
+// stuck and mu_d N while sliding; when the cap binds, the anchor is dragged
+// along (update_anchors(), called by the plant after every step).
+//
+// The anchors are the element's own state outside SimTK::State (the plant
+// steps with its own fixed-step loop, see Plant::substep); the plant saves and
+// restores them with its q and u.
+
+#include <Simbody.h>
+
+#include <vector>
+
+#include "hallux/plant/plant_options.hpp"
+
+namespace hallux::plant {
+
+struct ContactSphere {
+  SimTK::MobilizedBodyIndex body;
+  SimTK::Vec3 centre;  // body frame
+  double radius = 0.0;
+  int foot = 0;        // 0 left, 1 right
+  bool on_toe = false;
+};
+
+// One sphere's contact force now (zero when not touching).
+struct SphereForce {
+  bool touching = false;
+  SimTK::Vec3 point{0};  // world, middle of the overlap
+  SimTK::Vec3 force{0};  // on the sphere, world
+};
+
+struct ContactAnchor {
+  bool engaged = false;   // touching at the end of the last step
+  bool sliding = false;   // the friction cap bound at the end of the last step
+  double x = 0.0, y = 0.0;  // ground anchor
+};
+
+class SphereGroundContact : public SimTK::Force::Custom::Implementation {
+ public:
+  SphereGroundContact(const SimTK::SimbodyMatterSubsystem& matter, std::vector<ContactSphere> spheres,
+                      const ContactOptions& options);
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+
+  // Forces of all spheres in state s (needs Stage::Velocity).
+  void sphere_forces(const SimTK::State& s, std::vector<SphereForce>& out) const;
+  // After a step: anchor newly touching spheres where they touch, release
+  // lifted ones, drag the anchors of spheres whose friction cap binds.
+  void update_anchors(const SimTK::State& s);
+  void reset_anchors();
+
+  // For the plant's semi-implicit toe step: the change of the contact forces
+  // on the toe-link spheres of `foot` per unit rate of the toe joint (world
+  // axis `axis` through the toe body origin `origin`), as the positive
+  // "damping" force D (J e) the step subtracts: the Hunt-Crossley normal
+  // term and the tangential damper while stuck (the friction cap's share of
+  // the normal term while sliding).  Adds r x f, f to body_force[toe body];
+  // returns false if no toe sphere of that foot is loaded.
+  bool add_toe_rate_damping(const SimTK::State& s, int foot, const SimTK::Vec3& axis, const SimTK::Vec3& origin,
+                            SimTK::SpatialVec& body_force) const;
+
+  const std::vector<ContactSphere>& spheres() const { return spheres_; }
+  const std::vector<ContactAnchor>& anchors() const { return anchors_; }
+  void set_anchors(const std::vector<ContactAnchor>& a) { anchors_ = a; }
+
+ private:
+  // Force on sphere i; the tangential spring's unclipped force in *spring.
+  SphereForce sphere_force(const SimTK::State& s, int i, SimTK::Vec3* spring) const;
+
+  const SimTK::SimbodyMatterSubsystem& matter_;
+  std::vector<ContactSphere> spheres_;
+  ContactOptions options_;
+  double hertz_ = 0.0;  // (4/3) E_eff sqrt(R) without the sqrt(R): per sphere below
+  std::vector<ContactAnchor> anchors_;
+};
+
+}  // namespace hallux::plant
