@@ -1,6 +1,6 @@
 # Tests of tools/fit_toe/fit (hallux_fit_toe) and hallux-fit-toe.
 # fit: no simulation; fit_sim: real walks (about a minute); fit_long: the
-# synthetic recovery, only with HALLUX_FIT_LONG_TESTS=1.
+# synthetic recovery (about 30 walks).
 hallux_gtest(fit_toe_residual_test SOURCES residual_test.cpp LIBS hallux_fit_toe LABELS fit)
 hallux_gtest(fit_toe_simulation_test SOURCES simulation_test.cpp LIBS hallux_fit_toe LABELS fit_sim)
 # Reads shared/data/human_grf; skips itself in a clone without shared/.
@@ -18,5 +18,5 @@ set_tests_properties(fit_toe_exe_missing_file PROPERTIES LABELS fit
 # same spring reproduces its own profile exactly, and the three files appear
 # (PASS_REGULAR_EXPRESSION ignores the exit code, hence the marker).
 add_test(NAME fit_toe_exe_synthetic
-         COMMAND sh -c "$<TARGET_FILE:hallux-fit-toe> --synthetic-stiffness 60 --start-stiffness 60 --max-iterations 0 --out '${CMAKE_CURRENT_BINARY_DIR}/synthetic' && test -s '${CMAKE_CURRENT_BINARY_DIR}/synthetic/fit.txt' && test -s '${CMAKE_CURRENT_BINARY_DIR}/synthetic/profiles.csv' && { ! command -v gnuplot >/dev/null || test -s '${CMAKE_CURRENT_BINARY_DIR}/synthetic/fit.png'; } && echo FILES_WRITTEN")
+         COMMAND sh -c "$<TARGET_FILE:hallux-fit-toe> --synthetic-stiffness 60 --start-stiffness 60 --scan 0 --max-iterations 0 --out '${CMAKE_CURRENT_BINARY_DIR}/synthetic' && test -s '${CMAKE_CURRENT_BINARY_DIR}/synthetic/fit.txt' && test -s '${CMAKE_CURRENT_BINARY_DIR}/synthetic/profiles.csv' && { ! command -v gnuplot >/dev/null || test -s '${CMAKE_CURRENT_BINARY_DIR}/synthetic/fit.png'; } && echo FILES_WRITTEN")
 set_tests_properties(fit_toe_exe_synthetic PROPERTIES LABELS fit_sim PASS_REGULAR_EXPRESSION "cost 0 -> 0 .*FILES_WRITTEN")

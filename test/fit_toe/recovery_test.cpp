@@ -1,13 +1,10 @@
 // The acceptance test: on a reference made by the simulator itself at
 // a known stiffness, the fit finds that stiffness within 10 % from a start 2x
-// away.  Long (~10 walks): runs only with HALLUX_FIT_LONG_TESTS=1 (label
-// fit_long).  Today it FAILS: the closed-loop walk is chaotic (a 1e-7
-// relative change of k changes the stance profile as much as a 4x change;
-// tools/fit_toe/README.md), so the cost has no slope to follow.
+// away, with the tool's default pipeline (log-grid scan, then Ceres).  Long
+// (~30 walks, label fit_long).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 
 #include "fit/fit.hpp"
@@ -17,7 +14,6 @@ namespace hallux::fit_toe {
 namespace {
 
 TEST(FitRecovery, FindsTheSyntheticStiffnessWithinTenPercentFromTwiceAway) {
-  if (!std::getenv("HALLUX_FIT_LONG_TESTS")) GTEST_SKIP() << "set HALLUX_FIT_LONG_TESTS=1 to run (about 10 walks)";
   walk::WalkOptions w;
   w.gait.steps = 3;
   const SimulationSetup setup = make_simulation_setup(w, 0, {});

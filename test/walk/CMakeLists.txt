@@ -3,6 +3,6 @@
 hallux_gtest(walk_run_tests SOURCES runner_test.cpp lockstep_match_test.cpp fall_test.cpp slide_watch_test.cpp realtime_test.cpp
              LIBS hallux_walk_run LABELS "walk_run;integration")
 add_dependencies(walk_run_tests hallux-plant hallux-planner hallux-controller hallux-log-summary hallux-logger)
-# The paper's full walk; skipped unless HALLUX_WALK_TESTS=1 (fails until the controller walks).
+# The paper's full walk, both models (about 35 s).
 hallux_gtest(walk_full_tests SOURCES full_walk_test.cpp LIBS hallux_walk_run LABELS walk)
 add_dependencies(walk_full_tests hallux-plant hallux-planner hallux-controller hallux-logger)

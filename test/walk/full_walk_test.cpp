@@ -1,14 +1,8 @@
 // The paper's experiment, in one process: both models walk the 5 steps of
 // 0.5 m and the closing step without falling, and end within 5 cm of the
 // planned final footholds with the feet together.
-//
-// The flat model always runs.  The toe model is gated (HALLUX_WALK_TESTS=1
-// ctest -L walk): its stance foot slides 5-8 cm at the toe-offs and the walk
-// is sensitive to round-off, so it completes for some toe stiffnesses and
-// falls (slide > 5 cm) for others, the default 300 N m/rad among them.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <string>
 
 #include "hallux/walk/walk_runner.hpp"
@@ -18,12 +12,6 @@ namespace hallux {
 namespace {
 
 constexpr double kFinalTolerance = 0.05;  // m
-
-bool enabled(const std::string& model) {
-  if (model == "flat") return true;
-  const char* v = std::getenv("HALLUX_WALK_TESTS");
-  return v && std::string(v) == "1";
-}
 
 // Lift-offs seen in the records: a foot with neither its sole nor its toe
 // link in contact for more than 0.1 s after having stood.
@@ -40,8 +28,6 @@ int swings(const std::vector<walk::TickRecord>& records, int side) {
 class FullWalk : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FullWalk, CompletesThePaperWalkAndEndsWithTheFeetTogetherWherePlanned) {
-  if (!enabled(GetParam()))
-    GTEST_SKIP() << "set HALLUX_WALK_TESTS=1 for the toe model's full walk (its toe-offs slide; see the top of this file)";
   walk::WalkOptions o;
   o.model = GetParam();
   const walk::WalkResult r = walk::run_walk(o);
@@ -64,8 +50,6 @@ TEST_P(FullWalk, CompletesThePaperWalkAndEndsWithTheFeetTogetherWherePlanned) {
 // The whole walk as three processes (tools/hallux) ends in the state the
 // in-process runner ends in, to the last bit.
 TEST_P(FullWalk, ThreeProcessesEndInTheSameStateAsOneProcess) {
-  if (!enabled(GetParam()))
-    GTEST_SKIP() << "set HALLUX_WALK_TESTS=1 for the toe model's full walk (its toe-offs slide; see the top of this file)";
   const test::fs::path dir = test::scratch_dir("full-" + GetParam());
   walk::WalkOptions o;
   o.model = GetParam();

@@ -19,9 +19,16 @@ struct FitOptions {
   // hybrid system (contacts switch on 1 ms ticks, the QP's active set
   // jumps), so its profile is smooth only at scales well above a tick's worth
   // of parameter change; 1e-6 steps measure that noise, 5 % steps the trend.
-  double log_step = 0.05;
+  // Central differences over +-20 % of k: the cost is smooth at that scale
+  // but rough (~1e-4) at +-5 %, where Ceres stepped back at once (synthetic
+  // k = 60: 50.0 found with 0.05 and 0.1, 60.5 with 0.2).
+  double log_step = 0.2;
   bool central = true;               // central (2 sims per parameter) or forward (1) differences
-  int scan = 0;                      // > 0: a log-spaced grid of this many stiffnesses first (parallel), start at the best
+  // > 0: a log-spaced grid of this many stiffnesses first (parallel), start at
+  // the best.  Needed: the cost is smooth near its minimum but shallow and
+  // rough far from it (synthetic k = 60 from 120 without it: Ceres stepped
+  // back at once; with 12 points: 62.95, see tools/fit_toe/README.md).
+  int scan = 10;
   int max_iterations = 15;
   double function_tolerance = 1e-3;  // relative cost change that ends the fit
   double parameter_tolerance = 2e-3; // relative step (in ln) that ends the fit
