@@ -52,7 +52,6 @@ int main(int argc, char** argv) {
   app.add_option("--kp-toe-link", copt.kp_toe_link, "")->capture_default_str();
   app.add_option("--w-toe-limit", copt.w_toe_limit, "")->capture_default_str();
   app.add_option("--toe-off-load-share", copt.toe_off_load_share, "")->capture_default_str();
-  app.add_flag("--quasi-static-toe", copt.quasi_static_toe, "controller: toe row without the toe link's inertia");
   app.add_option("--kp-knee-straight", copt.kp_knee_straight, "")->capture_default_str();
   app.add_option("--kp-knee-bent", copt.kp_knee_bent, "")->capture_default_str();
   app.add_option("--w-z-walk", copt.w_linear_momentum_z_walking, "")->capture_default_str();
@@ -108,6 +107,7 @@ int main(int argc, char** argv) {
            "plant_toe_fz_r,toe_rate_l,toe_rate_r,tau_aky_l,tau_aky_r\n";
   }
   const int kl = robot.find_joint("l_leg_kny"), kr = robot.find_joint("r_leg_kny");
+  const int al = robot.find_joint("l_leg_aky"), ar = robot.find_joint("r_leg_aky");
   controller::RobotStateInput in;
   std::string err;
   const long long ticks = static_cast<long long>(duration * 1000 + 0.5);
@@ -172,7 +172,6 @@ int main(int argc, char** argv) {
       csv << tau[jmax] << ',' << robot.joints[jmax].name << ',' << out.vdot.cwiseAbs().maxCoeff() << ',';
       if (out.have_measured_cmp) csv << out.measured_cmp.x() << ',' << out.measured_cmp.y();
       else csv << ',';
-      const int al = robot.find_joint("l_leg_aky"), ar = robot.find_joint("r_leg_aky");
       csv << ',' << fw.toe[0][2] << ',' << fw.toe[1][2] << ',' << (tl >= 0 ? in.qd[tl] : 0.0) << ','
           << (tr >= 0 ? in.qd[tr] : 0.0) << ',' << tau[al] << ',' << tau[ar] << '\n';
     }

@@ -67,9 +67,8 @@ WholeBodyController::WholeBodyController(const model::RobotModel& model, const C
         if (c.foot == side && c.on_toe) lever += c.sole_point().x(), ++m;
       lever = m > 0 ? lever / m : 0.03;
       toe_lever_[side] = lever;
-      const double weight = dyn_.mass() * options_.gravity;
-      toe_off_angle_limit_[side] = std::min(
-          options_.max_toe_off_angle, options_.toe_off_load_fraction * weight * lever / std::max(options_.toe_stiffness, 1e-6));
+      toe_off_angle_limit_[side] =
+          toe_angle_bound(side, options_.toe_off_load_fraction * (dyn_.mass() * options_.gravity));
     }
   }
 }
@@ -127,14 +126,18 @@ void WholeBodyController::set_active_contacts() {
   }
 }
 
+// The toe angle a toe link pressed by `load` (N) can hold flat against the
+// spring, k |theta| = load * lever, capped at max_toe_off_angle.
+double WholeBodyController::toe_angle_bound(int side, double load) const {
+  return std::min(options_.max_toe_off_angle, load * toe_lever_[side] / std::max(options_.toe_stiffness, 1e-6));
+}
+
 void WholeBodyController::add_toe_limit_tasks(std::vector<TaskRows>& motion, const RobotStateInput& state) {
   const ControllerOptions& o = options_;
   for (int s = 0; s < 2; ++s) {
     const int toe = model_.toe_joint[s];
     if (toe < 0 || feet_[s].mode() != FootMode::ToeOff || !(o.w_toe_limit > 0.0)) continue;
-    const double load = std::max(0.0, state.vertical_load(s));
-    const double cap = std::min(o.max_toe_off_angle,
-                                o.toe_off_load_share * load * toe_lever_[s] / std::max(o.toe_stiffness, 1e-6));
+    const double cap = toe_angle_bound(s, o.toe_off_load_share * std::max(0.0, state.vertical_load(s)));
     const double q = state.q[toe], qd = state.qd[toe];
     if (q > -cap) continue;  // one-sided: inside the bound the toe is free
     TaskRows r;
@@ -387,12 +390,6 @@ const ControllerOutput& WholeBodyController::update(const RobotStateInput& state
       dynamics.A.row(k).setZero();
       dynamics.A(k, dyn_.joint_v(j)) = 1.0;
       dynamics.b[k] = 0.0;
-    } else if (options_.quasi_static_toe) {
-      // On the ground the toe link's inertia is dropped from its row: the
-      // ground forces on the toe link balance the spring (and gravity) at
-      // every tick, instead of the QP planning the toe's fast contact motion
-      // (~3000 rad/s) through a 1 ms hold.
-      dynamics.A.row(k).head(nv).setZero();
     }
   }
   formulation_.add_equality(dynamics);

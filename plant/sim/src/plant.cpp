@@ -147,10 +147,9 @@ void Plant::substep(double h, double t_end, bool refresh_toe_jacobian) {
   sys.realize(s, SimTK::Stage::Position);
   sys.projectQ(s);  // no constraints: normalises the free root's quaternion
   sys.realize(s, SimTK::Stage::Velocity);
-  if (SphereGroundContact* contact = robot_.sphere_contact()) {
-    contact->update_anchors(s);
-    s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the contact forces depend on the anchors
-  }
+  // The contact forces depend on the anchors; Dynamics is not realised yet
+  // (u changed), so the next step's forces see the updated ones.
+  if (SphereGroundContact* contact = robot_.sphere_contact()) contact->update_anchors(s);
 }
 
 // Semi-implicit treatment of the toe joints' stiff velocity-dependent forces.
@@ -198,7 +197,6 @@ void Plant::implicit_toe_correction(double h, SimTK::Vector& du, bool refresh) {
   const SimTK::State& s = state_;
   const int nb = matter.getNumBodies(), n = s.getNU();
   const ContactOptions& c = options().contact;
-  const SimTK::ContactSnapshot& contacts = robot_.tracker().getActiveContacts(s);
   const int nf = robot_.sphere_contact() ? 0 : robot_.contact().getNumContactForces(s);
   const int nt = static_cast<int>(toes_.size());
   // A limit stop engaging or leaving changes the joint slope within the tick:
@@ -220,9 +218,11 @@ void Plant::implicit_toe_correction(double h, SimTK::Vector& du, bool refresh) {
     bool touching = false;
     if (const SphereGroundContact* sphere_contact = robot_.sphere_contact())
       touching = sphere_contact->add_toe_rate_damping(s, toe.side, axis, X.p(), toe_body_force_[toe.body]);
+    // Stribeck friction: Simbody's contact forces (nf is 0 under stiction).
+    const SimTK::ContactSnapshot* contacts = nf > 0 ? &robot_.tracker().getActiveContacts(s) : nullptr;
     for (int k = 0; k < nf; ++k) {
       const SimTK::ContactForce& cf = robot_.contact().getContactForce(s, k);
-      const SimTK::Contact& contact = contacts.getContactById(cf.getContactId());
+      const SimTK::Contact& contact = contacts->getContactById(cf.getContactId());
       double sign = 1.0;  // the force in ContactForce acts on surface 2
       SurfaceOwner owner = robot_.surface_owner(contact.getSurface2());
       if (owner.foot < 0) {

@@ -67,7 +67,6 @@ void SimbodyRobot::add_bodies() {
         ordinal = body.addContactSurface(Transform(to_vec3(c.centre)), surface);
       }
       contact_surfaces_.emplace_back(MobilizedBodyIndex(), ordinal);
-      contact_owners_.push_back({c.foot, c.on_toe});
       spheres_.push_back({MobilizedBodyIndex(), to_vec3(c.centre), c.radius, c.foot, c.on_toe});
     }
     return body;
@@ -132,7 +131,7 @@ SimTK::State SimbodyRobot::initial_state() {
   for (size_t i = 0; i < contact_surfaces_.size() && !sphere_contact_; ++i) {
     const auto index =
         tracker_.getContactSurfaceIndex(contact_surfaces_[i].first, contact_surfaces_[i].second);
-    owner_by_index_[index] = contact_owners_[i];
+    owner_by_index_[index] = SurfaceOwner{spheres_[i].foot, spheres_[i].on_toe};
   }
   return s;
 }

@@ -33,8 +33,8 @@ SphereForce SphereGroundContact::sphere_force(const SimTK::State& s, int i, SimT
   out.point = SimTK::Vec3(centre[0], centre[1], -0.5 * depth);
   const SimTK::SpatialVec& V = mb.getBodyVelocity(s);
   const SimTK::Vec3 v = V[1] + V[0] % (out.point - X.p());
-  const double f_hertz = hertz_ * std::sqrt(sp.radius * depth) * depth;
-  const double normal = f_hertz * (1.0 + 1.5 * options_.dissipation * -v[2]);
+  out.hertz = hertz_ * std::sqrt(sp.radius * depth) * depth;
+  const double normal = out.hertz * (1.0 + 1.5 * options_.dissipation * -v[2]);
   if (!(normal > 0.0)) return out;  // pulling away faster than the material recovers
   const ContactAnchor& a = anchors_[i];
   if (a.engaged) {
@@ -120,13 +120,9 @@ bool SphereGroundContact::add_toe_rate_damping(const SimTK::State& s, int foot, 
     if (sp.foot != foot || !sp.on_toe) continue;
     const SphereForce f = sphere_force(s, i, &spring);
     if (!f.touching || !(f.force[2] > 0.0)) continue;
-    const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(sp.body);
-    const SimTK::Vec3 centre = mb.getBodyTransform(s) * sp.centre;
-    const double depth = sp.radius - centre[2];
-    const double f_hertz = hertz_ * std::sqrt(sp.radius * depth) * depth;
     const SimTK::Vec3 r = f.point - origin;
     const SimTK::Vec3 je = axis % r;  // contact point velocity per unit toe rate
-    const double normal_slope = 1.5 * options_.dissipation * f_hertz;  // -d(normal force)/d(v_z)
+    const double normal_slope = 1.5 * options_.dissipation * f.hertz;  // -d(normal force)/d(v_z)
     SimTK::Vec3 d(0.0, 0.0, normal_slope * je[2]);
     const double tangential = std::sqrt(f.force[0] * f.force[0] + f.force[1] * f.force[1]);
     const double cap = (anchors_[i].sliding ? options_.dynamic_friction : options_.static_friction) * f.force[2];

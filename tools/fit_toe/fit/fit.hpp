@@ -15,13 +15,12 @@ struct FitOptions {
   bool fit_damping = false;          // else damping stays at start.damping
   double stiffness_min = 30.0, stiffness_max = 3000.0;  // N m/rad
   double damping_min = 0.05, damping_max = 5.0;         // N m s/rad
-  // Difference step in ln k / ln b: 0.05 = 5 % of the value.  A walk is a
+  // Difference step in ln k / ln b: 0.2 = 20 % of the value.  A walk is a
   // hybrid system (contacts switch on 1 ms ticks, the QP's active set
   // jumps), so its profile is smooth only at scales well above a tick's worth
-  // of parameter change; 1e-6 steps measure that noise, 5 % steps the trend.
-  // Central differences over +-20 % of k: the cost is smooth at that scale
-  // but rough (~1e-4) at +-5 %, where Ceres stepped back at once (synthetic
-  // k = 60: 50.0 found with 0.05 and 0.1, 60.5 with 0.2).
+  // of parameter change: the cost is smooth at +-20 % but rough (~1e-4) at
+  // +-5 %, where Ceres stepped back at once (synthetic k = 60: 50.0 found
+  // with 0.05 and 0.1, 60.5 with 0.2).
   double log_step = 0.2;
   bool central = true;               // central (2 sims per parameter) or forward (1) differences
   // > 0: a log-spaced grid of this many stiffnesses first (parallel), start at

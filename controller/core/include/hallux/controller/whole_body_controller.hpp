@@ -50,8 +50,6 @@ struct ControllerOptions {
   double w_rho = 1e-5;             // paper's code base
   double w_vdot = 0.005;           // paper's code base (joint acceleration)
   double w_vdot_toe = 1e-8;        // passive toe: its acceleration is the dynamics', not to be regularised
-  // Toe on the ground: its row without the toe link's inertia (see update()).
-  bool quasi_static_toe = false;
   double w_foot = 1e4;             // feet in contact: zero spatial acceleration
   double kp_foot = 100.0;          // 1/s^2, pulls a creeping foot back (guess)
   // The toe link on the ground is held by the ground and its passive joint:
@@ -196,6 +194,7 @@ class WholeBodyController {
   void set_active_contacts();
   void add_foot_tasks(std::vector<TaskRows>& motion, double t);
   void add_toe_limit_tasks(std::vector<TaskRows>& motion, const RobotStateInput& state);
+  double toe_angle_bound(int side, double load) const;
   PrivilegedPosture privileged_targets(const RobotStateInput& state);
 
   model::RobotModel model_;

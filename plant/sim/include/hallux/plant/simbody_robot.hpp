@@ -72,8 +72,7 @@ class SimbodyRobot {
   std::vector<SimTK::MobilizedBody> bodies_;
   // (mobilized body, ordinal on that body) of each foot contact sphere
   std::vector<std::pair<SimTK::MobilizedBodyIndex, int>> contact_surfaces_;
-  std::vector<SurfaceOwner> contact_owners_;
-  std::vector<ContactSphere> spheres_;  // the same spheres, for the stiction element
+  std::vector<ContactSphere> spheres_;  // the same spheres: geometry, body and owning foot part
   mutable std::vector<SurfaceOwner> owner_by_index_;  // filled lazily after topology
 };
 

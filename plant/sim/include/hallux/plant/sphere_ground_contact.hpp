@@ -40,6 +40,7 @@ struct SphereForce {
   bool touching = false;
   SimTK::Vec3 point{0};  // world, middle of the overlap
   SimTK::Vec3 force{0};  // on the sphere, world
+  double hertz = 0.0;    // the normal force's elastic part f_H, N
 };
 
 struct ContactAnchor {
@@ -85,7 +86,7 @@ class SphereGroundContact : public SimTK::Force::Custom::Implementation {
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<ContactSphere> spheres_;
   ContactOptions options_;
-  double hertz_ = 0.0;  // (4/3) E_eff sqrt(R) without the sqrt(R): per sphere below
+  double hertz_ = 0.0;  // f_H = hertz_ sqrt(R x) x for a sphere of radius R at depth x
   std::vector<ContactAnchor> anchors_;
 };
 
