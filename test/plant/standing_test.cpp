@@ -90,6 +90,45 @@ TEST(StandingToes, RunAtHalfMillisecondWithoutToeChatter) {
   EXPECT_LT(worst, 0.5) << "toe rate peak, rad/s";
 }
 
+// Largest joint rate, sampled once a tick as a controller sees it, over 1 s
+// of standing under the joint hold after 0.5 s of settling.
+double largest_standing_joint_rate(const model::RobotModel& model, const plant::PlantOptions& options) {
+  plant::Plant plant(model, options);
+  const model::RobotPose pose = model::solve_standing_pose(model, {}).pose;
+  const Eigen::VectorXd ff = model::static_standing_torques(model, pose, options.gravity);
+  plant.reset(pose);
+  for (int k = 0; k < 500; ++k) plant.step(test::hold_torques(plant, pose.q, ff));
+  double worst = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    plant.step(test::hold_torques(plant, pose.q, ff));
+    worst = std::max(worst, plant.joint_velocities().cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+// At the default 0.5 ms step the feet's contact damping is stepped
+// implicitly.  Stepped explicitly at 0.5 ms the stiction dampers (~40 N m s/rad
+// on a foot's yaw against ~0.01 kg m^2) make the toe model's feet chatter
+// with a period of two steps, which a 1 kHz sample sees as a steady joint
+// rate (and the controller then fought a roll the feet never made).
+TEST_P(Standing, FeetDoNotChatterAtTheDefaultStep) {
+  EXPECT_DOUBLE_EQ(plant.integrator_step(), 0.5e-3);
+  const double implicit_rate = largest_standing_joint_rate(model, options);
+  plant::PlantOptions explicit_contact = options;
+  explicit_contact.implicit_contact = false;
+  explicit_contact.integrator_step = 0.5e-3;
+  const double explicit_rate = largest_standing_joint_rate(model, explicit_contact);
+  RecordProperty("implicit_max_rate", std::to_string(implicit_rate));
+  RecordProperty("explicit_max_rate", std::to_string(explicit_rate));
+  std::printf("[ measured ] largest joint rate standing: %.4f rad/s implicit, %.4f rad/s explicit contact\n",
+              implicit_rate, explicit_rate);
+  // What is left is the slow settling sway under the joint hold (~0.1 rad/s).
+  EXPECT_LT(implicit_rate, 0.3) << "rad/s";
+  // The toe model's lighter foot (the toe link is apart) is the one that
+  // chatters explicitly (1.5 rad/s); the flat foot does not.
+  if (model.toe_joint[0] >= 0) EXPECT_GT(explicit_rate, 1.0) << "the explicit step no longer chatters: retest the default step";
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf", "atlas_v3_toe.urdf"),
                          [](const auto& param_info) { return param_info.param.substr(0, param_info.param.find('.')); });
 

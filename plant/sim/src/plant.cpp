@@ -12,29 +12,6 @@ namespace {
 SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
-// Simbody's regularised dry friction (CompliantContactSubsystem, Hertz
-// contact): mu(s) = mu_s step5(s/vt) up to the transition velocity vt, a
-// smooth fall to mu_d by 3 vt, mu_d beyond, plus viscous uv*s; step5(x) =
-// 10x^3 - 15x^4 + 6x^5.  Returns mu and dmu/ds (s in m/s).
-void stribeck(const ContactOptions& c, double s, double* mu, double* slope) {
-  const double vt = c.transition_velocity, x = s / vt;
-  auto step5 = [](double t) { return t * t * t * (10.0 + t * (-15.0 + 6.0 * t)); };
-  auto step5_slope = [](double t) { return 30.0 * t * t * (1.0 - t) * (1.0 - t); };
-  if (x >= 3.0) {
-    *mu = c.dynamic_friction;
-    *slope = 0.0;
-  } else if (x >= 1.0) {
-    const double t = (x - 1.0) / 2.0, drop = c.static_friction - c.dynamic_friction;
-    *mu = c.static_friction - drop * step5(t);
-    *slope = -drop * step5_slope(t) / (2.0 * vt);
-  } else {
-    *mu = c.static_friction * step5(x);
-    *slope = c.static_friction * step5_slope(x) / vt;
-  }
-  *mu += c.viscous_friction * s;
-  *slope += c.viscous_friction;
-}
-
 }  // namespace
 
 Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
@@ -56,16 +33,27 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
                        SimTK::Vec3(a.x(), a.y(), a.z())});
     }
   }
+  if (options.implicit_contact && robot_.sphere_contact()) {
+    for (const ContactSphere& sp : robot_.sphere_contact()->spheres()) {
+      const bool toe_link = std::any_of(toes_.begin(), toes_.end(), [&](const ToeJoint& t) { return t.body == sp.body; });
+      if (!toe_link && std::find(damped_bodies_.begin(), damped_bodies_.end(), sp.body) == damped_bodies_.end())
+        damped_bodies_.push_back(sp.body);
+    }
+  }
   RobotPose zero;
   zero.q = Eigen::VectorXd::Zero(model.num_joints());
   reset(zero);
 }
 
 double Plant::default_step() const {
-  // 0.5 ms holds standing, but in the walk a flat foot landing at 0.5 ms made
-  // the sole contact diverge (18 kN in 10 ms, flat model, t = 5.3 s); at
-  // 0.25 ms the same walk completes (see PlantOptions::integrator_step).
-  return 0.25e-3;
+  // With the feet's and toes' damping stepped implicitly (the defaults) both
+  // models walk at 0.5 ms: 9 of 9 perturbed walks each (hallux-walk-trace
+  // sweep of gains, toe spring and swing time).  Explicitly a landing foot
+  // diverged at 0.5 ms (18 kN in 10 ms); at 1 ms the flat model still walks
+  // but the toe model fell in 2 of 9.  So 0.25 ms when either is explicit.
+  const PlantOptions& o = options();
+  const bool implicit = o.implicit_contact && o.implicit_toe && o.contact.friction == FrictionModel::Stiction;
+  return implicit ? 0.5e-3 : 0.25e-3;
 }
 
 double Plant::integrator_step() const { return options().tick / substeps_; }
@@ -139,7 +127,7 @@ void Plant::substep(double h, double t_end, bool refresh_toe_jacobian) {
   SimTK::State& s = state_;
   sys.realize(s, SimTK::Stage::Acceleration);
   SimTK::Vector du = h * s.getUDot();
-  if (!toes_.empty()) implicit_toe_correction(h, du, refresh_toe_jacobian);
+  implicit_damping_correction(h, du, refresh_toe_jacobian);
   s.updU() += du;                        // invalidates Velocity; Position at q0 stays valid
   sys.multiplyByN(s, s.getU(), qdot_);   // N(q0) u1
   s.updQ() += h * qdot_;
@@ -150,126 +138,6 @@ void Plant::substep(double h, double t_end, bool refresh_toe_jacobian) {
   // The contact forces depend on the anchors; Dynamics is not realised yet
   // (u changed), so the next step's forces see the updated ones.
   if (SphereGroundContact* contact = robot_.sphere_contact()) contact->update_anchors(s);
-}
-
-// Semi-implicit treatment of the toe joints' stiff velocity-dependent forces.
-//
-// Why: the toe link is light (I about its axis ~5.6e-4 kg m^2) and two kinds
-// of force grow steeply with its rate u_t: the toe damper (b) and the
-// regularised friction of its contact spheres, whose slope N dmu/ds reaches
-// 1.875 mu_s N / vt per sphere, acting ~2.7 cm below the axis.  Explicit Euler
-// on a damper c is stable only for c h / I_eff < 2; at h = 0.5 ms the toe's
-// total slope goes past that and the link chatters at the step frequency
-// (the feet then walk away on the chattering friction).
-//
-// What: one step of linearly implicit Euler in the toe rates only.  Write the
-// generalised forces as f(u) and keep, of the derivative df/du, the toe
-// columns: df/du ~ -C = -sum_i g_i e_i^T, where e_i selects toe i's rate and
-//   g_i = b e_i + J^T (D J e_i)
-// is the generalised force of the toe damper (b; plus the limit stop's
-// Hunt-Crossley slope while the stop is engaged) plus the change of the toe
-// link's contact friction per unit toe rate (J the contact points' Jacobian,
-// J e_i the contact point velocity per unit toe rate, D the friction law's
-// tangential derivative 2x2 at the current slip, negative Stribeck slope
-// clipped to 0).  The step solves (M + h C) du = h f(q0, u0) instead of
-// M du = h f; with W = M^-1 [g_L g_R] (n x 2) and the explicit increment
-// du_ex = h M^-1 f, Woodbury gives
-//   du = du_ex - h W (I_2 + h E^T W)^-1 E^T du_ex,
-// two O(n) M^-1 products and a 2x2 solve.  The friction part is applied
-// through J^T, i.e. as a change of the contact force at the contact points,
-// so momentum bookkeeping stays that of the contact; the damper part is a
-// joint torque pair.  The correction is proportional to du, so it vanishes
-// in steady state (standing loads, spring law, weight are unchanged) and is
-// O(h^2) per step otherwise: the method stays first-order consistent.  The
-// spring -k q stays explicit: sqrt(k/I) h ~ 0.37 at 0.5 ms, well inside
-// semi-explicit Euler's limit of 2, and it keeps that method's good energy
-// behaviour.  The other joints and the heel contacts stay explicit as before.
-//
-// W (and the 2x2 matrix) is built at a tick's first substep and reused for
-// the tick's later ones (`refresh` false): a frozen approximate Jacobian, as
-// in W-methods, changes only how much the stiff toe mode is damped, not
-// consistency, since du_ex is always the fresh one; a change of the joint
-// slope (a stop engaging) forces a rebuild.  Measured standing at
-// 0.5 ms: slip 4.25 mm with reuse vs 4.21 mm rebuilt every substep (4.18 mm
-// explicit at 0.25 ms), for about 10 us less per tick.
-void Plant::implicit_toe_correction(double h, SimTK::Vector& du, bool refresh) {
-  const SimTK::SimbodyMatterSubsystem& matter = robot_.matter();
-  const SimTK::State& s = state_;
-  const int nb = matter.getNumBodies(), n = s.getNU();
-  const ContactOptions& c = options().contact;
-  const int nf = robot_.sphere_contact() ? 0 : robot_.contact().getNumContactForces(s);
-  const int nt = static_cast<int>(toes_.size());
-  // A limit stop engaging or leaving changes the joint slope within the tick:
-  // rebuild then rather than damp a stop hit with a stale W.
-  double slope[2] = {0.0, 0.0};
-  for (int i = 0; i < nt; ++i) {
-    slope[i] = robot_.joint_rate_slope(s, toes_[i].joint);
-    if (slope[i] != toes_[i].slope) refresh = true;
-  }
-  for (int i = 0; i < nt && refresh; ++i) {
-    ToeJoint& toe = toes_[i];
-    toe.slope = slope[i];
-    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(toe.body);
-    const SimTK::Transform& X = mb.getBodyTransform(s);
-    const SimTK::SpatialVec& V = mb.getBodyVelocity(s);
-    const SimTK::Vec3 axis = X.R() * toe.axis_B;
-    toe_body_force_.resize(nb);
-    toe_body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-    bool touching = false;
-    if (const SphereGroundContact* sphere_contact = robot_.sphere_contact())
-      touching = sphere_contact->add_toe_rate_damping(s, toe.side, axis, X.p(), toe_body_force_[toe.body]);
-    // Stribeck friction: Simbody's contact forces (nf is 0 under stiction).
-    const SimTK::ContactSnapshot* contacts = nf > 0 ? &robot_.tracker().getActiveContacts(s) : nullptr;
-    for (int k = 0; k < nf; ++k) {
-      const SimTK::ContactForce& cf = robot_.contact().getContactForce(s, k);
-      const SimTK::Contact& contact = contacts->getContactById(cf.getContactId());
-      double sign = 1.0;  // the force in ContactForce acts on surface 2
-      SurfaceOwner owner = robot_.surface_owner(contact.getSurface2());
-      if (owner.foot < 0) {
-        owner = robot_.surface_owner(contact.getSurface1());
-        sign = -1.0;
-      }
-      if (owner.foot != toe.side || !owner.on_toe) continue;
-      const double normal = sign * cf.getForceOnSurface2()[1][2];  // ground normal is world z
-      if (!(normal > 0.0)) continue;
-      const SimTK::Vec3 r = cf.getContactPoint() - X.p();
-      const SimTK::Vec3 v = V[1] + V[0] % r;  // slip: the ground is still
-      const SimTK::Vec3 je = axis % r;         // contact velocity per unit toe rate
-      const double vx = v[0], vy = v[1], slip = std::sqrt(vx * vx + vy * vy);
-      if (slip < 1e-9) continue;  // the friction law is flat (zero slope) at rest
-      double mu = 0.0, dmu = 0.0;
-      stribeck(c, slip, &mu, &dmu);
-      const double along = normal * std::max(0.0, dmu), across = normal * mu / slip;
-      const double tx = vx / slip, ty = vy / slip, jt = tx * je[0] + ty * je[1];
-      // D je = along (t t^T) je + across (I - t t^T) je, tangential only
-      const SimTK::Vec3 f(along * jt * tx + across * (je[0] - jt * tx),
-                          along * jt * ty + across * (je[1] - jt * ty), 0.0);
-      toe_body_force_[toe.body] += SimTK::SpatialVec(r % f, f);
-      touching = true;
-    }
-    if (touching) {
-      matter.multiplyBySystemJacobianTranspose(s, toe_body_force_, toe_g_);
-    } else {
-      toe_g_.resize(n);
-      toe_g_ = 0.0;
-    }
-    toe_g_[toe.u] += slope[i];
-    matter.multiplyByMInv(s, toe_g_, toe_w_[i]);
-  }
-  // (I + h E^T W) y = E^T du_ex, then du = du_ex - h W y
-  double a[2][2] = {{1.0, 0.0}, {0.0, 1.0}}, b[2] = {0.0, 0.0}, y[2] = {0.0, 0.0};
-  for (int r = 0; r < nt; ++r) {
-    b[r] = du[toes_[r].u];
-    for (int k = 0; k < nt; ++k) a[r][k] += h * toe_w_[k][toes_[r].u];
-  }
-  if (nt == 1) {
-    y[0] = b[0] / a[0][0];
-  } else {
-    const double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    y[0] = (a[1][1] * b[0] - a[0][1] * b[1]) / det;
-    y[1] = (a[0][0] * b[1] - a[1][0] * b[0]) / det;
-  }
-  for (int k = 0; k < nt; ++k) du -= (h * y[k]) * toe_w_[k];
 }
 
 void Plant::step(const Eigen::VectorXd& tau) {

@@ -141,6 +141,37 @@ bool SphereGroundContact::add_toe_rate_damping(const SimTK::State& s, int foot, 
   return loaded;
 }
 
+bool SphereGroundContact::add_contact_damping(const SimTK::State& s, SimTK::MobilizedBodyIndex body,
+                                              const SimTK::Vec3& origin, Eigen::Matrix<double, 6, 6>& D) const {
+  bool loaded = false;
+  SimTK::Vec3 spring;
+  for (int i = 0; i < static_cast<int>(spheres_.size()); ++i) {
+    if (spheres_[i].body != body) continue;
+    const SphereForce f = sphere_force(s, i, &spring);
+    if (!f.touching || !(f.force[2] > 0.0)) continue;
+    const SimTK::Vec3 r = f.point - origin;
+    // The spatial direction (r x e; e) of a force along world axis e at r.
+    auto add = [&](int axis, double d) {
+      SimTK::Vec3 e(0);
+      e[axis] = 1.0;
+      const SimTK::Vec3 m = r % e;
+      Eigen::Matrix<double, 6, 1> a;
+      a << m[0], m[1], m[2], e[0], e[1], e[2];
+      D.selfadjointView<Eigen::Lower>().rankUpdate(a, d);
+    };
+    add(2, 1.5 * options_.dissipation * f.hertz);
+    const double tangential = std::sqrt(f.force[0] * f.force[0] + f.force[1] * f.force[1]);
+    const double cap = (anchors_[i].sliding ? options_.dynamic_friction : options_.static_friction) * f.force[2];
+    if (tangential < cap * (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
+      add(0, options_.tangential_damping);
+      add(1, options_.tangential_damping);
+    }
+    loaded = true;
+  }
+  D.triangularView<Eigen::StrictlyUpper>() = D.transpose();
+  return loaded;
+}
+
 void SphereGroundContact::reset_anchors() { anchors_.assign(spheres_.size(), ContactAnchor{}); }
 
 }  // namespace hallux::plant

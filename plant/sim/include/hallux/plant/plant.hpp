@@ -3,6 +3,7 @@
 // torques held for the tick (zero-order hold, as a 1 kHz servo would).
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <memory>
 #include <vector>
 
@@ -60,8 +61,13 @@ class Plant {
   const SimTK::State& state() const { return state_; }
   void apply_forces(const Eigen::VectorXd& tau);
   void substep(double h, double t_end, bool refresh_toe_jacobian);
-  void implicit_toe_correction(double h, SimTK::Vector& du, bool refresh);
-  double default_step() const;  // 0.25 ms (see PlantOptions::integrator_step)
+  // See implicit_damping.cpp.
+  void implicit_damping_correction(double h, SimTK::Vector& du, bool refresh);
+  struct ToeJoint;
+  void add_toe_column(ToeJoint& toe, double slope);
+  void add_contact_body_columns(SimTK::MobilizedBodyIndex body);
+  int next_implicit_column();
+  double default_step() const;  // 0.5 ms, 0.25 ms if stepped explicitly (see PlantOptions::integrator_step)
   void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null
 
   SimbodyRobot robot_;
@@ -73,7 +79,8 @@ class Plant {
   std::vector<ContactAnchor> anchors_before_;    // stiction anchors at the start of a step
   mutable std::vector<SphereForce> sphere_forces_;  // scratch for foot_wrenches()
   int substeps_ = 1;    // per tick
-  // The toe joints, for the semi-implicit toe update (see implicit_toe_correction()).
+  // The toe joints and foot bodies the substep treats linearly implicitly
+  // (see implicit_damping_correction()).
   struct ToeJoint {
     int side = 0, joint = -1;
     double slope = 0.0;  // joint rate slope W was built with
@@ -82,8 +89,16 @@ class Plant {
     SimTK::Vec3 axis_B;  // pin axis in the toe body's frame (its origin is on the axis)
   };
   std::vector<ToeJoint> toes_;
-  SimTK::Vector_<SimTK::SpatialVec> toe_body_force_;  // scratch, one per body
-  SimTK::Vector toe_g_, toe_w_[2];                    // scratch, one per mobility
+  std::vector<SimTK::MobilizedBodyIndex> damped_bodies_;  // bodies with contact spheres, toe links excepted
+  struct ImplicitColumns {   // C ~ P Q^T, W = M^-1 P; storage reused across ticks
+    int count = 0;
+    std::vector<SimTK::Vector> w, q;
+    Eigen::MatrixXd a;                  // I + h Q^T W
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    Eigen::VectorXd b, y;
+  } implicit_;
+  SimTK::Vector_<SimTK::SpatialVec> body_force_;  // scratch, one per body
+  SimTK::Vector column_;                          // scratch, one per mobility
   SimTK::State default_state_;
   long long tick_ = 0;
   Eigen::VectorXd applied_tau_;

@@ -32,14 +32,15 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;              // URDF
   double gravity = 9.81;               // m/s^2
-  // s, fixed-step semi-explicit Euler; 0 = automatic: 0.25 ms (standing holds
-  // at 0.5 ms and 1 ms goes unstable, but a walking flat foot's touchdown
-  // diverged at 0.5 ms, and so did the toe model's first touchdown with the
-  // stiction contact).  Shortened if need be to divide the tick, so each tick
-  // ends on its boundary.
+  // s, fixed-step semi-explicit Euler; 0 = automatic: 0.5 ms with the
+  // implicit toe and contact damping below and stiction friction, else
+  // 0.25 ms (explicitly a walking foot's touchdown diverged at 0.5 ms; with
+  // both implicit, 1 ms still walks the flat model but the toe model fell in
+  // 2 of 9 perturbed walks).  Shortened if need be to divide the tick, so
+  // each tick ends on its boundary.
   double integrator_step = 0.0;
   // Step the toe joints' velocity-dependent forces linearly implicitly
-  // (Plant::implicit_toe_correction): the toe damper, the limit stop and the
+  // (Plant::implicit_damping_correction): the toe damper, the limit stop and the
   // toe-link contact's damping (Hunt-Crossley normal term, stiction damper or
   // Stribeck slope).  The toe link is light (I ~ 5.5e-4 kg m^2 about its
   // axis) and its loaded contact's damping, ~1.5 c f_H per sphere a few cm
@@ -48,6 +49,12 @@ struct PlantOptions {
   // by tick and walks diverged; implicitly the plant's toe-off forces follow
   // the controller's to a few per cent (hallux-walk-trace).
   bool implicit_toe = true;
+  // Step the feet's contact damping (Hunt-Crossley normal term, stiction
+  // damper) linearly implicitly too, as one 6x6 spatial damping per foot
+  // body (stiction contact only): at a 0.5 ms step, explicitly, a landing
+  // toe-model foot's sole force grew threefold a tick (3 kN to 1.6 MN in
+  // 4 ms) and standing feet chattered in roll and yaw.
+  bool implicit_contact = true;
   double tick = 1e-3;                  // s, one control tick
   double toe_stiffness = 300.0;        // N m/rad; a guess until hallux-fit-toe fits it
   double toe_damping = 0.5;            // N m s/rad; a guess

@@ -19,6 +19,7 @@
 // steps with its own fixed-step loop, see Plant::substep); the plant saves and
 // restores them with its q and u.
 
+#include <Eigen/Core>
 #include <Simbody.h>
 
 #include <vector>
@@ -74,6 +75,15 @@ class SphereGroundContact : public SimTK::Force::Custom::Implementation {
   // returns false if no toe sphere of that foot is loaded.
   bool add_toe_rate_damping(const SimTK::State& s, int foot, const SimTK::Vec3& axis, const SimTK::Vec3& origin,
                             SimTK::SpatialVec& body_force) const;
+
+  // For the plant's implicit contact damping: the damping of `body`'s
+  // touching, loaded spheres as a 6x6 spatial matrix D about `origin` (world
+  // axes, Simbody's (moment; force) order): the Hunt-Crossley normal term
+  // 1.5 c f_H per sphere, and the stiction damper while a sphere is stuck.
+  // The force change for a body velocity change dV is -D dV.  D is
+  // symmetric; the caller zeroes it.  Returns false if no sphere is loaded.
+  bool add_contact_damping(const SimTK::State& s, SimTK::MobilizedBodyIndex body, const SimTK::Vec3& origin,
+                           Eigen::Matrix<double, 6, 6>& D) const;
 
   const std::vector<ContactSphere>& spheres() const { return spheres_; }
   const std::vector<ContactAnchor>& anchors() const { return anchors_; }

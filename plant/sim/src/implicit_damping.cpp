@@ -1,0 +1,208 @@
+// The plant's linearly implicit treatment of its stiff velocity-dependent
+// forces: the toe joints' rate forces and the feet's contact damping
+// (Plant::implicit_damping_correction, called by Plant::substep).
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hallux/plant/plant.hpp"
+
+namespace hallux::plant {
+namespace {
+
+// Simbody's regularised dry friction (CompliantContactSubsystem, Hertz
+// contact): mu(s) = mu_s step5(s/vt) up to the transition velocity vt, a
+// smooth fall to mu_d by 3 vt, mu_d beyond, plus viscous uv*s; step5(x) =
+// 10x^3 - 15x^4 + 6x^5.  Returns mu and dmu/ds (s in m/s).
+void stribeck(const ContactOptions& c, double s, double* mu, double* slope) {
+  const double vt = c.transition_velocity, x = s / vt;
+  auto step5 = [](double t) { return t * t * t * (10.0 + t * (-15.0 + 6.0 * t)); };
+  auto step5_slope = [](double t) { return 30.0 * t * t * (1.0 - t) * (1.0 - t); };
+  if (x >= 3.0) {
+    *mu = c.dynamic_friction;
+    *slope = 0.0;
+  } else if (x >= 1.0) {
+    const double t = (x - 1.0) / 2.0, drop = c.static_friction - c.dynamic_friction;
+    *mu = c.static_friction - drop * step5(t);
+    *slope = -drop * step5_slope(t) / (2.0 * vt);
+  } else {
+    *mu = c.static_friction * step5(x);
+    *slope = c.static_friction * step5_slope(x) / vt;
+  }
+  *mu += c.viscous_friction * s;
+  *slope += c.viscous_friction;
+}
+
+}  // namespace
+
+// Linearly implicit Euler in a few directions of the velocity space.
+//
+// Why: some forces grow steeply with velocity in directions where the moving
+// inertia is small, and explicit Euler on a damper c is stable only for
+// c h / m_eff < 2.
+//  - The toe link is light (I about its axis ~5.6e-4 kg m^2); the toe damper
+//    and its contact's damping (Hunt-Crossley ~1.5 c f_H per sphere a few cm
+//    from the axis, the stiction damper, or Simbody's Stribeck slope
+//    N dmu/ds, up to 1.875 mu_s N / vt) pass that limit at toe-off loads: the
+//    toe link chattered at the step frequency and the feet walked away.
+//  - A foot's contact damping: Hunt-Crossley 1.5 c f_H per loaded sphere
+//    (several kN s/m at touchdown loads) and the stiction damper (1000 N s/m
+//    per stuck sphere, ~40 N m s/rad on a foot's yaw against ~0.01 kg m^2).
+//    At a 0.5 ms step, explicitly, a toe-model foot's sole force grew
+//    threefold a tick after a touchdown (3 kN to 1.6 MN in 4 ms), and standing
+//    feet chattered in roll and yaw with a period of two steps (seen by the
+//    1 kHz controller, aliased, as a steady 1.2 rad/s roll: its foot task
+//    then asked for 23 rad/s^2 the ankles never made).
+//
+// What: write the generalised forces as f(u) and keep, of df/du, a low-rank
+// part -C = -P Q^T (P, Q n x r):
+//  - per toe joint i one column, Q = e_i (its rate) and
+//      P = b e_i + J^T (D J e_i),
+//    the toe damper b (plus the limit stop's Hunt-Crossley slope while it is
+//    engaged) and the change of the toe link's contact forces per unit toe
+//    rate (J the contact points' Jacobian, D the contact law's derivative:
+//    SphereGroundContact::add_toe_rate_damping, or Stribeck's 2x2 tangential
+//    slope at the current slip, negative slope clipped to 0);
+//  - per foot body (each body carrying contact spheres but no toe joint's
+//    link) the damping of its touching spheres as a 6x6 spatial matrix D
+//    about the body origin (SphereGroundContact::add_contact_damping); with
+//    D = sum l_k v_k v_k^T, one column per non-zero eigenvalue: Q = J^T v_k
+//    (v_k a spatial force on the body), P = l_k Q.
+// The step solves (M + h C) du = h f(q0, u0) instead of M du = h f.  With
+// W = M^-1 P and the explicit increment du_ex = h M^-1 f, Woodbury gives
+//   du = du_ex - h W (I_r + h Q^T W)^-1 Q^T du_ex,
+// r M^-1 products and an r x r solve (r <= 2 + 6 per foot).  The
+// correction is proportional to du, so it vanishes in steady state (standing
+// loads, spring laws and weight unchanged) and is O(h^2) per step otherwise:
+// the method stays first-order consistent.  Stiffness (the Hertz law, the toe
+// spring, the stiction spring) stays explicit: semi-explicit Euler keeps its
+// energy behaviour there, and the walk needed only the damping implicit.
+//
+// W and the factorised r x r matrix are built at a tick's first substep and
+// reused for the tick's later ones (`refresh` false): a frozen approximate
+// Jacobian, as in W-methods, changes only how much the stiff modes are
+// damped, not consistency, since du_ex is always the fresh one; a toe joint's
+// slope changing (a stop engaging) forces a rebuild.
+void Plant::implicit_damping_correction(double h, SimTK::Vector& du, bool refresh) {
+  const int nt = static_cast<int>(toes_.size());
+  // A limit stop engaging or leaving changes the joint slope within the tick:
+  // rebuild then rather than damp a stop hit with a stale W.
+  double slope[2] = {0.0, 0.0};
+  for (int i = 0; i < nt; ++i) {
+    slope[i] = robot_.joint_rate_slope(state_, toes_[i].joint);
+    if (slope[i] != toes_[i].slope) refresh = true;
+  }
+  if (refresh) {
+    implicit_.count = 0;
+    for (int i = 0; i < nt; ++i) add_toe_column(toes_[i], slope[i]);
+    for (SimTK::MobilizedBodyIndex body : damped_bodies_) add_contact_body_columns(body);
+    const int r = implicit_.count;
+    implicit_.a.setIdentity(r, r);
+    for (int j = 0; j < r; ++j)
+      for (int k = 0; k < r; ++k) implicit_.a(j, k) += h * (~implicit_.q[j] * implicit_.w[k]);
+    if (r > 0) implicit_.lu.compute(implicit_.a);
+  }
+  const int r = implicit_.count;
+  if (r == 0) return;
+  implicit_.b.resize(r);
+  for (int j = 0; j < r; ++j) implicit_.b[j] = ~implicit_.q[j] * du;
+  implicit_.y = implicit_.lu.solve(implicit_.b);
+  for (int k = 0; k < r; ++k) du -= (h * implicit_.y[k]) * implicit_.w[k];
+}
+
+// Column storage grows to the largest r seen, then is reused.
+int Plant::next_implicit_column() {
+  const int c = implicit_.count++;
+  if (static_cast<int>(implicit_.w.size()) < implicit_.count) {
+    implicit_.w.emplace_back();
+    implicit_.q.emplace_back();
+  }
+  return c;
+}
+
+void Plant::add_toe_column(ToeJoint& toe, double slope) {
+  const SimTK::SimbodyMatterSubsystem& matter = robot_.matter();
+  const SimTK::State& s = state_;
+  const int nb = matter.getNumBodies(), n = s.getNU();
+  const ContactOptions& c = options().contact;
+  const int nf = robot_.sphere_contact() ? 0 : robot_.contact().getNumContactForces(s);
+  toe.slope = slope;
+  const SimTK::MobilizedBody& mb = matter.getMobilizedBody(toe.body);
+  const SimTK::Transform& X = mb.getBodyTransform(s);
+  const SimTK::SpatialVec& V = mb.getBodyVelocity(s);
+  const SimTK::Vec3 axis = X.R() * toe.axis_B;
+  body_force_.resize(nb);
+  body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  bool touching = false;
+  if (const SphereGroundContact* sphere_contact = robot_.sphere_contact())
+    touching = sphere_contact->add_toe_rate_damping(s, toe.side, axis, X.p(), body_force_[toe.body]);
+  // Stribeck friction: Simbody's contact forces (nf is 0 under stiction).
+  const SimTK::ContactSnapshot* contacts = nf > 0 ? &robot_.tracker().getActiveContacts(s) : nullptr;
+  for (int k = 0; k < nf; ++k) {
+    const SimTK::ContactForce& cf = robot_.contact().getContactForce(s, k);
+    const SimTK::Contact& contact = contacts->getContactById(cf.getContactId());
+    double sign = 1.0;  // the force in ContactForce acts on surface 2
+    SurfaceOwner owner = robot_.surface_owner(contact.getSurface2());
+    if (owner.foot < 0) {
+      owner = robot_.surface_owner(contact.getSurface1());
+      sign = -1.0;
+    }
+    if (owner.foot != toe.side || !owner.on_toe) continue;
+    const double normal = sign * cf.getForceOnSurface2()[1][2];  // ground normal is world z
+    if (!(normal > 0.0)) continue;
+    const SimTK::Vec3 r = cf.getContactPoint() - X.p();
+    const SimTK::Vec3 v = V[1] + V[0] % r;  // slip: the ground is still
+    const SimTK::Vec3 je = axis % r;         // contact velocity per unit toe rate
+    const double vx = v[0], vy = v[1], slip = std::sqrt(vx * vx + vy * vy);
+    if (slip < 1e-9) continue;  // the friction law is flat (zero slope) at rest
+    double mu = 0.0, dmu = 0.0;
+    stribeck(c, slip, &mu, &dmu);
+    const double along = normal * std::max(0.0, dmu), across = normal * mu / slip;
+    const double tx = vx / slip, ty = vy / slip, jt = tx * je[0] + ty * je[1];
+    // D je = along (t t^T) je + across (I - t t^T) je, tangential only
+    const SimTK::Vec3 f(along * jt * tx + across * (je[0] - jt * tx),
+                        along * jt * ty + across * (je[1] - jt * ty), 0.0);
+    body_force_[toe.body] += SimTK::SpatialVec(r % f, f);
+    touching = true;
+  }
+  const int col = next_implicit_column();
+  SimTK::Vector& q = implicit_.q[col];
+  q.resize(n);
+  q = 0.0;
+  q[toe.u] = 1.0;
+  if (touching) {
+    matter.multiplyBySystemJacobianTranspose(s, body_force_, column_);
+  } else {
+    column_.resize(n);
+    column_ = 0.0;
+  }
+  column_[toe.u] += slope;
+  matter.multiplyByMInv(s, column_, implicit_.w[col]);
+}
+
+void Plant::add_contact_body_columns(SimTK::MobilizedBodyIndex body) {
+  const SphereGroundContact* contact = robot_.sphere_contact();
+  const SimTK::SimbodyMatterSubsystem& matter = robot_.matter();
+  const SimTK::State& s = state_;
+  Eigen::Matrix<double, 6, 6> D = Eigen::Matrix<double, 6, 6>::Zero();
+  if (!contact->add_contact_damping(s, body, matter.getMobilizedBody(body).getBodyOriginLocation(s), D)) return;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(D);
+  const double largest = eig.eigenvalues().maxCoeff();
+  body_force_.resize(matter.getNumBodies());
+  for (int k = 0; k < 6; ++k) {
+    const double l = eig.eigenvalues()[k];
+    if (!(l > 1e-9 * largest)) continue;  // fewer than three touching spheres: rank below 6
+    const Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(k);
+    body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+    body_force_[body] = SimTK::SpatialVec(SimTK::Vec3(v[0], v[1], v[2]), SimTK::Vec3(v[3], v[4], v[5]));
+    const int col = next_implicit_column();
+    matter.multiplyBySystemJacobianTranspose(s, body_force_, implicit_.q[col]);
+    column_ = implicit_.q[col];
+    column_ *= l;
+    matter.multiplyByMInv(s, column_, implicit_.w[col]);
+  }
+}
+
+}  // namespace hallux::plant
