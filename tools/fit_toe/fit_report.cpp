@@ -27,6 +27,8 @@ void write_fit_report(const std::string& dir, const HumanReference& human, const
   t << "iterations: " << fit.iterations.size() << "\nsimulations: " << fit.simulations << "\nwall_s: " << fit.wall_s
     << "\nceres: " << fit.ceres_summary << "\ntermination: " << fit.termination << "\n";
   for (const Evaluated& e : fit.scan) t << "scan: k " << e.sim.spring.stiffness << " cost " << e.cost << "\n";
+  if (fit.refined.sim.spring.stiffness > 0.0)
+    t << "refined: k " << fit.refined.sim.spring.stiffness << " cost " << fit.refined.cost << "\n";
 
   std::ofstream c = open(dir + "/profiles.csv");
   c << "percent,human_vertical,human_fore_aft,start_vertical,start_fore_aft,fitted_vertical,fitted_fore_aft,"

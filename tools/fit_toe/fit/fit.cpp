@@ -102,6 +102,39 @@ class Progress : public ceres::IterationCallback {
 
 }  // namespace
 
+// The best interior grid point and its neighbours bracket the minimum; the
+// vertex of the parabola through the three, in ln k, starts Ceres nearer it
+// than the grid spacing (a factor 1.67 at 10 points).  Why: Ceres' central
+// differences (+-20 %) must stay inside the bowl; seen (synthetic k = 60,
+// 0.5 ms plant step): from the grid's 83 the +20 % walk landed past a jump
+// of the cost (4e-4 at 83, 4e-3 at 92), the Jacobian came out huge and
+// Gauss-Newton's step vanished ("parameter tolerance").  One walk more.
+namespace {
+
+void refine_scan(Evaluator& evaluator, const FitOptions& o, FitResult& result, ToeSpring& first,
+                 std::ostream* progress) {
+  const std::vector<Evaluated>& g = result.scan;
+  int best = 0;
+  for (int i = 1; i < static_cast<int>(g.size()); ++i)
+    if (g[i].cost < g[best].cost) best = i;
+  if (best == 0 || best + 1 >= static_cast<int>(g.size())) return;  // at a bound: nothing to bracket
+  const double x1 = std::log(g[best - 1].sim.spring.stiffness), f1 = g[best - 1].cost;
+  const double x2 = std::log(g[best].sim.spring.stiffness), f2 = g[best].cost;
+  const double x3 = std::log(g[best + 1].sim.spring.stiffness), f3 = g[best + 1].cost;
+  const double num = (x2 - x1) * (x2 - x1) * (f2 - f3) - (x2 - x3) * (x2 - x3) * (f2 - f1);
+  const double den = (x2 - x1) * (f2 - f3) - (x2 - x3) * (f2 - f1);
+  if (!(std::abs(den) > 0.0)) return;
+  const double vertex = std::clamp(x2 - 0.5 * num / den, x1, x3);
+  const double xv[2] = {vertex, std::log(o.start.damping)};
+  result.refined = evaluator.evaluate(spring_of(xv, o));
+  if (progress)
+    *progress << "refine k " << result.refined.sim.spring.stiffness << "  cost " << result.refined.cost
+              << (result.refined.sim.walked ? "" : "  (fell)") << " (parabola through the best three)\n";
+  if (result.refined.cost < evaluator.evaluate(first).cost) first = result.refined.sim.spring;
+}
+
+}  // namespace
+
 FitResult fit_toe_spring(Evaluator& evaluator, const FitOptions& o, std::ostream* progress) {
   const auto t0 = Clock::now();
   FitResult result;
@@ -134,6 +167,7 @@ FitResult fit_toe_spring(Evaluator& evaluator, const FitOptions& o, std::ostream
                   << "\n";
       if (e.cost < evaluator.evaluate(first).cost) first = e.sim.spring;
     }
+    refine_scan(evaluator, o, result, first, progress);
   }
   evaluator.take_stats();
 

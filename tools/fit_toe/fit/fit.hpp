@@ -26,7 +26,8 @@ struct FitOptions {
   // > 0: a log-spaced grid of this many stiffnesses first (parallel), start at
   // the best.  Needed: the cost is smooth near its minimum but shallow and
   // rough far from it (synthetic k = 60 from 120 without it: Ceres stepped
-  // back at once; with 12 points: 62.95, see tools/fit_toe/README.md).
+  // back at once; with 12 points: 62.95, see tools/fit_toe/README.md).  An
+  // interior best point is refined by one parabola step (refine_scan).
   int scan = 10;
   int max_iterations = 15;
   double function_tolerance = 1e-3;  // relative cost change that ends the fit
@@ -46,6 +47,7 @@ struct FitResult {
   ToeSpring start, fitted;
   Evaluated at_start, at_fitted;
   std::vector<Evaluated> scan;       // the bracket's points, if any
+  Evaluated refined;                 // the parabola's vertex through the best three, if evaluated
   std::vector<FitIteration> iterations;
   int simulations = 0;
   double wall_s = 0.0;
