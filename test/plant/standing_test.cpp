@@ -126,7 +126,9 @@ TEST_P(Standing, FeetDoNotChatterAtTheDefaultStep) {
   EXPECT_LT(implicit_rate, 0.3) << "rad/s";
   // The toe model's lighter foot (the toe link is apart) is the one that
   // chatters explicitly (1.5 rad/s); the flat foot does not.
-  if (model.toe_joint[0] >= 0) EXPECT_GT(explicit_rate, 1.0) << "the explicit step no longer chatters: retest the default step";
+  if (model.toe_joint[0] >= 0) {
+    EXPECT_GT(explicit_rate, 1.0) << "the explicit step no longer chatters: retest the default step";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf", "atlas_v3_toe.urdf"),

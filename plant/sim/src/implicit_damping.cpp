@@ -96,30 +96,39 @@ void Plant::implicit_damping_correction(double h, SimTK::Vector& du, bool refres
   }
   if (refresh) {
     implicit_.count = 0;
+    const int n = state_.getNU();
+    if (implicit_.w.rows() != n) {
+      implicit_.w.resize(n, 0);
+      implicit_.q.resize(n, 0);
+    }
     for (int i = 0; i < nt; ++i) add_toe_column(toes_[i], slope[i]);
     for (SimTK::MobilizedBodyIndex body : damped_bodies_) add_contact_body_columns(body);
     const int r = implicit_.count;
     implicit_.a.setIdentity(r, r);
-    for (int j = 0; j < r; ++j)
-      for (int k = 0; k < r; ++k) implicit_.a(j, k) += h * (~implicit_.q[j] * implicit_.w[k]);
+    implicit_.a.noalias() += h * implicit_.q.leftCols(r).transpose() * implicit_.w.leftCols(r);
     if (r > 0) implicit_.lu.compute(implicit_.a);
   }
   const int r = implicit_.count;
   if (r == 0) return;
-  implicit_.b.resize(r);
-  for (int j = 0; j < r; ++j) implicit_.b[j] = ~implicit_.q[j] * du;
+  // Simbody's element access is per-element virtual; the products run in Eigen on du's storage.
+  Eigen::Map<Eigen::VectorXd> d(du.updContiguousScalarData(), du.size());
+  implicit_.b.noalias() = implicit_.q.leftCols(r).transpose() * d;
   implicit_.y = implicit_.lu.solve(implicit_.b);
-  for (int k = 0; k < r; ++k) du -= (h * implicit_.y[k]) * implicit_.w[k];
+  d.noalias() -= h * (implicit_.w.leftCols(r) * implicit_.y);
 }
 
-// Column storage grows to the largest r seen, then is reused.
-int Plant::next_implicit_column() {
+// Stores Q's and W's next column (q_col_, and M^-1 of p_col_); the storage
+// grows to the largest r seen, then is reused.
+void Plant::store_implicit_column() {
   const int c = implicit_.count++;
-  if (static_cast<int>(implicit_.w.size()) < implicit_.count) {
-    implicit_.w.emplace_back();
-    implicit_.q.emplace_back();
+  if (implicit_.w.cols() < implicit_.count) {
+    implicit_.w.conservativeResize(Eigen::NoChange, implicit_.count);
+    implicit_.q.conservativeResize(Eigen::NoChange, implicit_.count);
   }
-  return c;
+  robot_.matter().multiplyByMInv(state_, p_col_, w_col_);
+  const int n = static_cast<int>(implicit_.w.rows());
+  implicit_.q.col(c) = Eigen::Map<const Eigen::VectorXd>(q_col_.getContiguousScalarData(), n);
+  implicit_.w.col(c) = Eigen::Map<const Eigen::VectorXd>(w_col_.getContiguousScalarData(), n);
 }
 
 void Plant::add_toe_column(ToeJoint& toe, double slope) {
@@ -167,19 +176,17 @@ void Plant::add_toe_column(ToeJoint& toe, double slope) {
     body_force_[toe.body] += SimTK::SpatialVec(r % f, f);
     touching = true;
   }
-  const int col = next_implicit_column();
-  SimTK::Vector& q = implicit_.q[col];
-  q.resize(n);
-  q = 0.0;
-  q[toe.u] = 1.0;
+  q_col_.resize(n);
+  q_col_ = 0.0;
+  q_col_[toe.u] = 1.0;
   if (touching) {
-    matter.multiplyBySystemJacobianTranspose(s, body_force_, column_);
+    matter.multiplyBySystemJacobianTranspose(s, body_force_, p_col_);
   } else {
-    column_.resize(n);
-    column_ = 0.0;
+    p_col_.resize(n);
+    p_col_ = 0.0;
   }
-  column_[toe.u] += slope;
-  matter.multiplyByMInv(s, column_, implicit_.w[col]);
+  p_col_[toe.u] += slope;
+  store_implicit_column();
 }
 
 void Plant::add_contact_body_columns(SimTK::MobilizedBodyIndex body) {
@@ -197,11 +204,10 @@ void Plant::add_contact_body_columns(SimTK::MobilizedBodyIndex body) {
     const Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(k);
     body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
     body_force_[body] = SimTK::SpatialVec(SimTK::Vec3(v[0], v[1], v[2]), SimTK::Vec3(v[3], v[4], v[5]));
-    const int col = next_implicit_column();
-    matter.multiplyBySystemJacobianTranspose(s, body_force_, implicit_.q[col]);
-    column_ = implicit_.q[col];
-    column_ *= l;
-    matter.multiplyByMInv(s, column_, implicit_.w[col]);
+    matter.multiplyBySystemJacobianTranspose(s, body_force_, q_col_);
+    p_col_ = q_col_;
+    p_col_ *= l;
+    store_implicit_column();
   }
 }
 

@@ -66,7 +66,7 @@ class Plant {
   struct ToeJoint;
   void add_toe_column(ToeJoint& toe, double slope);
   void add_contact_body_columns(SimTK::MobilizedBodyIndex body);
-  int next_implicit_column();
+  void store_implicit_column();
   double default_step() const;  // 0.5 ms, 0.25 ms if stepped explicitly (see PlantOptions::integrator_step)
   void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null
 
@@ -90,15 +90,15 @@ class Plant {
   };
   std::vector<ToeJoint> toes_;
   std::vector<SimTK::MobilizedBodyIndex> damped_bodies_;  // bodies with contact spheres, toe links excepted
-  struct ImplicitColumns {   // C ~ P Q^T, W = M^-1 P; storage reused across ticks
+  struct ImplicitColumns {   // C ~ P Q^T, W = M^-1 P (n x count); storage reused across ticks
     int count = 0;
-    std::vector<SimTK::Vector> w, q;
+    Eigen::MatrixXd w, q;
     Eigen::MatrixXd a;                  // I + h Q^T W
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
     Eigen::VectorXd b, y;
   } implicit_;
   SimTK::Vector_<SimTK::SpatialVec> body_force_;  // scratch, one per body
-  SimTK::Vector column_;                          // scratch, one per mobility
+  SimTK::Vector p_col_, q_col_, w_col_;           // scratch columns, one entry per mobility
   SimTK::State default_state_;
   long long tick_ = 0;
   Eigen::VectorXd applied_tau_;
