@@ -106,29 +106,37 @@ double largest_standing_joint_rate(const model::RobotModel& model, const plant::
   return worst;
 }
 
-// At the default 0.5 ms step the feet's contact damping is stepped
-// implicitly.  Stepped explicitly at 0.5 ms the stiction dampers (~40 N m s/rad
-// on a foot's yaw against ~0.01 kg m^2) make the toe model's feet chatter
-// with a period of two steps, which a 1 kHz sample sees as a steady joint
-// rate (and the controller then fought a roll the feet never made).
-TEST_P(Standing, FeetDoNotChatterAtTheDefaultStep) {
-  EXPECT_DOUBLE_EQ(plant.integrator_step(), 0.5e-3);
-  const double implicit_rate = largest_standing_joint_rate(model, options);
-  plant::PlantOptions explicit_contact = options;
+// The feet's contact damping is stepped implicitly by default.  Stepped
+// explicitly at 0.5 ms the stiction dampers (~40 N m s/rad on a foot's yaw
+// against ~0.01 kg m^2) make the toe model's feet chatter with a period of
+// two steps, which a 1 kHz sample sees as a steady joint rate (and the
+// controller then fought a roll the feet never made).
+TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
+  plant::PlantOptions implicit_contact = options, explicit_contact = options;
+  implicit_contact.integrator_step = explicit_contact.integrator_step = 0.5e-3;
   explicit_contact.implicit_contact = false;
-  explicit_contact.integrator_step = 0.5e-3;
+  const double implicit_rate = largest_standing_joint_rate(model, implicit_contact);
   const double explicit_rate = largest_standing_joint_rate(model, explicit_contact);
-  RecordProperty("implicit_max_rate", std::to_string(implicit_rate));
-  RecordProperty("explicit_max_rate", std::to_string(explicit_rate));
-  std::printf("[ measured ] largest joint rate standing: %.4f rad/s implicit, %.4f rad/s explicit contact\n",
-              implicit_rate, explicit_rate);
+  const double default_rate = largest_standing_joint_rate(model, options);
+  std::printf("[ measured ] largest joint rate standing at 0.5 ms: %.4f rad/s implicit, %.4f rad/s explicit contact; "
+              "at the default step (%.3f ms): %.4f rad/s\n",
+              implicit_rate, explicit_rate, plant.integrator_step() * 1e3, default_rate);
   // What is left is the slow settling sway under the joint hold (~0.1 rad/s).
   EXPECT_LT(implicit_rate, 0.3) << "rad/s";
+  EXPECT_LT(default_rate, 0.3) << "rad/s";
   // The toe model's lighter foot (the toe link is apart) is the one that
   // chatters explicitly (1.5 rad/s); the flat foot does not.
   if (model.toe_joint[0] >= 0) {
     EXPECT_GT(explicit_rate, 1.0) << "the explicit step no longer chatters: retest the default step";
   }
+}
+
+// The default step: 0.5 ms, a third of the tick with toe joints.
+TEST_P(Standing, DefaultStepDependsOnTheToes) {
+  EXPECT_NEAR(plant.integrator_step(), model.toe_joint[0] >= 0 ? 1e-3 / 3.0 : 0.5e-3, 1e-12);
+  plant::PlantOptions explicit_toe = options;
+  explicit_toe.implicit_toe = false;
+  EXPECT_DOUBLE_EQ(plant::Plant(model, explicit_toe).integrator_step(), 0.25e-3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf", "atlas_v3_toe.urdf"),

@@ -67,7 +67,7 @@ class Plant {
   void add_toe_column(ToeJoint& toe, double slope);
   void add_contact_body_columns(SimTK::MobilizedBodyIndex body);
   void store_implicit_column();
-  double default_step() const;  // 0.5 ms, 0.25 ms if stepped explicitly (see PlantOptions::integrator_step)
+  double default_step() const;  // see PlantOptions::integrator_step
   void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null
 
   SimbodyRobot robot_;

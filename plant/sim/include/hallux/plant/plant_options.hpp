@@ -32,12 +32,13 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;              // URDF
   double gravity = 9.81;               // m/s^2
-  // s, fixed-step semi-explicit Euler; 0 = automatic: 0.5 ms with the
-  // implicit toe and contact damping below and stiction friction, else
-  // 0.25 ms (explicitly a walking foot's touchdown diverged at 0.5 ms; with
-  // both implicit, 1 ms still walks the flat model but the toe model fell in
-  // 2 of 9 perturbed walks).  Shortened if need be to divide the tick, so
-  // each tick ends on its boundary.
+  // s, fixed-step semi-explicit Euler; 0 = automatic: with the implicit toe
+  // and contact damping below and stiction friction, 0.5 ms for a model
+  // without toe joints and a third of a tick (0.33 ms) with them (the loaded
+  // toe link is the stiffest mode: at 0.5 ms one of 12 perturbed toe walks
+  // fell), else 0.25 ms (explicitly a walking foot's touchdown diverged at
+  // 0.5 ms).  Shortened if need be to divide the tick, so each tick ends on
+  // its boundary.
   double integrator_step = 0.0;
   // Step the toe joints' velocity-dependent forces linearly implicitly
   // (Plant::implicit_damping_correction): the toe damper, the limit stop and the
