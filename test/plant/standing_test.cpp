@@ -106,20 +106,21 @@ double largest_standing_joint_rate(const model::RobotModel& model, const plant::
   return worst;
 }
 
-// The feet's contact damping is stepped implicitly by default.  Stepped
-// explicitly at 0.5 ms the stiction dampers (~40 N m s/rad on a foot's yaw
-// against ~0.01 kg m^2) make the toe model's feet chatter with a period of
-// two steps, which a 1 kHz sample sees as a steady joint rate (and the
-// controller then fought a roll the feet never made).
+// PlantOptions::implicit_contact.  Stepped explicitly at 0.5 ms the stiction
+// dampers (~40 N m s/rad on a foot's yaw against ~0.01 kg m^2) make the toe
+// model's feet chatter with a period of two steps, which a 1 kHz sample sees
+// as a steady joint rate (and the controller then fought a roll the feet
+// never made).
 TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   plant::PlantOptions implicit_contact = options, explicit_contact = options;
   implicit_contact.integrator_step = explicit_contact.integrator_step = 0.5e-3;
+  implicit_contact.implicit_contact = true;
   explicit_contact.implicit_contact = false;
   const double implicit_rate = largest_standing_joint_rate(model, implicit_contact);
   const double explicit_rate = largest_standing_joint_rate(model, explicit_contact);
   const double default_rate = largest_standing_joint_rate(model, options);
   std::printf("[ measured ] largest joint rate standing at 0.5 ms: %.4f rad/s implicit, %.4f rad/s explicit contact; "
-              "at the default step (%.3f ms): %.4f rad/s\n",
+              "at the default step (%.3f ms, explicit): %.4f rad/s\n",
               implicit_rate, explicit_rate, plant.integrator_step() * 1e3, default_rate);
   // What is left is the slow settling sway under the joint hold (~0.1 rad/s).
   EXPECT_LT(implicit_rate, 0.3) << "rad/s";

@@ -46,17 +46,9 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
 }
 
 double Plant::default_step() const {
-  // With the feet's and toes' damping stepped implicitly (the defaults) the
-  // flat model walks at 0.5 ms (12 of 12 perturbed walks, hallux-walk-trace
-  // sweep of gains, toe spring and swing time; at 1 ms too) and the toe model
-  // at a third of a millisecond (12 of 12, and k from 30 to 3000, toe
-  // damping down to 0.05); at 0.5 ms the toe model fell in 1 of 12 (toe
-  // damping 0.2: its loaded toe link rang in toe-off), at 1 ms in 2 of 9.
-  // Explicitly a landing foot diverged at 0.5 ms (18 kN in 10 ms), so
-  // 0.25 ms when either is explicit.
+  // See PlantOptions::integrator_step for the sweeps behind these.
   const PlantOptions& o = options();
-  const bool implicit = o.implicit_contact && o.implicit_toe && o.contact.friction == FrictionModel::Stiction;
-  if (!implicit) return 0.25e-3;
+  if (!o.implicit_toe || o.contact.friction != FrictionModel::Stiction) return 0.25e-3;
   const bool toes = model().toe_joint[0] >= 0 || model().toe_joint[1] >= 0;
   return toes ? o.tick / 3.0 : 0.5e-3;
 }

@@ -14,13 +14,13 @@ namespace hallux::plant {
 
 inline void add_plant_options(CLI::App& app, PlantOptions& p) {
   ContactOptions& c = p.contact;
-  app.add_option("--integrator-step", p.integrator_step, "plant step, s; 0 = automatic (0.5 ms, 0.33 ms with toe joints; 0.25 ms with --explicit-toe, --explicit-contact or stribeck)")->capture_default_str();
+  app.add_option("--integrator-step", p.integrator_step, "plant step, s; 0 = automatic (0.5 ms, 0.33 ms with toe joints; 0.25 ms with --explicit-toe or stribeck)")->capture_default_str();
   app.add_flag("!--explicit-toe", p.implicit_toe,
                "step the toe joints' damper and toe-contact damping explicitly like the rest (the default steps "
                "them linearly implicitly: explicitly the 0.3 kg toe link chattered on its loaded contact)");
-  app.add_flag("!--explicit-contact", p.implicit_contact,
-               "step the feet's contact damping (Hunt-Crossley, stiction damper) explicitly (the default steps it "
-               "linearly implicitly: explicitly a 0.5 ms step diverged at touchdowns)");
+  app.add_flag("--implicit-contact", p.implicit_contact,
+               "step the feet's contact damping (Hunt-Crossley, stiction damper) linearly implicitly too (~46 us a "
+               "tick; lets the toe model stand at 0.5 ms, see PlantOptions::implicit_contact)");
   static const std::map<std::string, FrictionModel> models{{"stiction", FrictionModel::Stiction},
                                                            {"stribeck", FrictionModel::Stribeck}};
   app.add_option("--friction-model", c.friction,

@@ -33,12 +33,14 @@ struct PlantOptions {
   std::string model_path;              // URDF
   double gravity = 9.81;               // m/s^2
   // s, fixed-step semi-explicit Euler; 0 = automatic: with the implicit toe
-  // and contact damping below and stiction friction, 0.5 ms for a model
-  // without toe joints and a third of a tick (0.33 ms) with them (the loaded
-  // toe link is the stiffest mode: at 0.5 ms one of 12 perturbed toe walks
-  // fell), else 0.25 ms (explicitly a walking foot's touchdown diverged at
-  // 0.5 ms).  Shortened if need be to divide the tick, so each tick ends on
-  // its boundary.
+  // step below and stiction friction, 0.5 ms for a model without toe joints
+  // and a third of a tick (0.33 ms) with them, else 0.25 ms.  Sweeps of 12
+  // perturbed walks (hallux-walk-trace: gains, toe spring and damper, swing
+  // time): flat 12/12 at 0.5 ms; toe 12/12 at 1/3 ms (and k 30-3000, toe
+  // damping down to 0.05), while at 0.5 ms a toe-model touchdown diverged
+  // and its standing feet chattered at two steps' period (see
+  // implicit_contact).  Shortened if need be to divide the tick, so each
+  // tick ends on its boundary.
   double integrator_step = 0.0;
   // Step the toe joints' velocity-dependent forces linearly implicitly
   // (Plant::implicit_damping_correction): the toe damper, the limit stop and the
@@ -52,10 +54,13 @@ struct PlantOptions {
   bool implicit_toe = true;
   // Step the feet's contact damping (Hunt-Crossley normal term, stiction
   // damper) linearly implicitly too, as one 6x6 spatial damping per foot
-  // body (stiction contact only): at a 0.5 ms step, explicitly, a landing
-  // toe-model foot's sole force grew threefold a tick (3 kN to 1.6 MN in
-  // 4 ms) and standing feet chattered in roll and yaw.
-  bool implicit_contact = true;
+  // body (stiction contact only).  Off: at the default steps the explicit
+  // contact walks (12 of 12 perturbed walks per model) and the implicit one
+  // costs ~46 us a tick.  What it buys: at 0.5 ms the toe model's standing
+  // feet stop chattering in roll and yaw and a landing foot no longer
+  // diverges (3 kN to 1.6 MN in 4 ms explicitly), but 1 of 12 toe walks still
+  // fell there (the loaded toe link's contact stiffness stays explicit).
+  bool implicit_contact = false;
   double tick = 1e-3;                  // s, one control tick
   double toe_stiffness = 300.0;        // N m/rad; a guess until hallux-fit-toe fits it
   double toe_damping = 0.5;            // N m s/rad; a guess
