@@ -132,9 +132,9 @@ TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   }
 }
 
-// The default step: 0.5 ms, a third of the tick with toe joints.
-TEST_P(Standing, DefaultStepDependsOnTheToes) {
-  EXPECT_NEAR(plant.integrator_step(), model.toe_joint[0] >= 0 ? 1e-3 / 3.0 : 0.5e-3, 1e-12);
+// The default step: a third of the tick, 0.25 ms with the toe stepped explicitly.
+TEST_P(Standing, DefaultStepIsAThirdOfTheTick) {
+  EXPECT_NEAR(plant.integrator_step(), 1e-3 / 3.0, 1e-12);
   plant::PlantOptions explicit_toe = options;
   explicit_toe.implicit_toe = false;
   EXPECT_DOUBLE_EQ(plant::Plant(model, explicit_toe).integrator_step(), 0.25e-3);

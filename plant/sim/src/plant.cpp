@@ -46,11 +46,10 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
 }
 
 double Plant::default_step() const {
-  // See PlantOptions::integrator_step for the sweeps behind these.
+  // See PlantOptions::integrator_step for the sweeps behind this.
   const PlantOptions& o = options();
-  if (!o.implicit_toe || o.contact.friction != FrictionModel::Stiction) return 0.25e-3;
-  const bool toes = model().toe_joint[0] >= 0 || model().toe_joint[1] >= 0;
-  return toes ? o.tick / 3.0 : 0.5e-3;
+  const bool implicit_toe = o.implicit_toe && o.contact.friction == FrictionModel::Stiction;
+  return implicit_toe ? o.tick / 3.0 : 0.25e-3;
 }
 
 double Plant::integrator_step() const { return options().tick / substeps_; }

@@ -32,15 +32,17 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;              // URDF
   double gravity = 9.81;               // m/s^2
-  // s, fixed-step semi-explicit Euler; 0 = automatic: with the implicit toe
-  // step below and stiction friction, 0.5 ms for a model without toe joints
-  // and a third of a tick (0.33 ms) with them, else 0.25 ms.  Sweeps of 12
-  // perturbed walks (hallux-walk-trace: gains, toe spring and damper, swing
-  // time): flat 12/12 at 0.5 ms; toe 12/12 at 1/3 ms (and k 30-3000, toe
-  // damping down to 0.05), while at 0.5 ms a toe-model touchdown diverged
-  // and its standing feet chattered at two steps' period (see
-  // implicit_contact).  Shortened if need be to divide the tick, so each
-  // tick ends on its boundary.
+  // s, fixed-step semi-explicit Euler; 0 = automatic: a third of a tick
+  // (0.33 ms) with the implicit toe step below and stiction friction, else
+  // 0.25 ms.  Sweeps of 12 perturbed walks per model (hallux-walk-trace:
+  // gains, toe spring and damper, swing time): 12/12 each at 1/3 ms (toe also
+  // with k 30-3000 and toe damping down to 0.05), with the same contact-force
+  // peaks as at 0.25 ms (flat left foot 1891 / 2656 N at toe-off / heel
+  // strike against 1965 / 2653 N).  At 0.5 ms the flat model still walked
+  // 12/12 but its peaks grew to 3427 / 4129 N (the impacts are not
+  // resolved), and a toe-model touchdown diverged and its standing feet
+  // chattered at two steps' period (see implicit_contact).  Shortened if need
+  // be to divide the tick, so each tick ends on its boundary.
   double integrator_step = 0.0;
   // Step the toe joints' velocity-dependent forces linearly implicitly
   // (Plant::implicit_damping_correction): the toe damper, the limit stop and the
@@ -54,7 +56,7 @@ struct PlantOptions {
   bool implicit_toe = true;
   // Step the feet's contact damping (Hunt-Crossley normal term, stiction
   // damper) linearly implicitly too, as one 6x6 spatial damping per foot
-  // body (stiction contact only).  Off: at the default steps the explicit
+  // body (stiction contact only).  Off: at the default step the explicit
   // contact walks (12 of 12 perturbed walks per model) and the implicit one
   // costs ~46 us a tick.  What it buys: at 0.5 ms the toe model's standing
   // feet stop chattering in roll and yaw and a landing foot no longer
