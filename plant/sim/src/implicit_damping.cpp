@@ -68,7 +68,8 @@ void stribeck(const ContactOptions& c, double s, double* mu, double* slope) {
 //  - with PlantOptions::implicit_contact, per foot body (each body carrying
 //    contact spheres but no toe joint's link) the damping of its touching
 //    spheres as a 6x6 spatial matrix D about the body origin
-//    (SphereGroundContact::add_contact_damping); with D = sum l_k v_k v_k^T, one column per non-zero eigenvalue: Q = J^T v_k
+//    (SphereGroundContact::add_contact_damping); with D = sum l_k v_k v_k^T,
+//    one column per non-zero eigenvalue: Q = J^T v_k
 //    (v_k a spatial force on the body), P = l_k Q.
 // The step solves (M + h C) du = h f(q0, u0) instead of M du = h f.  With
 // W = M^-1 P and the explicit increment du_ex = h M^-1 f, Woodbury gives

@@ -35,7 +35,8 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
   }
   if (options.implicit_contact && robot_.sphere_contact()) {
     for (const ContactSphere& sp : robot_.sphere_contact()->spheres()) {
-      const bool toe_link = std::any_of(toes_.begin(), toes_.end(), [&](const ToeJoint& t) { return t.body == sp.body; });
+      const bool toe_link =
+          std::any_of(toes_.begin(), toes_.end(), [&](const ToeJoint& t) { return t.body == sp.body; });
       if (!toe_link && std::find(damped_bodies_.begin(), damped_bodies_.end(), sp.body) == damped_bodies_.end())
         damped_bodies_.push_back(sp.body);
     }
