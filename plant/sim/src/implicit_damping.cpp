@@ -87,6 +87,7 @@ void stribeck(const ContactOptions& c, double s, double* mu, double* slope) {
 // damped, not consistency, since du_ex is always the fresh one; a toe joint's
 // slope changing (a stop engaging) forces a rebuild.
 void Plant::implicit_damping_correction(double h, SimTK::Vector& du, bool refresh) {
+  if (toes_.empty() && damped_bodies_.empty()) return;  // --explicit-toe without --implicit-contact
   const int nt = static_cast<int>(toes_.size());
   // A limit stop engaging or leaving changes the joint slope within the tick:
   // rebuild then rather than damp a stop hit with a stale W.
@@ -199,11 +200,11 @@ void Plant::add_contact_body_columns(SimTK::MobilizedBodyIndex body) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(D);
   const double largest = eig.eigenvalues().maxCoeff();
   body_force_.resize(matter.getNumBodies());
+  body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));  // only `body`'s entry is set below
   for (int k = 0; k < 6; ++k) {
     const double l = eig.eigenvalues()[k];
     if (!(l > 1e-9 * largest)) continue;  // fewer than three touching spheres: rank below 6
     const Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(k);
-    body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
     body_force_[body] = SimTK::SpatialVec(SimTK::Vec3(v[0], v[1], v[2]), SimTK::Vec3(v[3], v[4], v[5]));
     matter.multiplyBySystemJacobianTranspose(s, body_force_, q_col_);
     p_col_ = q_col_;

@@ -119,12 +119,12 @@ void Plant::apply_forces(const Eigen::VectorXd& tau) {
 // normalised), without that class's per-step cost: it re-realised Position at
 // the old q for prescribed motion (there is none here) and copied the state's
 // y and derivatives for error control and interpolation (it has neither).
-void Plant::substep(double h, double t_end, bool refresh_toe_jacobian) {
+void Plant::substep(double h, double t_end, bool refresh_implicit) {
   const SimTK::MultibodySystem& sys = robot_.system();
   SimTK::State& s = state_;
   sys.realize(s, SimTK::Stage::Acceleration);
   SimTK::Vector du = h * s.getUDot();
-  implicit_damping_correction(h, du, refresh_toe_jacobian);
+  implicit_damping_correction(h, du, refresh_implicit);
   s.updU() += du;                        // invalidates Velocity; Position at q0 stays valid
   sys.multiplyByN(s, s.getU(), qdot_);   // N(q0) u1
   s.updQ() += h * qdot_;

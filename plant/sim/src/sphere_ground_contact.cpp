@@ -42,7 +42,7 @@ SphereForce SphereGroundContact::sphere_force(const SimTK::State& s, int i, SimT
     (*spring)[1] = options_.tangential_stiffness * (a.y - out.point[1]);
   }
   SimTK::Vec3 tangent(*spring - options_.tangential_damping * SimTK::Vec3(v[0], v[1], 0.0));
-  const double cap = (a.sliding ? options_.dynamic_friction : options_.static_friction) * normal;
+  const double cap = friction_cap(i, normal);
   const double size = tangent.norm();
   if (size > cap) tangent *= cap / size;
   out.force = SimTK::Vec3(tangent[0], tangent[1], normal);
@@ -111,6 +111,14 @@ void SphereGroundContact::update_anchors(const SimTK::State& s) {
   }
 }
 
+double SphereGroundContact::normal_damping(const SphereForce& f) const {
+  return 1.5 * options_.dissipation * f.hertz;
+}
+
+double SphereGroundContact::friction_cap(int i, double normal) const {
+  return (anchors_[i].sliding ? options_.dynamic_friction : options_.static_friction) * normal;
+}
+
 bool SphereGroundContact::add_toe_rate_damping(const SimTK::State& s, int foot, const SimTK::Vec3& axis,
                                                const SimTK::Vec3& origin, SimTK::SpatialVec& body_force) const {
   bool loaded = false;
@@ -122,11 +130,11 @@ bool SphereGroundContact::add_toe_rate_damping(const SimTK::State& s, int foot, 
     if (!f.touching || !(f.force[2] > 0.0)) continue;
     const SimTK::Vec3 r = f.point - origin;
     const SimTK::Vec3 je = axis % r;  // contact point velocity per unit toe rate
-    const double normal_slope = 1.5 * options_.dissipation * f.hertz;  // -d(normal force)/d(v_z)
+    const double normal_slope = normal_damping(f);
     SimTK::Vec3 d(0.0, 0.0, normal_slope * je[2]);
     const double tangential = std::sqrt(f.force[0] * f.force[0] + f.force[1] * f.force[1]);
-    const double cap = (anchors_[i].sliding ? options_.dynamic_friction : options_.static_friction) * f.force[2];
-    if (tangential < cap * (1.0 - 1e-12)) {
+    const double cap = friction_cap(i, f.force[2]);
+    if (tangential < cap * (1.0 - 1e-12)) {  // stuck: the damper acts
       d[0] = options_.tangential_damping * je[0];
       d[1] = options_.tangential_damping * je[1];
     } else if (tangential > 0.0) {
@@ -159,10 +167,9 @@ bool SphereGroundContact::add_contact_damping(const SimTK::State& s, SimTK::Mobi
       a << m[0], m[1], m[2], e[0], e[1], e[2];
       D.selfadjointView<Eigen::Lower>().rankUpdate(a, d);
     };
-    add(2, 1.5 * options_.dissipation * f.hertz);
+    add(2, normal_damping(f));
     const double tangential = std::sqrt(f.force[0] * f.force[0] + f.force[1] * f.force[1]);
-    const double cap = (anchors_[i].sliding ? options_.dynamic_friction : options_.static_friction) * f.force[2];
-    if (tangential < cap * (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
+    if (tangential < friction_cap(i, f.force[2]) * (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
       add(0, options_.tangential_damping);
       add(1, options_.tangential_damping);
     }

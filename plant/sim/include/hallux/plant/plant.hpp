@@ -60,7 +60,7 @@ class Plant {
  private:
   const SimTK::State& state() const { return state_; }
   void apply_forces(const Eigen::VectorXd& tau);
-  void substep(double h, double t_end, bool refresh_toe_jacobian);
+  void substep(double h, double t_end, bool refresh_implicit);
   // See implicit_damping.cpp.
   void implicit_damping_correction(double h, SimTK::Vector& du, bool refresh);
   struct ToeJoint;

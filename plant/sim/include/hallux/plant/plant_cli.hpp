@@ -14,7 +14,9 @@ namespace hallux::plant {
 
 inline void add_plant_options(CLI::App& app, PlantOptions& p) {
   ContactOptions& c = p.contact;
-  app.add_option("--integrator-step", p.integrator_step, "plant step, s; 0 = automatic (a third of the tick; 0.25 ms with --explicit-toe or stribeck)")->capture_default_str();
+  app.add_option("--integrator-step", p.integrator_step,
+                 "plant step, s; 0 = automatic (a third of the tick; 0.25 ms with --explicit-toe or stribeck)")
+      ->capture_default_str();
   app.add_flag("!--explicit-toe", p.implicit_toe,
                "step the toe joints' damper and toe-contact damping explicitly like the rest (the default steps "
                "them linearly implicitly: explicitly the 0.3 kg toe link chattered on its loaded contact)");

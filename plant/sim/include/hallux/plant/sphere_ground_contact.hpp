@@ -92,6 +92,11 @@ class SphereGroundContact : public SimTK::Force::Custom::Implementation {
  private:
   // Force on sphere i; the tangential spring's unclipped force in *spring.
   SphereForce sphere_force(const SimTK::State& s, int i, SimTK::Vec3* spring) const;
+  // -d(normal force)/d(v_z) of a touching sphere: Hunt-Crossley's 1.5 c f_H.
+  double normal_damping(const SphereForce& f) const;
+  // The tangential force sphere i's friction may carry under `normal` (mu_s
+  // stuck, mu_d sliding since the last step).
+  double friction_cap(int i, double normal) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<ContactSphere> spheres_;
