@@ -115,3 +115,11 @@ TEST(WalkMetrics, ALogWithoutThePlantsEndIsTruncated) {
   EXPECT_EQ(run.metrics.outcome.kind, Outcome::Truncated);
   EXPECT_NE(run.metrics.outcome.text.find("without the plant's end"), std::string::npos);
 }
+
+TEST(WalkMetrics, ToeSpringFromTheLog) {
+  // The synthetic left toe's torque is -300 theta; the right toe never moves.
+  EXPECT_NEAR(analyse_synthetic("spring_toe", SyntheticWalk{}).metrics.toe_stiffness, 300.0, 1e-6);
+  SyntheticWalk flat;
+  flat.toes = false;
+  EXPECT_TRUE(std::isnan(analyse_synthetic("spring_flat", flat).metrics.toe_stiffness));
+}

@@ -203,3 +203,52 @@ TEST(WalkOutput, AFallenRunIsMarkedInTheTable) {
   EXPECT_NE(read_text(fs::path(o.out_dir) / "report.csv").find("toe,"), std::string::npos);
   EXPECT_NE(read_text(fs::path(o.out_dir) / "report.csv").find(",fell,fell at t=2.000 s,"), std::string::npos);
 }
+
+TEST(WalkOutput, ExtraRunsAreTableColumnsButNotCurves) {
+  ReportOptions o;
+  SyntheticWalk soft;
+  soft.shift = 0.2;  // knee peaks 0.2 rad higher, GRF z 200 N higher
+  o.toe_log = synthetic_log("extra_toe", SyntheticWalk{});
+  o.extra.push_back(parse_extra_run("toe-k30=" + synthetic_log("extra_soft", soft)));
+  o.out_dir = (temp_dir("extra") / "out").string();
+  fs::remove_all(o.out_dir);
+  std::ostringstream progress;
+  const ReportResult r = make_walk_report(o, progress);
+  ASSERT_EQ(r.runs.size(), 2u);
+  EXPECT_EQ(r.runs[1].label, "toe-k30");
+  const fs::path out = o.out_dir;
+  EXPECT_TRUE(fs::exists(out / "walk-toe-k30.csv"));
+  const std::string md = read_text(out / "report.md");
+  EXPECT_NE(md.find("| | toe | toe-k30 |"), std::string::npos);
+  EXPECT_NE(md.find("Further columns"), std::string::npos);
+  EXPECT_NEAR(r.runs[1].metrics.knee_peak_max - r.runs[0].metrics.knee_peak_max, 0.2, 1e-6);
+  // The figures draw --toe and --flat only: the extra log is not plotted.
+  EXPECT_EQ(read_text(out / "fig4.gp").find("toe-k30"), std::string::npos);
+}
+
+TEST(WalkOutput, ExtraRunLabelsAreChecked) {
+  auto error = [](const std::string& text) {
+    try {
+      parse_extra_run(text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(parse_extra_run("toe-k30=a/b.lcmlog").log, "a/b.lcmlog");
+  EXPECT_NE(error("toe-k30").find("expected LABEL=LOG"), std::string::npos);
+  EXPECT_NE(error("=x.lcmlog").find("expected LABEL=LOG"), std::string::npos);
+  EXPECT_NE(error("a/b=x.lcmlog").find("only letters, digits"), std::string::npos);
+  EXPECT_NE(error("flat=x.lcmlog").find("choose another"), std::string::npos);
+  ReportOptions o;
+  o.toe_log = synthetic_log("extra_twice", SyntheticWalk{});
+  o.extra = {{"k1", o.toe_log}, {"k1", o.toe_log}};
+  o.out_dir = (temp_dir("extra_twice") / "out").string();
+  std::ostringstream progress;
+  try {
+    make_walk_report(o, progress);
+    ADD_FAILURE() << "a repeated label was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("given twice"), std::string::npos) << e.what();
+  }
+}

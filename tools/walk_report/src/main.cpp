@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "hallux/walk_report/walk_report.hpp"
 
@@ -14,6 +16,11 @@ int main(int argc, char** argv) {
       "(report.md, report.csv) from the LCM logs of hallux walks"};
   app.add_option("--toe", o.toe_log, "LCM log of the toe-model walk")->type_name("LOG");
   app.add_option("--flat", o.flat_log, "LCM log of the flat-foot walk")->type_name("LOG");
+  std::vector<std::string> extra;
+  app.add_option("--extra", extra,
+                 "LABEL=LOG: one more walk as a table column (not in the figures), e.g. the toe model at another "
+                 "toe stiffness; repeatable")
+      ->type_name("LABEL=LOG");
   app.add_option("--out", o.out_dir, "output directory (created if missing)")->type_name("DIR")->required();
   app.add_option("--contact-hold", o.metrics.contact_hold,
                  "s a contact change must last to count as heel strike / toe-off (shorter is chatter)")
@@ -27,6 +34,7 @@ int main(int argc, char** argv) {
   app.footer("At least one of --toe and --flat.  Exit code 0 on success, 1 on bad input (the message names it).");
   CLI11_PARSE(app, argc, argv);
   try {
+    for (const std::string& e : extra) o.extra.push_back(parse_extra_run(e));
     make_walk_report(o, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "hallux-walk-report: " << e.what() << '\n';

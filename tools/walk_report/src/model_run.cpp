@@ -2,12 +2,13 @@
 
 namespace hallux::walk_report {
 
-ModelRun analyse_log(const std::string& label, const std::string& path, const MetricOptions& options) {
+ModelRun analyse_log(const std::string& label, const std::string& path, const MetricOptions& options,
+                     const std::string& option) {
   run_log::RunLog log;
   try {
     log = run_log::read_run_log(path);
   } catch (const run_log::LogError& e) {
-    throw InputError(std::string("--") + label + ": " + e.what());
+    throw InputError((option.empty() ? "--" + label : option) + ": " + e.what());
   }
   ModelRun run;
   run.label = label;

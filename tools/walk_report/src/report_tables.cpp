@@ -51,6 +51,8 @@ struct Row {
 
 const std::vector<Row>& rows() {
   static const std::vector<Row> r = {
+      {"toe spring, from the log [N m/rad]", "toe_stiffness_Nm_per_rad",
+       [](const ModelRun& m) { return m.metrics.toe_stiffness; }, 0},
       {"log length [s]", "t_end_s", [](const ModelRun& m) { return m.series.samples.back().t; }, 3},
       {"analysed until [s]", "analysed_until_s", [](const ModelRun& m) { return m.metrics.t_analysed_end; }, 3},
       {"distance walked (CoM x) [m]", "distance_m", [](const ModelRun& m) { return m.metrics.distance; }, 3},
@@ -173,7 +175,16 @@ void write_report_md(const std::string& path, const std::vector<ModelRun>& runs,
      << "* **Positive joint work**: sum over actuated joints j of the integral of max(tau_j qd_j, 0) dt "
         "(ROBOT_STATE tau = applied torque), trapezoid rule, over the analysed part; toe springs are passive "
         "and not counted.  **Energy per metre** = that work / distance (n/a under 1 cm).\n"
+     << "* **Toe spring, from the log**: k of the toe joints' torque tau = -k theta (ROBOT_STATE), least "
+        "squares over the whole log and both toes; n/a without toe joints.\n"
      << "* Knee states (JOINT_COMMAND knee_state): 0 Straighten, 1 Straight, 2 Collapse, 3 Bent, -1 none.\n";
+  for (const ModelRun& r : runs)
+    if (r.label != "toe" && r.label != "flat") {
+      md << "* **Further columns** (`--extra LABEL=LOG`): more walks, in the table and the per-step lists but "
+            "not in the figures; the label says what differs (tools/main-job's `toe-kK`: the toe model with a "
+            "toe spring of K N m/rad).\n";
+      break;
+    }
   md << "\n## Per step\n";
   for (const ModelRun& r : runs) per_step_sections(md, r);
   md << "\n## Figures\n\n";

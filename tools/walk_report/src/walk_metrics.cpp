@@ -103,6 +103,19 @@ WalkMetrics compute_metrics(const WalkSeries& w, const MetricOptions& options) {
   for (std::size_t i = 1; i < end; ++i)
     m.positive_work += 0.5 * (s[i - 1].positive_power + s[i].positive_power) * (s[i].t - s[i - 1].t);
   if (m.distance >= 0.01) m.energy_per_metre = m.positive_work / m.distance;
+
+  // The spring the run had, from its own log: least squares of tau = -k theta
+  // over both toes (the damper's share averages out over the oscillations).
+  if (w.has_toes) {
+    double tau_theta = 0.0, theta2 = 0.0;
+    for (const Sample& a : s)
+      for (int side = 0; side < 2; ++side)
+        if (!std::isnan(a.toe[side]) && !std::isnan(a.toe_tau[side])) {
+          tau_theta += a.toe_tau[side] * a.toe[side];
+          theta2 += a.toe[side] * a.toe[side];
+        }
+    if (theta2 > 1e-9) m.toe_stiffness = -tau_theta / theta2;
+  }
   return m;
 }
 

@@ -1,7 +1,9 @@
 #include "hallux/walk_report/walk_report.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "hallux/walk_report/report_tables.hpp"
 #include "hallux/walk_report/series_csv.hpp"
@@ -19,16 +21,39 @@ std::string summary(const ModelRun& r) {
   return buf;
 }
 
+void check_readable(const std::string& option, const std::string& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(option + ": cannot read '" + path + "': " +
+                     (std::filesystem::exists(path) ? "not a file" : "no such file"));
+}
+
 }  // namespace
+
+ExtraRun parse_extra_run(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw InputError("--extra '" + text + "': expected LABEL=LOG, e.g. toe-k30=walk-toe-k30.lcmlog");
+  ExtraRun run{text.substr(0, eq), text.substr(eq + 1)};
+  for (char c : run.label)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-')
+      throw InputError("--extra '" + text + "': the label may hold only letters, digits, '.', '_' and '-' (it names "
+                       "a file)");
+  if (run.label == "toe" || run.label == "flat")
+    throw InputError("--extra '" + text + "': 'toe' and 'flat' are --toe's and --flat's labels; choose another");
+  return run;
+}
 
 ReportResult make_walk_report(const ReportOptions& options, std::ostream& progress) {
   if (options.toe_log.empty() && options.flat_log.empty())
     throw InputError("no log given: pass --toe LOG and/or --flat LOG");
   // Check every input before the slow part, so a typo fails at once.
-  for (const std::string* p : {&options.toe_log, &options.flat_log})
-    if (!p->empty() && !std::filesystem::is_regular_file(*p))
-      throw InputError(std::string(p == &options.toe_log ? "--toe" : "--flat") + ": cannot read '" + *p + "': " +
-                       (std::filesystem::exists(*p) ? "not a file" : "no such file"));
+  if (!options.toe_log.empty()) check_readable("--toe", options.toe_log);
+  if (!options.flat_log.empty()) check_readable("--flat", options.flat_log);
+  std::set<std::string> labels = {"toe", "flat"};
+  for (const ExtraRun& e : options.extra) {
+    if (!labels.insert(e.label).second) throw InputError("--extra: the label '" + e.label + "' is given twice");
+    check_readable("--extra " + e.label, e.log);
+  }
   std::string terminal;
   if (options.plots) {
     terminal = png_terminal();
@@ -48,6 +73,12 @@ ReportResult make_walk_report(const ReportOptions& options, std::ostream& progre
       progress << "  warning: the --" << label << " log's model '" << run.series.model_name << "' "
                << (run.series.has_toes ? "has" : "has no") << " toe joints: are --toe and --flat swapped?\n";
   }
+  const std::size_t in_figures = result.runs.size();
+  for (const ExtraRun& e : options.extra) {
+    progress << "reading " << e.label << " log " << e.log << " ...\n" << std::flush;
+    result.runs.push_back(analyse_log(e.label, e.log, options.metrics, "--extra " + e.label));
+    progress << "  " << summary(result.runs.back()) << '\n';
+  }
 
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
@@ -61,7 +92,8 @@ ReportResult make_walk_report(const ReportOptions& options, std::ostream& progre
   PlotResult plots;
   if (options.plots) {
     progress << "drawing figures with gnuplot (" << terminal << ") ...\n" << std::flush;
-    plots = write_figures(dir, result.runs, terminal);
+    const std::vector<ModelRun> figure_runs(result.runs.begin(), result.runs.begin() + static_cast<long>(in_figures));
+    plots = write_figures(dir, figure_runs, terminal);
     for (const Figure& f : plots.figures) result.files.push_back(dir + "/" + f.file);
   } else {
     plots.notes.push_back("figures not drawn (--no-plots).");

@@ -9,13 +9,15 @@
 namespace hallux::walk_report {
 
 struct ModelRun {
-  std::string label;  // "toe" or "flat": names the files and the table column
+  std::string label;  // "toe", "flat" or an --extra label: names the files and the table column
   WalkSeries series;
   WalkMetrics metrics;
 };
 
 // Reads and analyses one log; throws InputError (missing file, no
-// ROBOT_STATE, no knee joints) with a message naming the problem.
-ModelRun analyse_log(const std::string& label, const std::string& path, const MetricOptions& options);
+// ROBOT_STATE, no knee joints) with a message naming the problem and the
+// option that gave the log (`option`; "--" + label when empty).
+ModelRun analyse_log(const std::string& label, const std::string& path, const MetricOptions& options,
+                     const std::string& option = "");
 
 }  // namespace hallux::walk_report

@@ -58,6 +58,9 @@ struct WalkMetrics {
   // analysed part (trapezoid rule), J; and that per metre of distance.
   double positive_work = 0.0;
   double energy_per_metre = kNaN;  // J/m; NaN when the distance is under 1 cm
+  // N m/rad: the toe spring, -tau/theta of the toe joints by least squares
+  // over the log; NaN without toes (or toes that never moved).
+  double toe_stiffness = kNaN;
 };
 
 WalkMetrics compute_metrics(const WalkSeries& w, const MetricOptions& options = {});
