@@ -65,7 +65,6 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", nopt.quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
   nopt.realtime = mode == "realtime";
-  popt.contact.dynamic_friction = std::min(popt.contact.dynamic_friction, popt.contact.static_friction);
 
   try {
     for (const std::string& p : pushes) nopt.pushes.push_back(plant::parse_push(p));

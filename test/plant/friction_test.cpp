@@ -16,6 +16,20 @@ model::RobotPose sunk_standing_pose(const model::RobotModel& model, double sink)
   return pose;
 }
 
+TEST(FootFriction, SlidingFrictionIsAtMostStatic) {
+  // Both friction models: Simbody's Stribeck contact rejects mu_d > mu_s.
+  const model::RobotModel model = model::load_urdf(test::model_path("atlas_v3_flat.urdf"));
+  for (plant::FrictionModel law : {plant::FrictionModel::Stiction, plant::FrictionModel::Stribeck}) {
+    plant::PlantOptions o;
+    o.contact.friction = law;
+    o.contact.static_friction = 0.5;
+    o.contact.dynamic_friction = 0.9;
+    const plant::Plant p(model, o);
+    EXPECT_DOUBLE_EQ(p.options().contact.dynamic_friction, 0.5);
+    EXPECT_DOUBLE_EQ(p.options().contact.static_friction, 0.5);
+  }
+}
+
 TEST(FootFriction, StictionNormalForcesAreSimbodysHertzHuntCrossley) {
   for (const char* file : {"atlas_v3_flat.urdf", "atlas_v3_toe.urdf"}) {
     SCOPED_TRACE(file);

@@ -74,7 +74,6 @@ int main(int argc, char** argv) {
 
   const model::RobotModel robot = model::load_urdf(model::resolve_model(model_name));
   popt.model_path = robot.source;
-  popt.contact.dynamic_friction = std::min(popt.contact.dynamic_friction, popt.contact.static_friction);
   if (toe_stiffness > 0.0) popt.toe_stiffness = toe_stiffness;
   if (toe_damping >= 0.0) popt.toe_damping = toe_damping;
   plant::Plant plant(robot, popt);

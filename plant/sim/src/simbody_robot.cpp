@@ -1,5 +1,7 @@
 #include "hallux/plant/simbody_robot.hpp"
 
+#include <algorithm>
+
 #include "joint_forces.hpp"
 #include "hallux/plant/sphere_ground_contact.hpp"
 
@@ -31,11 +33,20 @@ SimTK::ContactMaterial to_material(const ContactOptions& c) {
                                 c.viscous_friction);
 }
 
+
+// Sliding friction above static friction is not physical and Simbody's
+// contact rejects it: the plant clamps it (the programs' --dynamic-friction
+// says "at most --friction").
+PlantOptions with_consistent_friction(PlantOptions o) {
+  o.contact.dynamic_friction = std::min(o.contact.dynamic_friction, o.contact.static_friction);
+  return o;
+}
+
 }  // namespace
 
 SimbodyRobot::SimbodyRobot(const model::RobotModel& model, const PlantOptions& options)
     : model_(model),
-      options_(options),
+      options_(with_consistent_friction(options)),
       matter_(system_),
       forces_(system_),
       tracker_(system_),

@@ -51,7 +51,6 @@ plant::PlantOptions plant_options(const WalkOptions& o, const std::string& path)
   p.model_path = path;
   p.toe_stiffness = o.toe_stiffness;
   p.toe_damping = o.toe_damping;
-  p.contact.dynamic_friction = std::min(p.contact.dynamic_friction, p.contact.static_friction);
   return p;
 }
 

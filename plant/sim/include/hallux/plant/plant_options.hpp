@@ -18,7 +18,7 @@ struct ContactOptions {
   double stiffness = 1e8;              // Pa, plane-strain modulus (Hertz sphere on plane)
   double dissipation = 1.0;            // s/m, Hunt-Crossley
   double static_friction = 0.9;
-  double dynamic_friction = 0.8;
+  double dynamic_friction = 0.8;       // the plant uses at most static_friction
   double viscous_friction = 0.0;
   double transition_velocity = 0.1;    // m/s, Stribeck regularisation; lower = stiffer, slower
   // Stiction law, per sphere.  Guesses: 0.5 mm of elastic pre-slide at 250 N
