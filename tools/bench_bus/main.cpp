@@ -8,10 +8,13 @@
 // namespace. Prints figures; asserts nothing.
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -24,11 +27,15 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr const char* kPing = "BENCH_PING";
-constexpr const char* kPong = "BENCH_PONG";
-constexpr const char* kReady = "BENCH_READY";
-constexpr const char* kStop = "BENCH_STOP";
 constexpr double kPeerTimeout = 5.0;  // s a helper waits for the bench before it gives up
+
+// The bench's channels, named after its pid so that two benches (or a bench
+// and a walk, with --host-bus) on one bus do not answer each other.
+struct Channels {
+  std::string ping, pong, ready, stop;
+  explicit Channels(const std::string& tag)
+      : ping("BENCH_PING_" + tag), pong("BENCH_PONG_" + tag), ready("BENCH_READY_" + tag), stop("BENCH_STOP_" + tag) {}
+};
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -40,13 +47,18 @@ struct Options {
   int size_back = 1559;  // JOINT_COMMAND
   bool host_bus = false;
   std::string role;  // internal: echo or listen
+  std::string tag;   // internal: the bench's pid, in its channel names
 };
 
-// A helper process: `echo` answers every BENCH_PING with a BENCH_PONG of
-// `size_back` bytes carrying the ping's sequence number; `listen` subscribes
-// to every channel, as lcm-logger does, and drops what it gets. Both announce
-// themselves on BENCH_READY and end on BENCH_STOP or a silent bench.
+// A helper process: `echo` answers every ping with a pong of `size_back`
+// bytes carrying the ping's sequence number; `listen` subscribes to every
+// channel, as lcm-logger does, and drops what it gets. Both announce
+// themselves on the ready channel and end on the stop channel, when the
+// bench has been silent for kPeerTimeout, or when the bench dies.
 int run_helper(const Options& o) {
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() == 1) return 0;  // the bench died before the line above
+  const Channels ch(o.tag);
   lcm::LCM lcm(o.url);
   if (!lcm.good()) {
     std::fprintf(stderr, "hallux-bench-bus %s: cannot open LCM at '%s'\n", o.role.c_str(), o.url.c_str());
@@ -56,12 +68,14 @@ int run_helper(const Options& o) {
   std::vector<uint8_t> pong(static_cast<size_t>(o.size_back), 0);
   auto last = Clock::now();
   auto on_any = [&](const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    // Only the bench's own messages show it is alive (a listener also hears its own).
+    if (channel == ch.stop) stop = true;
+    if (channel != ch.ping) return;
     last = Clock::now();
-    if (channel == kStop) stop = true;
-    if (channel == kPing) pinged = true;
-    if (o.role == "echo" && channel == kPing && buffer->data_size >= sizeof(uint64_t)) {
+    pinged = true;
+    if (o.role == "echo" && buffer->data_size >= sizeof(uint64_t)) {
       std::memcpy(pong.data(), buffer->data, sizeof(uint64_t));
-      lcm.publish(kPong, pong.data(), static_cast<unsigned>(pong.size()));
+      lcm.publish(ch.pong, pong.data(), static_cast<unsigned>(pong.size()));
     }
   };
   struct Handler {
@@ -69,15 +83,15 @@ int run_helper(const Options& o) {
     void on(const lcm::ReceiveBuffer* b, const std::string& c) { (*f)(b, c); }
   } handler{&on_any};
   if (o.role == "echo") {
-    lcm.subscribe(kPing, &Handler::on, &handler);
-    lcm.subscribe(kStop, &Handler::on, &handler);
+    lcm.subscribe(ch.ping, &Handler::on, &handler);
+    lcm.subscribe(ch.stop, &Handler::on, &handler);
   } else {
     lcm.subscribe(".*", &Handler::on, &handler);
   }
   // Announce until the bench, having heard every helper, starts pinging.
   const int32_t pid = ::getpid();
   while (!stop && !pinged && seconds_since(last) < kPeerTimeout) {
-    lcm.publish(kReady, &pid, sizeof(pid));
+    lcm.publish(ch.ready, &pid, sizeof(pid));
     lcm.handleTimeout(50);
   }
   while (!stop && seconds_since(last) < kPeerTimeout) lcm.handleTimeout(100);
@@ -96,19 +110,39 @@ double percentile(std::vector<double> v, double p) {
   return v[k];
 }
 
+// -1 (with a message) when the helper cannot be started.
 pid_t spawn_helper(const std::string& self, const Options& o, const char* role) {
+  const std::string back = std::to_string(o.size_back);
+  std::vector<std::string> args = {self, "--role", role, "--tag", o.tag, "--lcm-url", o.url, "--size-back", back};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = ::fork();
+  if (pid < 0) std::fprintf(stderr, "hallux-bench-bus: cannot start a helper: %s\n", std::strerror(errno));
   if (pid == 0) {
-    const std::string back = std::to_string(o.size_back);
-    std::vector<std::string> args = {self, "--role", role, "--lcm-url", o.url, "--size-back", back};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
     ::execv(argv[0], argv.data());
     std::perror("hallux-bench-bus: exec helper");
     ::_exit(127);
   }
   return pid;
+}
+
+// Waits for the helpers to end after the stop message; kills those still up
+// after kPeerTimeout (one that missed the stop).
+void reap_helpers(const std::vector<pid_t>& helpers) {
+  const auto since = Clock::now();
+  for (pid_t pid : helpers) {
+    if (pid <= 0) continue;
+    int status = 0;
+    while (::waitpid(pid, &status, WNOHANG) == 0) {
+      if (seconds_since(since) > kPeerTimeout) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, &status, 0);
+        break;
+      }
+      ::usleep(10000);
+    }
+  }
 }
 
 // Starts the echo and `listeners` passive subscribers, times `rounds` round
@@ -138,18 +172,21 @@ bool measure(const std::string& self, const Options& o, int listeners, Figures& 
       if (seq == *expected) *answered = true;
     }
   } handler{&ready, &expected, &answered};
-  lcm.subscribe(kReady, &Handler::on_ready, &handler);
-  lcm.subscribe(kPong, &Handler::on_pong, &handler);
+  const Channels ch(o.tag);
+  lcm.subscribe(ch.ready, &Handler::on_ready, &handler);
+  lcm.subscribe(ch.pong, &Handler::on_pong, &handler);
   std::vector<pid_t> helpers = {spawn_helper(self, o, "echo")};
   for (int i = 0; i < listeners; ++i) helpers.push_back(spawn_helper(self, o, "listen"));
+  if (std::find(helpers.begin(), helpers.end(), -1) != helpers.end()) ok = false;
   std::vector<uint8_t> ping(static_cast<size_t>(o.size_out), 0);
   const auto started = Clock::now();
   while (ok && static_cast<int>(ready.size()) < 1 + listeners) {  // every helper has subscribed and is heard
     lcm.handleTimeout(50);
     if (seconds_since(started) > kPeerTimeout) {
-      std::fprintf(stderr, "hallux-bench-bus: only %d of %d helpers answered in %.0f s on '%s'\n",
-                   static_cast<int>(ready.size()),
-                   1 + listeners, kPeerTimeout, o.url.c_str());
+      std::fprintf(stderr,
+                   "hallux-bench-bus: only %d of %d helpers answered in %.0f s on '%s' (is multicast on? "
+                   "tools/hallux-netns sets it up; README: Multicast troubleshooting)\n",
+                   static_cast<int>(ready.size()), 1 + listeners, kPeerTimeout, o.url.c_str());
       ok = false;
     }
   }
@@ -160,7 +197,7 @@ bool measure(const std::string& self, const Options& o, int listeners, Figures& 
     answered = false;
     std::memcpy(ping.data(), &expected, sizeof(expected));
     const auto t0 = Clock::now();
-    lcm.publish(kPing, ping.data(), static_cast<unsigned>(ping.size()));
+    lcm.publish(ch.ping, ping.data(), static_cast<unsigned>(ping.size()));
     const auto t1 = Clock::now();
     while (!answered && seconds_since(t0) < 1.0) lcm.handleTimeout(1000);
     if (!answered) {
@@ -176,11 +213,8 @@ bool measure(const std::string& self, const Options& o, int listeners, Figures& 
     publish.push_back(std::chrono::duration<double>(t1 - t0).count() * 1e6);
   }
   const uint8_t one = 1;
-  lcm.publish(kStop, &one, 1);
-  for (pid_t pid : helpers) {
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-  }
+  lcm.publish(ch.stop, &one, 1);
+  reap_helpers(helpers);
   out.median = percentile(rtt, 0.5);
   out.p10 = percentile(rtt, 0.1);
   out.p90 = percentile(rtt, 0.9);
@@ -214,6 +248,7 @@ int main(int argc, char** argv) {
   app.add_option("--role", o.role, "internal: run as a helper (echo or listen)")
       ->check(CLI::IsMember({"echo", "listen"}))
       ->group("");
+  app.add_option("--tag", o.tag, "internal: the bench's channel tag")->group("");
   CLI11_PARSE(app, argc, argv);
   if (!o.role.empty()) return run_helper(o);
 
@@ -228,6 +263,7 @@ int main(int argc, char** argv) {
                  exec_argv[0], std::strerror(errno));
     return 1;
   }
+  o.tag = std::to_string(::getpid());
   char self[4096] = {0};
   if (::readlink("/proc/self/exe", self, sizeof(self) - 1) <= 0) {
     std::fprintf(stderr, "hallux-bench-bus: cannot find its own executable (/proc/self/exe)\n");

@@ -176,7 +176,9 @@ void write_report_md(const std::string& path, const std::vector<ModelRun>& runs,
         "(ROBOT_STATE tau = applied torque), trapezoid rule, over the analysed part; toe springs are passive "
         "and not counted.  **Energy per metre** = that work / distance (n/a under 1 cm).\n"
      << "* **Toe spring, from the log**: k of the toe joints' torque tau = -k theta (ROBOT_STATE), least "
-        "squares over the whole log and both toes; n/a without toe joints.\n"
+        "squares over the whole log and both toes; n/a without toe joints.  The plant logs that torque as its "
+        "spring's -k theta - b dtheta/dt, so this reads back the spring the run had (a check that a column is "
+        "the run it claims), not an independent measurement.\n"
      << "* Knee states (JOINT_COMMAND knee_state): 0 Straighten, 1 Straight, 2 Collapse, 3 Bent, -1 none.\n";
   for (const ModelRun& r : runs)
     if (r.label != "toe" && r.label != "flat") {

@@ -30,7 +30,8 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
                  "friction, creeps under load)")
       ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
   app.add_option("--friction", c.static_friction, "static friction coefficient")->capture_default_str();
-  app.add_option("--dynamic-friction", c.dynamic_friction, "sliding friction coefficient (at most --friction)")
+  app.add_option("--dynamic-friction", c.dynamic_friction,
+                 "sliding friction coefficient (at most --friction: a larger value is lowered to it)")
       ->capture_default_str();
   app.add_option("--tangential-stiffness", c.tangential_stiffness, "stiction spring per sphere, N/m")
       ->capture_default_str();
