@@ -37,7 +37,8 @@ inline std::string synthetic_log(const std::string& name, const SyntheticWalk& w
 }
 
 inline ModelRun analyse_synthetic(const std::string& name, const SyntheticWalk& walk) {
-  return analyse_log(walk.toes ? "toe" : "flat", synthetic_log(name, walk), MetricOptions{});
+  return analyse_log(walk.toes ? "toe" : "flat", synthetic_log(name, walk), MetricOptions{},
+                     walk.toes ? "--toe" : "--flat");
 }
 
 }  // namespace hallux::walk_report::test

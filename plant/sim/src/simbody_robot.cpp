@@ -33,7 +33,6 @@ SimTK::ContactMaterial to_material(const ContactOptions& c) {
                                 c.viscous_friction);
 }
 
-
 // Sliding friction above static friction is not physical and Simbody's
 // contact rejects it: the plant clamps it (the programs' --dynamic-friction
 // says "at most --friction").

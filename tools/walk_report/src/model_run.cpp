@@ -8,7 +8,7 @@ ModelRun analyse_log(const std::string& label, const std::string& path, const Me
   try {
     log = run_log::read_run_log(path);
   } catch (const run_log::LogError& e) {
-    throw InputError((option.empty() ? "--" + label : option) + ": " + e.what());
+    throw InputError(option + ": " + e.what());
   }
   ModelRun run;
   run.label = label;

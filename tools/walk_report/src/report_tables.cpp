@@ -1,5 +1,6 @@
 #include "hallux/walk_report/report_tables.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -180,13 +181,10 @@ void write_report_md(const std::string& path, const std::vector<ModelRun>& runs,
         "spring's -k theta - b dtheta/dt, so this reads back the spring the run had (a check that a column is "
         "the run it claims), not an independent measurement.\n"
      << "* Knee states (JOINT_COMMAND knee_state): 0 Straighten, 1 Straight, 2 Collapse, 3 Bent, -1 none.\n";
-  for (const ModelRun& r : runs)
-    if (r.label != "toe" && r.label != "flat") {
-      md << "* **Further columns** (`--extra LABEL=LOG`): more walks, in the table and the per-step lists but "
-            "not in the figures; the label says what differs (tools/main-job's `toe-kK`: the toe model with a "
-            "toe spring of K N m/rad).\n";
-      break;
-    }
+  if (std::any_of(runs.begin(), runs.end(), [](const ModelRun& r) { return r.label != "toe" && r.label != "flat"; }))
+    md << "* **Further columns** (`--extra LABEL=LOG`): more walks, in the table and the per-step lists but "
+          "not in the figures; the label says what differs (tools/main-job's `toe-kK`: the toe model with a "
+          "toe spring of K N m/rad).\n";
   md << "\n## Per step\n";
   for (const ModelRun& r : runs) per_step_sections(md, r);
   md << "\n## Figures\n\n";

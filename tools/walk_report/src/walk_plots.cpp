@@ -177,6 +177,8 @@ PlotResult write_figures(const std::string& out_dir, const std::vector<ModelRun>
   PlotResult result;
   std::vector<const ModelRun*> all, with_toes;
   for (const ModelRun& r : runs) {
+    // The two models, each in its colour; further runs (--extra) are table columns only.
+    if (r.label != "toe" && r.label != "flat") continue;
     all.push_back(&r);
     if (r.series.has_toes) with_toes.push_back(&r);
   }

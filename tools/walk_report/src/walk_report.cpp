@@ -46,13 +46,18 @@ ExtraRun parse_extra_run(const std::string& text) {
 ReportResult make_walk_report(const ReportOptions& options, std::ostream& progress) {
   if (options.toe_log.empty() && options.flat_log.empty())
     throw InputError("no log given: pass --toe LOG and/or --flat LOG");
+  struct Input {
+    std::string label, path, option;
+  };
+  std::vector<Input> inputs;
+  if (!options.toe_log.empty()) inputs.push_back({"toe", options.toe_log, "--toe"});
+  if (!options.flat_log.empty()) inputs.push_back({"flat", options.flat_log, "--flat"});
+  for (const ExtraRun& e : options.extra) inputs.push_back({e.label, e.log, "--extra " + e.label});
   // Check every input before the slow part, so a typo fails at once.
-  if (!options.toe_log.empty()) check_readable("--toe", options.toe_log);
-  if (!options.flat_log.empty()) check_readable("--flat", options.flat_log);
-  std::set<std::string> labels = {"toe", "flat"};
-  for (const ExtraRun& e : options.extra) {
-    if (!labels.insert(e.label).second) throw InputError("--extra: the label '" + e.label + "' is given twice");
-    check_readable("--extra " + e.label, e.log);
+  std::set<std::string> labels;
+  for (const Input& in : inputs) {
+    if (!labels.insert(in.label).second) throw InputError(in.option + ": the label '" + in.label + "' is given twice");
+    check_readable(in.option, in.path);
   }
   std::string terminal;
   if (options.plots) {
@@ -62,22 +67,15 @@ ReportResult make_walk_report(const ReportOptions& options, std::ostream& progre
   }
 
   ReportResult result;
-  for (const auto& [label, path] : {std::pair{"toe", options.toe_log}, std::pair{"flat", options.flat_log}}) {
-    if (path.empty()) continue;
-    progress << "reading " << label << " log " << path << " ...\n" << std::flush;
-    result.runs.push_back(analyse_log(label, path, options.metrics));
+  for (const Input& in : inputs) {
+    progress << "reading " << in.label << " log " << in.path << " ...\n" << std::flush;
+    result.runs.push_back(analyse_log(in.label, in.path, options.metrics, in.option));
     const ModelRun& run = result.runs.back();
     progress << "  " << summary(run) << '\n';
     // Swapped logs give a report that looks plausible: say so.
-    if (run.series.has_toes != (run.label == std::string("toe")))
-      progress << "  warning: the --" << label << " log's model '" << run.series.model_name << "' "
+    if ((in.label == "toe" || in.label == "flat") && run.series.has_toes != (in.label == "toe"))
+      progress << "  warning: the --" << in.label << " log's model '" << run.series.model_name << "' "
                << (run.series.has_toes ? "has" : "has no") << " toe joints: are --toe and --flat swapped?\n";
-  }
-  const std::size_t in_figures = result.runs.size();
-  for (const ExtraRun& e : options.extra) {
-    progress << "reading " << e.label << " log " << e.log << " ...\n" << std::flush;
-    result.runs.push_back(analyse_log(e.label, e.log, options.metrics, "--extra " + e.label));
-    progress << "  " << summary(result.runs.back()) << '\n';
   }
 
   std::error_code ec;
@@ -92,8 +90,7 @@ ReportResult make_walk_report(const ReportOptions& options, std::ostream& progre
   PlotResult plots;
   if (options.plots) {
     progress << "drawing figures with gnuplot (" << terminal << ") ...\n" << std::flush;
-    const std::vector<ModelRun> figure_runs(result.runs.begin(), result.runs.begin() + static_cast<long>(in_figures));
-    plots = write_figures(dir, figure_runs, terminal);
+    plots = write_figures(dir, result.runs, terminal);
     for (const Figure& f : plots.figures) result.files.push_back(dir + "/" + f.file);
   } else {
     plots.notes.push_back("figures not drawn (--no-plots).");

@@ -16,8 +16,8 @@ struct ModelRun {
 
 // Reads and analyses one log; throws InputError (missing file, no
 // ROBOT_STATE, no knee joints) with a message naming the problem and the
-// option that gave the log (`option`; "--" + label when empty).
+// option that gave the log (`option`, e.g. "--toe").
 ModelRun analyse_log(const std::string& label, const std::string& path, const MetricOptions& options,
-                     const std::string& option = "");
+                     const std::string& option);
 
 }  // namespace hallux::walk_report

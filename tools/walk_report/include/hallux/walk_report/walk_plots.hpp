@@ -20,7 +20,8 @@ struct PlotResult {
   std::vector<std::string> notes;  // figures not drawn and why, gnuplot warnings
 };
 
-// Needs walk-<label>.csv of every run in out_dir already.  Throws
+// Draws the runs labelled "toe" and "flat" (others are left out).  Needs
+// walk-<label>.csv of every run in out_dir already.  Throws
 // std::runtime_error with gnuplot's message if a figure cannot be drawn.
 PlotResult write_figures(const std::string& out_dir, const std::vector<ModelRun>& runs, const std::string& terminal);
 
