@@ -1,4 +1,5 @@
-// hallux-controller: the momentum-based whole-body QP controller on the LCM bus.
+// hallux-controller: the walking controller (walking layer over the
+// whole-body momentum QP) on the LCM bus.
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
@@ -6,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "hallux/controller/controller_cli.hpp"
 #include "hallux/controller/controller_node.hpp"
 #include "hallux/model/model_files.hpp"
 #include "hallux/serve_until_plant_ends.hpp"
@@ -21,48 +23,29 @@ int main(int argc, char** argv) {
       "hallux-controller: momentum-based whole-body QP controller (Atlas v3, flat or toe feet).\n"
       "Answers each ROBOT_STATE(k) with JOINT_COMMAND(k) (torques from inverse dynamics; a joint PD\n"
       "hold if the QP fails, reported on STATUS); takes the ICP reference from WALKING_PLAN when one\n"
-      "arrives, else balances over the support polygon centre. Ends when the plant ends its run,\n"
-      "on SIGINT/SIGTERM, or after --idle-timeout s without state."};
+      "arrives, else balances over the middle of the feet. The toe spring is the plant's, read from\n"
+      "ROBOT_STATE. Ends when the plant ends its run, on SIGINT/SIGTERM, or after --idle-timeout s\n"
+      "without state."};
   std::string model_name = "toe", lcm_url;
   double idle_timeout = 10.0;
-  controller::ControllerOptions o;
+  controller::ControllerCli cli;
   controller::ControllerNodeOptions n;
   app.add_option("--model", model_name, "flat, toe, or a URDF path (must match the plant's)")->capture_default_str();
   app.add_option("--lcm-url", lcm_url, "LCM provider URL");
   app.add_option("--idle-timeout", idle_timeout, "s without ROBOT_STATE before exiting")->capture_default_str();
   app.add_option("--status-every", n.status_every, "ticks between STATUS messages")->capture_default_str();
-  app.add_option("--mu", o.mu, "friction coefficient assumed by the QP")->capture_default_str();
-  app.add_option("--toe-stiffness", o.toe_stiffness, "toe spring, N m/rad (must match the plant)")->capture_default_str();
-  app.add_option("--toe-damping", o.toe_damping, "toe damper, N m s/rad (must match the plant)")->capture_default_str();
-  app.add_option("--k-icp", o.icp.k_icp, "ICP feedback gain")->capture_default_str();
-  app.add_option("--cmp-margin", o.icp.cmp_margin, "m, desired CMP kept this far inside the support polygon")
-      ->capture_default_str();
-  app.add_option("--kp-height", o.icp.kp_height, "CoM height P gain, 1/s^2")->capture_default_str();
-  app.add_option("--kd-height", o.icp.kd_height, "CoM height D gain, 1/s")->capture_default_str();
-  app.add_option("--k-angular", o.icp.k_angular, "angular momentum damping, 1/s")->capture_default_str();
-  app.add_option("--w-linear-momentum", o.w_linear_momentum, "QP weight")->capture_default_str();
-  app.add_option("--w-angular-momentum", o.w_angular_momentum, "QP weight")->capture_default_str();
-  app.add_option("--w-rho", o.w_rho, "QP weight, contact force multipliers")->capture_default_str();
-  app.add_option("--w-vdot", o.w_vdot, "QP weight, accelerations")->capture_default_str();
-  app.add_option("--w-foot", o.w_foot, "QP weight, feet in contact")->capture_default_str();
-  app.add_option("--kp-foot", o.kp_foot, "feet in contact: pose gain, 1/s^2")->capture_default_str();
-  app.add_option("--w-pelvis", o.w_pelvis, "QP weight, pelvis orientation")->capture_default_str();
-  app.add_option("--kp-pelvis", o.kp_pelvis, "pelvis orientation gain, 1/s^2")->capture_default_str();
-  app.add_option("--kd-pelvis", o.kd_pelvis, "pelvis orientation gain, 1/s")->capture_default_str();
-  app.add_option("--w-chest", o.w_chest, "QP weight, chest orientation")->capture_default_str();
-  app.add_option("--w-posture", o.w_posture, "QP weight, privileged posture")->capture_default_str();
-  app.add_option("--kp-posture", o.kp_posture, "privileged posture gain, 1/s^2")->capture_default_str();
-  app.add_option("--kd-posture", o.kd_posture, "privileged posture gain, 1/s")->capture_default_str();
+  controller::add_controller_options(app, cli);
   CLI11_PARSE(app, argc, argv);
   try {
+    if (controller::finish_controller_options(cli)) return 0;
     const model::RobotModel robot = model::load_urdf(model::resolve_model(model_name));
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {
       std::fprintf(stderr, "hallux-controller: cannot open LCM at '%s'\n", lcm_url.c_str());
       return 1;
     }
-    controller::WholeBodyController wbc(robot, o);
-    controller::ControllerNode node(lcm, wbc, n);
+    controller::WalkingController controller(robot, cli.parameters);
+    controller::ControllerNode node(lcm, controller, n);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     serve_until_plant_ends(lcm, node, [&node] { return node.commands_sent(); }, g_stop, idle_timeout);

@@ -40,8 +40,6 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode, "lockstep (deterministic) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}))->capture_default_str();
   app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")->capture_default_str();
-  app.add_option("--toe-stiffness", popt.toe_stiffness, "toe spring, N m/rad")->capture_default_str();
-  app.add_option("--toe-damping", popt.toe_damping, "toe damper, N m s/rad")->capture_default_str();
   plant::add_plant_options(app, popt);
   app.add_option("--stance-width", pose_opt.stance_width, "initial stance, m between sole centres")
       ->capture_default_str();

@@ -1,17 +1,13 @@
 #pragma once
-// A closed-loop run in one process over memq://: PlantNode + ControllerNode,
-// with a recorder that measures slip, pelvis height, QP residuals and the
-// match between commanded and realised accelerations, and applies a push.
-
-#include <lcm/lcm-cpp.hpp>
+// The controller closed around the plant, standing, in hallux-walk's loop
+// (plant, planner with a plan of no steps, and controller nodes over
+// memq://), with an observer that measures slip, pelvis height, QP residuals,
+// the ICP error and the match between commanded and realised accelerations.
 
 #include <cmath>
-#include <memory>
 
 #include "controller_test_support.hpp"
-#include "hallux/controller/controller_node.hpp"
-#include "hallux/joint_command_t.hpp"
-#include "hallux/plant/plant_node.hpp"
+#include "hallux/walk/walk_runner.hpp"
 
 namespace hallux::test {
 
@@ -22,7 +18,7 @@ struct PushSpec {
 };
 
 struct RunResult {
-  plant::RunEnd end = plant::RunEnd::Error;
+  walk::WalkEnd end = walk::WalkEnd::Error;
   long long ticks = 0;
   long long fallbacks = 0;
   double max_slip = 0.0;           // m, horizontal, either foot, from tick 0
@@ -36,62 +32,45 @@ struct RunResult {
   double max_icp_error = 0.0;
 };
 
-class Recorder {
+class StandingObserver {
  public:
-  Recorder(lcm::LCM& lcm, plant::Plant& plant, controller::ControllerNode& node, const PushSpec& push,
-           double settle)
-      : plant_(plant), node_(node), push_(push), settle_(settle), decoder_(plant.model()) {
-    lcm.subscribe("ROBOT_STATE", &Recorder::on_state, this);
-    lcm.subscribe("JOINT_COMMAND", &Recorder::on_command, this);
-  }
+  StandingObserver(const PushSpec& push, double settle) : push_(push), settle_(settle) {}
 
-  void on_command(const lcm::ReceiveBuffer*, const std::string&, const joint_command_t* cmd) {
-    const controller::ControllerOutput& out = node_.controller().output();
-    commanded_tick_ = cmd->tick;
-    commanded_vdot_ = out.vdot;
-    if (out.qp_ok) {
-      result.max_equality_residual = std::max(result.max_equality_residual, out.equality_residual);
-      result.max_id_base_residual = std::max(result.max_id_base_residual, out.id_base_residual);
-    }
-    // Against the ICP the controller holds (standing: the middle of the
-    // support polygon it can load), not a mean of sole points.
-    result.final_icp_error = (out.icp.icp - out.icp_reference).norm();
-    if (cmd->tick * 1e-3 > push_.time && push_.time >= 0)
-      result.max_icp_error = std::max(result.max_icp_error, result.final_icp_error);
-  }
-
-  void on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
-    if (msg->tick <= last_tick_) return;  // a re-sent state
-    controller::RobotStateInput s;
-    std::string err;
-    if (!decoder_.decode(*msg, s, err)) return;
-    const model::RobotModel& m = plant_.model();
-    if (msg->tick == 0) {
-      for (int f = 0; f < 2; ++f) feet0_[f] = plant_.link_pose(m.foot_link[f]).translation();
+  void observe(const walk::TickView& v) {
+    const model::RobotModel& m = v.plant.model();
+    const controller::RobotStateInput& s = v.state;
+    if (s.tick == 0) {
+      for (int f = 0; f < 2; ++f) feet0_[f] = v.plant.link_pose(m.foot_link[f]).translation();
       pelvis0_ = s.base.translation().z();
     }
     for (int f = 0; f < 2; ++f)
       result.max_slip =
-          std::max(result.max_slip, (plant_.link_pose(m.foot_link[f]).translation() - feet0_[f]).head<2>().norm());
+          std::max(result.max_slip, (v.plant.link_pose(m.foot_link[f]).translation() - feet0_[f]).head<2>().norm());
     result.pelvis_drift = std::abs(s.base.translation().z() - pelvis0_);
     result.min_pelvis_height = std::min(result.min_pelvis_height, s.base.translation().z());
-    // realised accelerations of tick k-1 against its command
-    if (have_prev_ && commanded_tick_ == msg->tick - 1 && commanded_vdot_.size() > 0 && msg->tick * 1e-3 > settle_) {
-      const auto& dyn = node_.controller().dynamics();
+    // The realised accelerations of tick k-1 against its command.
+    if (prev_qd_.size() > 0 && prev_vdot_.size() > 0 && s.time > settle_) {
       for (int j = 0; j < m.num_joints(); ++j) {
         if (m.joints[j].name.find("leg") == std::string::npos || m.joints[j].is_toe) continue;
-        const double realised = (s.qd[j] - prev_.qd[j]) / 1e-3;
-        const double e = realised - commanded_vdot_[dyn.joint_v(j)];
+        const double realised = (s.qd[j] - prev_qd_[j]) / s.tick_period;
+        const double e = realised - prev_vdot_[v.controller.dynamics().joint_v(j)];
         err2_ += e * e;
         sig2_ += realised * realised;
         ++count_;
       }
     }
-    if (push_.time >= 0 && msg->tick == static_cast<long long>(push_.time * 1000 + 0.5))
-      plant_.push(0, push_.force, Eigen::Vector3d::Zero(), push_.duration);
-    prev_ = s;
-    have_prev_ = true;
-    last_tick_ = msg->tick;
+    const bool ok = v.controller.output().qp_ok;
+    if (ok) {
+      result.max_equality_residual = std::max(result.max_equality_residual, v.controller.diagnostics().equality_residual);
+      result.max_id_base_residual = std::max(result.max_id_base_residual, v.controller.diagnostics().id_base_residual);
+    }
+    // Against the ICP the controller holds (standing: the middle of the feet).
+    const controller::WalkingStatus& w = v.controller.walking();
+    result.final_icp_error = (w.icp.icp - w.icp_reference).norm();
+    if (push_.time >= 0 && s.time > push_.time)
+      result.max_icp_error = std::max(result.max_icp_error, result.final_icp_error);
+    prev_qd_ = s.qd;
+    prev_vdot_ = ok ? v.controller.whole_body().vdot : Eigen::VectorXd();
   }
 
   void finish() {
@@ -104,45 +83,38 @@ class Recorder {
   RunResult result;
 
  private:
-  plant::Plant& plant_;
-  controller::ControllerNode& node_;
   PushSpec push_;
   double settle_;
-  controller::StateDecoder decoder_;
   Eigen::Vector3d feet0_[2];
   double pelvis0_ = 0.0;
-  controller::RobotStateInput prev_;
-  bool have_prev_ = false;
-  long long last_tick_ = -1;
-  long long commanded_tick_ = -1;
-  Eigen::VectorXd commanded_vdot_;
+  Eigen::VectorXd prev_qd_, prev_vdot_;
   double err2_ = 0.0, sig2_ = 0.0;
   long long count_ = 0;
 };
 
 inline RunResult run_closed_loop(const std::string& variant, double seconds, const PushSpec& push = {},
                                  double settle = 1.0) {
-  lcm::LCM lcm("memq://");
-  const model::RobotModel model = model::load_urdf(model_file(variant));
-  plant::PlantOptions popt;
-  popt.model_path = model.source;
-  plant::Plant plant(model, popt);
-  const model::RobotPose start = model::solve_standing_pose(model, {}).pose;
-  controller::ControllerOptions copt;
-  copt.toe_stiffness = popt.toe_stiffness;
-  copt.toe_damping = popt.toe_damping;
-  controller::WholeBodyController wbc(model, copt, &start);
-  controller::ControllerNode node(lcm, wbc);
-  Recorder rec(lcm, plant, node, push, settle);
-  plant::PlantNodeOptions options;
-  options.duration = seconds;
-  options.quiet = true;
-  plant::PlantNode pn(lcm, plant, start, options);
-  rec.result.end = pn.run();
-  rec.finish();
-  rec.result.ticks = plant.tick();
-  rec.result.fallbacks = node.fallbacks();
-  return rec.result;
+  walk::WalkOptions o;
+  o.model = variant;
+  o.gait.steps = 0;  // stand
+  o.gait.closing_step = false;
+  o.duration = seconds;
+  o.record_ticks = false;
+  if (push.time >= 0) {
+    plant::ScheduledPush p;
+    p.time = push.time;
+    p.force = push.force;
+    p.duration = push.duration;
+    o.pushes.push_back(p);
+  }
+  StandingObserver observer(push, settle);
+  o.observers.push_back([&observer](const walk::TickView& v) { observer.observe(v); });
+  const walk::WalkResult w = walk::run_walk(o);
+  observer.finish();
+  observer.result.end = w.end;
+  observer.result.ticks = w.timing.ticks;
+  observer.result.fallbacks = w.controller_fallbacks;
+  return observer.result;
 }
 
 }  // namespace hallux::test

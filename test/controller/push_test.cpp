@@ -24,7 +24,7 @@ void expect_recovers(const std::string& model, const Eigen::Vector3d& force, dou
   push.force = force;
   push.duration = 0.1;
   const test::RunResult r = test::run_closed_loop(model, 4.0, push);
-  EXPECT_EQ(r.end, plant::RunEnd::Finished) << "fell";
+  EXPECT_EQ(r.end, walk::WalkEnd::Completed) << "fell";
   EXPECT_EQ(r.fallbacks, 0);
   EXPECT_GT(r.min_pelvis_height, 0.80);
   EXPECT_LT(r.max_slip, 0.03);

@@ -13,7 +13,7 @@ class Standing : public ::testing::TestWithParam<std::string> {};
 // met, the pelvis steady and the feet where they started.
 TEST_P(Standing, TenSecondsWithoutDriftOrSlip) {
   const test::RunResult r = test::run_closed_loop(GetParam(), 10.0);
-  EXPECT_EQ(r.end, plant::RunEnd::Finished);
+  EXPECT_EQ(r.end, walk::WalkEnd::Completed);
   EXPECT_EQ(r.ticks, 10000);
   EXPECT_EQ(r.fallbacks, 0);
   EXPECT_LT(r.pelvis_drift, 0.02);

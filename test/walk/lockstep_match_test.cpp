@@ -102,8 +102,8 @@ TEST(LockstepMatchToe, ToeSpringOptionsReachPlantAndControllerAlike) {
   o.record_ticks = false;
   o.final_state_path = (dir / "default.txt").string();
   walk::run_walk(o);
-  o.toe_stiffness = 200.0;
-  o.toe_damping = 0.4;
+  o.plant.toe_stiffness = 200.0;
+  o.plant.toe_damping = 0.4;
   o.final_state_path = (dir / "soft.txt").string();
   walk::run_walk(o);
   const auto [rc, out] = test::run_command(test::launcher(

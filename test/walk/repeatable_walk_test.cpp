@@ -14,7 +14,7 @@ walk::WalkResult toe_walk(double k_icp_scale) {
   walk::WalkOptions o;
   o.model = "toe";
   o.record_ticks = false;
-  o.controller.icp.k_icp_walking *= k_icp_scale;
+  o.controller.balance.walking.k_icp *= k_icp_scale;
   return walk::run_walk(o);
 }
 

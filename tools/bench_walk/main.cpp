@@ -19,6 +19,7 @@
 
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
+#include "hallux/controller/parameter_table.hpp"
 #include "hallux/walk/walk_cli.hpp"
 #include "hallux/walk/walk_runner.hpp"
 #include "process_cpu.hpp"
@@ -48,10 +49,16 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
   fs::create_directories(dir);
   const std::string out_file = (dir / "launcher.txt").string();
   std::ostringstream plant_args, gait_file;
+  plant_args.precision(17);
   plant_args << "--fall-height " << o.fall_height << " --slide-limit " << o.slide_limit << " --toe-stiffness "
-             << o.toe_stiffness << " --toe-damping " << o.toe_damping << ' ' << extra_plant_args;
-  std::ostringstream toe;
-  toe << "--toe-stiffness " << o.toe_stiffness << " --toe-damping " << o.toe_damping;
+             << o.plant.toe_stiffness << " --toe-damping " << o.plant.toe_damping << ' ' << extra_plant_args;
+  // The controller's parameters as a config file, so the controller process runs the runner's.
+  const std::string controller_path = (dir / "controller.cfg").string();
+  {
+    controller::ControllerParameters parameters = o.controller;
+    std::ofstream f(controller_path);
+    controller::ParameterTable(parameters).write(f);
+  }
   // The gait as a config file, so the planner gets exactly the runner's parameters.
   const std::string gait_path = (dir / "gait.cfg").string();
   {
@@ -68,7 +75,7 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
   std::vector<std::string> args = {std::string(HALLUX_SOURCE_DIR) + "/tools/hallux",
                                    "--bin", bin, "--model", o.model, "--duration", std::to_string(duration),
                                    "--log-dir", dir.string(), "--log-name", "run.lcmlog",
-                                   "--plant-args", plant_args.str(), "--controller-args", toe.str(),
+                                   "--plant-args", plant_args.str(), "--controller-args", "--controller-config " + controller_path,
                                    "--planner-args", "--config " + gait_path};
   if (!log) args.push_back("--no-log");
   for (const char* p : {"plant", "planner", "controller"}) args.push_back(p);
@@ -149,7 +156,7 @@ int main(int argc, char** argv) {
   app.add_option("--plant-args", plant_args, "more hallux-plant options for the three-process run");
   CLI11_PARSE(app, argc, argv);
   try {
-    walk::finish_walk_options(cli);
+    if (walk::finish_walk_options(cli)) return 0;
     const walk::WalkOptions& o = cli.options;
     const model::RobotModel robot = model::load_urdf(model::resolve_model(o.model));
     const walk::WalkPreview p = walk::preview_walk(robot, model::solve_standing_pose(robot, {}).pose, o.gait);

@@ -52,7 +52,7 @@ void ContactSet::update(const RobotDynamics& dyn) {
     }
     const Eigen::Isometry3d X = dyn.link_pose(p.link);
     const Eigen::Vector3d r = X.linear() * p.local;
-    p.position = X.translation() + r;
+    p.position = contact_point_position(X, p.local);
     const Matrix6X& J = it->second.first;
     p.J = J.bottomRows<3>() - skew(r) * J.topRows<3>();
     const Eigen::Vector3d w = dyn.link_twist(p.link).head<3>();

@@ -76,6 +76,8 @@ void RobotDynamics::build() {
   }
   mass_ = model_.total_mass();
   v_ = Eigen::VectorXd::Zero(nv_);
+  q_ = Eigen::VectorXd::Zero(model_.num_joints());
+  qd_ = q_;
   zero_mobility_.resize(nv_);
   zero_mobility_ = 0;
   udot_.resize(nv_);
@@ -113,10 +115,13 @@ void RobotDynamics::set_state(const Eigen::Isometry3d& base, const Eigen::Vector
   }
   for (int j = 0; j < model_.num_joints(); ++j) u[joint_v_[j]] = qd[j];
   for (int i = 0; i < nv_; ++i) v_[i] = u[i];
+  q_ = q;
+  qd_ = qd;
   system_.realize(state_, SimTK::Stage::Velocity);
   std::fill(m_row_valid_.begin(), m_row_valid_.end(), 0);
   std::fill(link_valid_.begin(), link_valid_.end(), 0);
   have_bias_ = false;
+  have_centroidal_ = false;
 }
 
 Eigen::Isometry3d RobotDynamics::link_pose(int link) const {
@@ -267,6 +272,14 @@ void RobotDynamics::centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) con
   const Eigen::Vector3d c_lin = bias_.segment<3>(3) + weight;
   Adot_v.head<3>() = c_ang - S * c_lin;
   Adot_v.tail<3>() = c_lin;
+}
+
+const Centroidal& RobotDynamics::centroidal() const {
+  if (!have_centroidal_) {
+    centroidal_momentum_matrix(centroidal_.A, centroidal_.Adot_v);
+    have_centroidal_ = true;
+  }
+  return centroidal_;
 }
 
 Vector6 RobotDynamics::centroidal_momentum() const {

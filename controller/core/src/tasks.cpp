@@ -83,8 +83,9 @@ TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vect
   return t;
 }
 
-Eigen::VectorXd privileged_acceleration(const RobotDynamics& dyn, const PrivilegedPosture& target,
-                                        const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+Eigen::VectorXd privileged_acceleration(const RobotDynamics& dyn, const PrivilegedPosture& target) {
+  const Eigen::VectorXd& q = dyn.q();
+  const Eigen::VectorXd& qd = dyn.qd();
   Eigen::VectorXd a = Eigen::VectorXd::Zero(dyn.nv());
   const model::RobotModel& m = dyn.model();
   for (int j = 0; j < m.num_joints(); ++j) {
@@ -95,8 +96,7 @@ Eigen::VectorXd privileged_acceleration(const RobotDynamics& dyn, const Privileg
   return a;
 }
 
-TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPosture& target, const Eigen::VectorXd& q,
-                                 const Eigen::VectorXd& qd, const Eigen::MatrixXd& N) {
+TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPosture& target, const Eigen::MatrixXd& N) {
   TaskRows t;
   t.name = "posture";
   // Eq. 6 as rows N vdot = N vdot_p over the whole of v: the base part of
@@ -114,7 +114,7 @@ TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPostu
       t.J.col(dyn.joint_v(j)).setZero();
       t.w[dyn.joint_v(j)] = 0.0;
     }
-  t.b = t.J * privileged_acceleration(dyn, target, q, qd);
+  t.b = t.J * privileged_acceleration(dyn, target);
   return t;
 }
 

@@ -8,7 +8,7 @@
 
 namespace hallux::controller {
 
-ControllerNode::ControllerNode(lcm::LCM& lcm, WholeBodyController& controller, const ControllerNodeOptions& options)
+ControllerNode::ControllerNode(lcm::LCM& lcm, WalkingController& controller, const ControllerNodeOptions& options)
     : lcm_(lcm), controller_(controller), options_(options), decoder_(controller.model()), plan_decoder_(controller.model()) {
   state_sub_ = lcm_.subscribe(options_.state_channel, &ControllerNode::on_state, this);
   plan_sub_ = lcm_.subscribe(options_.plan_channel, &ControllerNode::on_plan, this);
@@ -59,6 +59,7 @@ void ControllerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, con
     return;
   }
   const ControllerOutput& out = controller_.update(state_);
+  const WholeBodyDiagnostics& diag = controller_.diagnostics();
   const model::RobotModel& m = controller_.model();
   joint_command_t cmd;
   cmd.tick = msg->tick;
@@ -73,8 +74,9 @@ void ControllerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, con
     cmd.kd.push_back(out.kd[j]);
   }
   cmd.num_joints = static_cast<int32_t>(cmd.joint_name.size());
+  const WalkingStatus& walking = controller_.walking();
   for (int s = 0; s < 2; ++s)
-    cmd.knee_state[s] = out.walking ? static_cast<int8_t>(out.knee_state[s]) : static_cast<int8_t>(-1);
+    cmd.knee_state[s] = walking.walking ? static_cast<int8_t>(walking.knee_state[s]) : static_cast<int8_t>(-1);
   lcm_.publish(options_.command_channel, &cmd);
   last_command_ = cmd;
   ++sent_;
@@ -82,16 +84,20 @@ void ControllerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, con
     ++fallbacks_;
     if (last_ok_)
       publish_status(msg->tick, msg->utime, status_t::WARN, "qp_failed",
-                     "QP failed (" + out.status + "): joint PD hold of the nominal posture", out.qp_us);
+                     "QP failed (" + out.status + "): joint PD hold of the nominal posture", diag.qp_us);
   } else if (!last_ok_) {
-    publish_status(msg->tick, msg->utime, status_t::OK, "qp_recovered", "QP solved again", out.qp_us);
+    publish_status(msg->tick, msg->utime, status_t::OK, "qp_recovered", "QP solved again", diag.qp_us);
   } else if (options_.status_every > 0 && msg->tick % options_.status_every == 0) {
-    char line[160];
-    std::snprintf(line, sizeof line, "tick %.0f us (dynamics %.0f, QP %.0f in %d iterations, ID %.0f)",
-                  out.total_us, out.dynamics_us, out.qp_us, out.qp_iterations, out.id_us);
-    publish_status(msg->tick, msg->utime, status_t::OK, "qp", line, out.qp_us);
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "tick %.0f us (dynamics %.0f, walking %.0f, kinematics %.0f, QP build %.0f, QP %.0f in %d "
+                  "iterations, ID %.0f)",
+                  out.total_us, out.dynamics_us, out.walking_us, diag.kinematics_us, diag.qp_build_us, diag.qp_us,
+                  diag.qp_iterations, diag.id_us);
+    publish_status(msg->tick, msg->utime, status_t::OK, "qp", line, diag.qp_us);
   }
   last_ok_ = out.qp_ok;
+  if (observer_) observer_(state_);
 }
 
 }  // namespace hallux::controller

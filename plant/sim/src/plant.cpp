@@ -308,6 +308,9 @@ void Plant::fill_state(robot_state_t& msg) const {
   const int n = model().num_joints();
   msg.tick = tick_;
   msg.utime = static_cast<int64_t>(tick_) * static_cast<int64_t>(options().tick * 1e6 + 0.5);
+  msg.tick_period = options().tick;
+  msg.toe_stiffness = options().toe_stiffness;
+  msg.toe_damping = options().toe_damping;
   msg.model_name = model().name;
   msg.num_joints = n;
   msg.joint_name = model().joint_names();

@@ -35,8 +35,6 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", o.seconds, "simulated seconds timed")->capture_default_str();
   app.add_option("--settle", o.settle, "simulated seconds run before timing")->capture_default_str();
   plant::add_plant_options(app, o.plant);
-  app.add_option("--toe-damping", o.plant.toe_damping, "N m s/rad")->capture_default_str();
-  app.add_option("--toe-stiffness", o.plant.toe_stiffness, "N m/rad")->capture_default_str();
   app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")->capture_default_str();
   app.add_flag("--check", check, "also check that changed torques are applied, never stale (exit 2 if not)");
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");

@@ -49,8 +49,8 @@ SimulationSetup make_simulation_setup(walk::WalkOptions walk, int side, const Ro
 Simulation simulate(const SimulationSetup& setup, const ToeSpring& spring) {
   const auto t0 = std::chrono::steady_clock::now();
   walk::WalkOptions o = setup.walk;
-  o.toe_stiffness = spring.stiffness;
-  o.toe_damping = spring.damping;
+  o.plant.toe_stiffness = spring.stiffness;
+  o.plant.toe_damping = spring.damping;
   const walk::WalkResult r = walk::run_walk(o);
 
   Simulation sim;

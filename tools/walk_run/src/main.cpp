@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress lines");
   CLI11_PARSE(app, argc, argv);
   try {
-    walk::finish_walk_options(cli);
+    if (walk::finish_walk_options(cli)) return 0;
     cli.options.quiet = quiet;
     if (plan_only) {
       const model::RobotModel robot = model::load_urdf(model::resolve_model(cli.options.model));

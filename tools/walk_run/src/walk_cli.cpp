@@ -11,8 +11,6 @@ namespace hallux::walk {
 void add_walk_options(CLI::App& app, WalkCli& cli) {
   WalkOptions& o = cli.options;
   app.add_option("--model", o.model, "flat, toe, or a URDF path")->capture_default_str();
-  app.add_option("--toe-stiffness", o.toe_stiffness, "toe spring, N m/rad (plant and controller)")->capture_default_str();
-  app.add_option("--toe-damping", o.toe_damping, "toe damper, N m s/rad (plant and controller)")->capture_default_str();
   app.add_option("--config", cli.config, "gait parameters, 'key = value' lines as hallux-planner --config takes them");
   app.add_option("--gait", cli.gait, "one gait parameter KEY=VALUE (keys of the config file, e.g. steps=3, "
                                      "start_delay=2); after --config; may be repeated");
@@ -23,10 +21,14 @@ void add_walk_options(CLI::App& app, WalkCli& cli) {
       ->capture_default_str();
   app.add_option("--push", cli.pushes, "T:FX,FY,FZ:DURATION[:BODY] (s, N, s; default body the pelvis); repeatable");
   plant::add_plant_options(app, o.plant);
+  controller::add_controller_options(app, cli.controller);
   app.add_option("--peer-timeout", o.peer_timeout, "wall s a node may stay silent")->capture_default_str();
 }
 
-void finish_walk_options(WalkCli& cli) {
+bool finish_walk_options(WalkCli& cli) {
+  cli.controller.parameters = cli.options.controller;
+  const bool listed = controller::finish_controller_options(cli.controller);
+  cli.options.controller = cli.controller.parameters;
   planner::GaitParameters& g = cli.options.gait;
   if (!cli.config.empty()) planner::read_config_file(cli.config, g);
   for (const std::string& kv : cli.gait) {
@@ -37,6 +39,7 @@ void finish_walk_options(WalkCli& cli) {
   }
   g.validate();
   for (const std::string& p : cli.pushes) cli.options.pushes.push_back(plant::parse_push(p));
+  return listed;
 }
 
 }  // namespace hallux::walk

@@ -45,20 +45,11 @@ double walk_duration(const WalkOptions& options, const WalkPreview& preview) {
 
 namespace {
 
-// Plant and controller options as hallux-plant and hallux-controller make them.
+// Plant options as hallux-plant makes them.
 plant::PlantOptions plant_options(const WalkOptions& o, const std::string& path) {
   plant::PlantOptions p = o.plant;
   p.model_path = path;
-  p.toe_stiffness = o.toe_stiffness;
-  p.toe_damping = o.toe_damping;
   return p;
-}
-
-controller::ControllerOptions controller_options(const WalkOptions& o) {
-  controller::ControllerOptions c = o.controller;
-  c.toe_stiffness = o.toe_stiffness;
-  c.toe_damping = o.toe_damping;
-  return c;
 }
 
 void copy_footholds(const std::vector<planner::Foothold>& from, planner::Foothold to[2]) {
@@ -97,8 +88,13 @@ WalkResult run_walk(const WalkOptions& options) {
   planner::PlannerNode planner_node(lcm, robot, planner_options);
   HandlerMark before_controller(lcm, "ROBOT_STATE");
   HandlerClock planner_clock(lcm, "ROBOT_STATE", before_planner);
-  controller::WholeBodyController wbc(robot, controller_options(options));
-  controller::ControllerNode controller_node(lcm, wbc);
+  controller::WalkingController controller(robot, options.controller);
+  controller::ControllerNode controller_node(lcm, controller);
+  if (!options.observers.empty())
+    controller_node.set_observer([&](const controller::RobotStateInput& state) {
+      const TickView view{plant, state, controller};
+      for (const TickObserver& observe : options.observers) observe(view);
+    });
   HandlerClock controller_clock(lcm, "ROBOT_STATE", before_controller);
   TickRecorder recorder(lcm, options.record_ticks, !options.quiet, result.duration);
 

@@ -5,6 +5,7 @@
 // stay separate (they sit on different links).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "hallux/controller/robot_dynamics.hpp"
@@ -17,6 +18,12 @@ constexpr int kBasisPerContact = 4;
 // around `normal`, each n + mu t_k normalised (t_k = +-x, +-y of the plane).
 Eigen::Matrix<double, 3, kBasisPerContact> friction_basis(double mu,
                                                           const Eigen::Vector3d& normal = Eigen::Vector3d::UnitZ());
+
+// World position of a sole point at `local` on a link at pose X.
+inline Eigen::Vector3d contact_point_position(const Eigen::Isometry3d& X, const Eigen::Vector3d& local) {
+  const Eigen::Vector3d r = X.linear() * local;
+  return X.translation() + r;
+}
 
 struct ContactPointState {
   int index = -1;                  // in RobotModel::contacts

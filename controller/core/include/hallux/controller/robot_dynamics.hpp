@@ -23,6 +23,13 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
+// Centroidal momentum matrix A (h_G = A v: angular about the CoM; linear) and
+// the momentum rate's velocity part Adot v (dh_G/dt = A vdot + Adot v).
+struct Centroidal {
+  Matrix6X A;
+  Vector6 Adot_v = Vector6::Zero();
+};
+
 // A force on a link at a point, for inverse dynamics.
 struct PointForce {
   int link = -1;
@@ -49,6 +56,9 @@ class RobotDynamics {
                  const Eigen::VectorXd& qd);
   // Generalised velocity of the current state (model order mapped to v).
   const Eigen::VectorXd& v() const { return v_; }
+  // Joint angles and rates of the current state, model order.
+  const Eigen::VectorXd& q() const { return q_; }
+  const Eigen::VectorXd& qd() const { return qd_; }
 
   // --- valid after set_state ---
   Eigen::Isometry3d link_pose(int link) const;
@@ -80,6 +90,8 @@ class RobotDynamics {
   // dh_G/dt = A vdot + Adot v.  A = X * M[0:6,:] with X shifting the Free
   // base's generalised momentum from the pelvis origin to the CoM.
   void centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) const;
+  // The same, computed once per set_state.
+  const Centroidal& centroidal() const;
   // Simbody's calcSystemCentralMomentum, for tests.
   Vector6 centroidal_momentum() const;
 
@@ -107,7 +119,7 @@ class RobotDynamics {
   int nv_ = 0;
   std::vector<int> joint_v_;
   std::vector<std::vector<int>> chain_;  // per link: joints from the root to the link
-  Eigen::VectorXd v_;
+  Eigen::VectorXd v_, q_, qd_;
   // scratch (mutable: const queries reuse them)
   mutable SimTK::Vector zero_mobility_, udot_, residual_, unit_, column_;
   mutable SimTK::Vector_<SimTK::SpatialVec> body_forces_;
@@ -119,6 +131,8 @@ class RobotDynamics {
   mutable std::vector<char> link_valid_;         // bit 0: Jacobian, bit 1: bias
   mutable Eigen::VectorXd bias_, column_h_;
   mutable bool have_bias_ = false;
+  mutable Centroidal centroidal_;
+  mutable bool have_centroidal_ = false;
 };
 
 }  // namespace hallux::controller

@@ -66,11 +66,9 @@ struct PrivilegedPosture {
   Eigen::VectorXd extra;      // nv, may be empty
   Eigen::VectorXd weight;     // nv
 };
-TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPosture& target, const Eigen::VectorXd& q,
-                                 const Eigen::VectorXd& qd, const Eigen::MatrixXd& N);
-// The acceleration itself (nv), before projection.
-Eigen::VectorXd privileged_acceleration(const RobotDynamics& dyn, const PrivilegedPosture& target,
-                                        const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPosture& target, const Eigen::MatrixXd& N);
+// The acceleration itself (nv), before projection, at the dynamics' state.
+Eigen::VectorXd privileged_acceleration(const RobotDynamics& dyn, const PrivilegedPosture& target);
 
 // w ||x_block||^2 over `size` variables starting at `col`.
 TaskRows regularisation_task(const std::string& name, int col, int size, double weight);

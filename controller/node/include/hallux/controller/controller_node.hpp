@@ -7,9 +7,11 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <functional>
 #include <string>
+#include <utility>
 
-#include "hallux/controller/whole_body_controller.hpp"
+#include "hallux/controller/walking_controller.hpp"
 #include "hallux/joint_command_t.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/status_t.hpp"
@@ -27,14 +29,17 @@ struct ControllerNodeOptions {
 
 class ControllerNode {
  public:
-  ControllerNode(lcm::LCM& lcm, WholeBodyController& controller, const ControllerNodeOptions& options = {});
+  ControllerNode(lcm::LCM& lcm, WalkingController& controller, const ControllerNodeOptions& options = {});
   ~ControllerNode();
 
   long long commands_sent() const { return sent_; }
   long long fallbacks() const { return fallbacks_; }
   bool plant_ended() const { return plant_ended_; }
-  const WholeBodyController& controller() const { return controller_; }
+  const WalkingController& controller() const { return controller_; }
   const RobotStateInput& last_state() const { return state_; }
+  // Called after each freshly computed command has been published (not for
+  // the repeats that answer a re-sent state).
+  void set_observer(std::function<void(const RobotStateInput&)> observer) { observer_ = std::move(observer); }
 
  private:
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg);
@@ -44,7 +49,7 @@ class ControllerNode {
                       double solve_us);
 
   lcm::LCM& lcm_;
-  WholeBodyController& controller_;
+  WalkingController& controller_;
   ControllerNodeOptions options_;
   StateDecoder decoder_;
   WalkingPlanDecoder plan_decoder_;
@@ -57,6 +62,7 @@ class ControllerNode {
   long long sent_ = 0, fallbacks_ = 0;
   bool plant_ended_ = false;
   bool last_ok_ = true;
+  std::function<void(const RobotStateInput&)> observer_;
 };
 
 }  // namespace hallux::controller

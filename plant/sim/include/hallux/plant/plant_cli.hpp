@@ -14,6 +14,11 @@ namespace hallux::plant {
 
 inline void add_plant_options(CLI::App& app, PlantOptions& p) {
   ContactOptions& c = p.contact;
+  app.add_option("--toe-stiffness", p.toe_stiffness,
+                 "toe spring, N m/rad (published in ROBOT_STATE: the controller plans with it)")
+      ->capture_default_str();
+  app.add_option("--toe-damping", p.toe_damping, "toe damper, N m s/rad (published in ROBOT_STATE)")
+      ->capture_default_str();
   app.add_option("--integrator-step", p.integrator_step,
                  "plant step, s; 0 = automatic (a third of the tick; 0.25 ms with --explicit-toe or stribeck)")
       ->capture_default_str();

@@ -16,7 +16,6 @@ IcpFeedbackResult icp_feedback(const Eigen::Vector3d& com, const Eigen::Vector3d
   r.cmp = support.clamp(r.cmp_unclamped, gains.cmp_margin);
   // Linear inverted pendulum about the CMP: m xdd = m omega^2 (x - r_cmp).
   r.hdot_des.segment<2>(3) = mass * r.omega * r.omega * (x - r.cmp);
-  r.hdot_des[5] = mass * (gains.kp_height * (ref.com_height - com.z()) - gains.kd_height * com_velocity.z());
   r.hdot_des.head<3>() = -gains.k_angular * L;
   return r;
 }

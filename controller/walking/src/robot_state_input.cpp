@@ -34,7 +34,18 @@ bool StateDecoder::decode(const robot_state_t& msg, RobotStateInput& out, std::s
     names_ = msg.joint_name;
     map_ = map;
   }
+  if (!(msg.tick_period > 0.0) || !std::isfinite(msg.tick_period) || !std::isfinite(msg.toe_stiffness) ||
+      !std::isfinite(msg.toe_damping) || msg.toe_stiffness < 0.0 || msg.toe_damping < 0.0) {
+    error = "ROBOT_STATE tick " + std::to_string(msg.tick) + ": tick_period " + std::to_string(msg.tick_period) +
+            " s, toe spring " + std::to_string(msg.toe_stiffness) + " N m/rad, " + std::to_string(msg.toe_damping) +
+            " N m s/rad (expected a positive period and non-negative finite spring values)";
+    return false;
+  }
   out.tick = msg.tick;
+  out.tick_period = msg.tick_period;
+  out.time = static_cast<double>(msg.tick) * msg.tick_period;
+  out.toe_stiffness = msg.toe_stiffness;
+  out.toe_damping = msg.toe_damping;
   out.q.resize(n);
   out.qd.resize(n);
   for (size_t i = 0; i < map_.size(); ++i) {

@@ -17,6 +17,8 @@ namespace hallux::controller {
 
 struct RobotStateInput {
   long long tick = 0;
+  double tick_period = 1e-3;  // s of simulated time per tick
+  double time = 0.0;          // s, tick * tick_period
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   Eigen::Vector3d base_omega = Eigen::Vector3d::Zero();     // world axes
   Eigen::Vector3d base_velocity = Eigen::Vector3d::Zero();  // pelvis origin, world axes
@@ -27,6 +29,9 @@ struct RobotStateInput {
   // fx fy fz mx my mz, world axes, moment about the world origin.
   Eigen::Matrix<double, 6, 1> foot_wrench[2] = {Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 1>::Zero()};
   Eigen::Matrix<double, 6, 1> toe_wrench[2] = {Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 1>::Zero()};
+  // The plant's toe springs, tau = -toe_stiffness q - toe_damping qd.
+  double toe_stiffness = 0.0;  // N m/rad
+  double toe_damping = 0.0;    // N m s/rad
   double vertical_load(int side) const { return foot_wrench[side][2] + toe_wrench[side][2]; }
 };
 

@@ -1,0 +1,207 @@
+#include "hallux/controller/whole_body_core.hpp"
+
+#include <chrono>
+#include <limits>
+#include <stdexcept>
+
+namespace hallux::controller {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double micros(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+TaskRows joint_acceleration_rows(const RobotDynamics& dyn, const MotionTask& t) {
+  TaskRows r;
+  r.name = t.name;
+  r.col = 0;
+  r.J = Eigen::MatrixXd::Zero(1, dyn.nv());
+  r.J(0, dyn.joint_v(t.joint)) = 1.0;
+  r.b = Eigen::VectorXd::Constant(1, t.joint_acceleration);
+  r.w = Eigen::VectorXd::Constant(1, t.weight);
+  return r;
+}
+
+TaskRows motion_rows(const RobotDynamics& dyn, const MotionTask& t) {
+  switch (t.kind) {
+    case MotionTask::Kind::Orientation:
+      return orientation_task(t.name, dyn, t.link, t.target.linear(), t.kp, t.kd, t.weight);
+    case MotionTask::Kind::Pose:
+      return link_pose_task(t.name, dyn, t.link, t.target, t.velocity, t.acceleration, t.kp, t.kd, t.weight);
+    case MotionTask::Kind::Pivot:
+      return pivot_task(t.name, dyn, t.link, t.point, t.hold, t.kp, t.kd, t.weight);
+    case MotionTask::Kind::JointAcceleration:
+      return joint_acceleration_rows(dyn, t);
+  }
+  throw std::logic_error("motion task '" + t.name + "': unknown kind");
+}
+
+const PassiveJointCommand* find_passive(const WholeBodyCommand& command, int joint) {
+  for (const PassiveJointCommand& p : command.passive)
+    if (p.joint == joint) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+WholeBodyCore::WholeBodyCore(const model::RobotModel& model, const CoreParameters& parameters)
+    : model_(model), parameters_(parameters), contacts_(model, parameters.mu) {
+  for (int j = 0; j < model_.num_joints(); ++j)
+    if (model_.joints[j].is_toe) passive_joints_.push_back(j);
+  solver_.options().max_iterations = parameters_.qp_max_iterations;
+}
+
+bool WholeBodyCore::solve(const RobotDynamics& dyn, const WholeBodyCommand& command, WholeBodyOutput& out,
+                          WholeBodyDiagnostics& diag) {
+  const auto t0 = Clock::now();
+  if (static_cast<int>(command.contacts.size()) != contacts_.size())
+    throw std::invalid_argument("WholeBodyCore: " + std::to_string(command.contacts.size()) +
+                                " contact commands for " + std::to_string(contacts_.size()) + " contact points");
+  if (eq_rows_.empty()) {
+    eq_rows_ = {0, 1, 2, 3, 4, 5};
+    for (int j : passive_joints_) eq_rows_.push_back(dyn.joint_v(j));
+  }
+  for (int i = 0; i < contacts_.size(); ++i) contacts_.points()[i].active = command.contacts[i].active;
+  contacts_.update(dyn);
+  dyn.mass_matrix_rows(eq_rows_, M_rows_);
+  dyn.bias_forces(h_);
+  contacts_.generalized_force_map(dyn.nv(), JtQ_);
+  const auto t1 = Clock::now();
+
+  formulation_.reset(dyn.nv() + contacts_.num_rho());
+  add_tasks(dyn, command);
+  add_dynamics_rows(dyn, command);
+  set_bounds(command);
+  formulation_.build(problem_);
+  const auto t2 = Clock::now();
+
+  const qp::QpStatus status = solver_.solve(problem_, result_);
+  const auto t3 = Clock::now();
+  diag.kinematics_us = micros(t0, t1);
+  diag.qp_build_us = micros(t1, t2);
+  diag.qp_us = micros(t2, t3);
+  diag.qp_iterations = result_.iterations;
+  diag.active_set_size = static_cast<int>(result_.active_set.size());
+  diag.qp_objective = result_.objective;
+  diag.task_costs.clear();
+  if (status != qp::QpStatus::Optimal) {
+    out.ok = false;
+    out.status = std::string("qp ") + qp::to_string(status) + ": " + result_.message;
+    solver_.reset_warm_start();
+    diag.id_us = 0.0;
+    return false;
+  }
+  inverse_dynamics(dyn, command, out, diag);
+  diag.id_us = micros(t3, Clock::now());
+  return true;
+}
+
+// Momentum, the motion tasks in the command's order, the posture in their
+// null space, then the regularisations.
+void WholeBodyCore::add_tasks(const RobotDynamics& dyn, const WholeBodyCommand& command) {
+  const int nv = dyn.nv(), nrho = contacts_.num_rho();
+  const Centroidal& c = dyn.centroidal();
+  formulation_.add_task(momentum_rate_task(c.A, c.Adot_v, command.momentum_rate, command.momentum_weight));
+
+  std::vector<TaskRows> motion;
+  motion.reserve(command.motion.size());
+  int rows = 0;
+  for (const MotionTask& t : command.motion) {
+    motion.push_back(motion_rows(dyn, t));
+    rows += static_cast<int>(motion.back().J.rows());
+  }
+  J_motion_.resize(rows, nv);
+  int r = 0;
+  for (const TaskRows& t : motion) {
+    J_motion_.middleRows(r, t.J.rows()) = t.J;
+    r += static_cast<int>(t.J.rows());
+  }
+  null_space_projector(J_motion_, parameters_.null_space_damping, N_);
+  for (TaskRows& t : motion) formulation_.add_task(std::move(t));
+  formulation_.add_task(privileged_posture_task(dyn, command.posture, N_));
+
+  TaskRows vdot = regularisation_task("vdot", 0, nv, 0.0);
+  vdot.w = command.vdot_weight;
+  formulation_.add_task(std::move(vdot));
+  TaskRows rho = regularisation_task("rho", nv, nrho, 0.0);
+  for (int i = 0; i < contacts_.size(); ++i)
+    rho.w.segment<kBasisPerContact>(kBasisPerContact * i).setConstant(command.contacts[i].rho_weight);
+  formulation_.add_task(std::move(rho));
+}
+
+// Floating-base and passive-joint rows of M vdot + h = J'Q rho + tau_passive.
+void WholeBodyCore::add_dynamics_rows(const RobotDynamics& dyn, const WholeBodyCommand& command) {
+  const int nv = dyn.nv(), nrho = contacts_.num_rho();
+  EqualityRows rows;
+  rows.name = "dynamics";
+  const int me = static_cast<int>(eq_rows_.size());
+  rows.A.resize(me, nv + nrho);
+  rows.b.resize(me);
+  for (int k = 0; k < me; ++k) {
+    const int row = eq_rows_[k];
+    rows.A.row(k).head(nv) = M_rows_.row(k);
+    rows.A.row(k).tail(nrho) = -JtQ_.row(row);
+    rows.b[k] = -h_[row];
+  }
+  for (size_t i = 0; i < passive_joints_.size(); ++i) {
+    const int j = passive_joints_[i], k = 6 + static_cast<int>(i);
+    const PassiveJointCommand* p = find_passive(command, j);
+    if (!p) throw std::invalid_argument("WholeBodyCore: no command for passive joint " + model_.joints[j].name);
+    rows.b[k] += p->torque;
+    if (p->hold_still) {
+      rows.A.row(k).setZero();
+      rows.A(k, dyn.joint_v(j)) = 1.0;
+      rows.b[k] = 0.0;
+    }
+  }
+  formulation_.add_equality(rows);
+}
+
+void WholeBodyCore::set_bounds(const WholeBodyCommand& command) {
+  const int nv = static_cast<int>(formulation_.size()) - contacts_.num_rho();
+  Eigen::VectorXd lower(formulation_.size()), upper(formulation_.size());
+  lower.head(nv).setConstant(-std::numeric_limits<double>::infinity());
+  upper.setConstant(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < contacts_.size(); ++i) {
+    const ContactCommand& c = command.contacts[i];
+    lower.segment<kBasisPerContact>(nv + kBasisPerContact * i).setConstant(c.active ? c.rho_min : 0.0);
+    upper.segment<kBasisPerContact>(nv + kBasisPerContact * i).setConstant(c.active ? c.rho_max : 0.0);
+  }
+  formulation_.set_bounds(lower, upper);
+}
+
+void WholeBodyCore::inverse_dynamics(const RobotDynamics& dyn, const WholeBodyCommand& command,
+                                     WholeBodyOutput& out, WholeBodyDiagnostics& diag) const {
+  const int nv = dyn.nv(), nrho = contacts_.num_rho();
+  out.vdot = result_.x.head(nv);
+  out.rho = result_.x.tail(nrho);
+  diag.equality_residual = formulation_.equality_residual(result_.x);
+  for (const TaskRows& t : formulation_.tasks()) diag.task_costs.emplace_back(t.name, formulation_.task_cost(t, result_.x));
+  out.contact_forces = contacts_.forces(out.rho);
+  std::vector<PointForce> forces;
+  out.foot_force[0].setZero();
+  out.foot_force[1].setZero();
+  for (int i = 0; i < contacts_.size(); ++i) {
+    const ContactPointState& p = contacts_.points()[i];
+    forces.push_back({p.link, p.position, out.contact_forces[i]});
+    out.foot_force[p.foot] += out.contact_forces[i];
+  }
+  Eigen::VectorXd tau_v;
+  dyn.inverse_dynamics(out.vdot, forces, tau_v);
+  diag.id_base_residual = tau_v.head<6>().cwiseAbs().maxCoeff();
+  out.tau.resize(model_.num_joints());
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    const model::Joint& joint = model_.joints[j];
+    if (joint.is_toe) {
+      out.tau[j] = find_passive(command, j)->torque;
+      continue;
+    }
+    out.tau[j] = tau_v[dyn.joint_v(j)];
+    if (parameters_.compensate_joint_damping) out.tau[j] += joint.damping * dyn.v()[dyn.joint_v(j)];
+  }
+  out.ok = true;
+  out.status = "optimal";
+}
+
+}  // namespace hallux::controller

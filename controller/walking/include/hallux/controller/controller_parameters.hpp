@@ -1,0 +1,120 @@
+#pragma once
+// Every gain and weight of the controller, in one place.  The defaults below
+// are the only source; parameter_table.hpp names each one (units, meaning)
+// for config files and the command line.  Values marked "guess" were tuned by
+// hand on standing, pushes and the paper's walk in this simulator; "IHMC"
+// values come from IHMC's Atlas walking controller, the paper's code base.
+// The toe spring is not here: it belongs to the robot, and the controller
+// takes it from ROBOT_STATE (robot_state_input.hpp).
+
+#include <string>
+
+#include "hallux/controller/foot_modes.hpp"
+#include "hallux/controller/knee_state_machine.hpp"
+#include "hallux/controller/whole_body_core.hpp"
+
+namespace hallux::controller {
+
+// A motion task's PD law and its weight in the QP.
+struct TaskGains {
+  double weight = 0.0;
+  double kp = 0.0;  // 1/s^2
+  double kd = 0.0;  // 1/s
+};
+
+// One named set of balance parameters: the controller uses `standing`
+// without a walking plan and `walking` while it follows one.
+struct BalanceSet {
+  double k_icp = 2.0;          // 1: the ICP error decays at omega (1 + k_icp)
+  double w_momentum_z = 0.1;   // N^-2: weight of the vertical linear momentum row
+  bool hold_height = true;     // PD to the reference CoM height; false: the knees set it, vertical velocity only damped
+  double kp_height = 100.0;    // 1/s^2, with hold_height
+  double kd_height = 20.0;     // 1/s
+};
+
+struct BalanceParameters {
+  BalanceSet standing;  // guess, tuned on pushes
+  // IHMC's parallel ICP gain (2.0 lost the ICP after touchdowns with stiff
+  // toes); the paper leaves the height free, and a light damping of the
+  // vertical velocity keeps a toe-off from asking 2.7 m g (guess).
+  BalanceSet walking{2.5, 0.01, false, 0.0, 10.0};
+  // N^-2 and (N m)^-2: 1 m/s^2 of CoM error on 150 kg costs ~2e3, below a
+  // foot slipping by 1 m/s^2 (guess).
+  double w_linear_momentum = 0.1;
+  double w_angular_momentum = 0.01;
+  double k_angular = 5.0;    // 1/s, angular momentum rate = -k L (guess)
+  double cmp_margin = 0.01;  // m kept inside the support polygon
+};
+
+struct FootParameters {
+  FootModeParameters modes;
+  // Feet in contact: zero spatial acceleration; kp pulls a creeping foot
+  // back, kd damps a foot rocking on its toe link (without it the toe model
+  // rocked heel-up at ~14 Hz on the stiction contact and fell; guess).
+  TaskGains contact{1e4, 100.0, 20.0};
+  TaskGains swing{50.0, 400.0, 40.0};  // swing foot pose (guess)
+  // The swing starts where the foot is (rolled onto its toes, not flat as
+  // planned) and blends onto the plan over this fraction of the swing.
+  double swing_blend_phase = 0.3;
+};
+
+struct KneeParameters {
+  KneeStateParameters states;  // the paper's states, fractions and angles
+  double limit_margin = 0.05;  // rad above the knee's lower limit (the stop is not in the QP's model)
+  double weight = 2.0;         // privileged row weight while walking (20 outweighed the momentum task)
+  double kp_straight = 150.0, kd_straight = 20.0;  // Straighten, Straight (guess)
+  double kp_bent = 100.0, kd_bent = 15.0;          // Collapse, Bent (guess)
+  // rad/s: the privileged target moves towards its state's angle at most this
+  // fast (IHMC ramps its straightening at 1 rad/s); a step to Bent's 1.5 rad
+  // on a pivoting foot flung the heel up and the walk diverged (guess).
+  double target_rate = 4.0;
+  double coupling = -0.5;  // hip and ankle pitch follow this times the knee's acceleration (IHMC)
+};
+
+struct ToeOffParameters {
+  bool enabled = true;  // roll onto the toe link / the sole's front edge when the plan hints it
+  // ... once the desired CMP is within this of the pivot line (toe axis or
+  // front edge) in the foot's x (guess; IHMC used 0.05 m for the CoP) ...
+  double cmp_distance = 0.03;  // m
+  // ... and the other foot carries at least this share of the weight
+  // (rolling before the leading foot took load put 3 kN on one toe; guess).
+  double min_other_load = 0.3;
+  // rad: past this toe-off angle the knee stops bending further (IHMC caps
+  // toe-off at 45 deg); also capped where k |theta| equals the whole weight
+  // pressing at the toe link's sole centre.
+  double max_angle = 0.6;
+  // The toe link stays flat only while the foot's ground force N holds the
+  // spring, N lever >= k |theta|; past this share of that bound the toe angle
+  // is pulled back by a one-sided joint task (`limit`), which the QP meets by
+  // pitching the foot.  A feasibility bound, not a toe trajectory (guess).
+  double load_share = 0.7;
+  TaskGains limit{100.0, 400.0, 40.0};  // guess
+};
+
+// Joint PD that holds the robot when the QP fails (the plant tests' gains).
+struct FallbackGains {
+  double kp_leg = 3000.0, kd_leg = 5.0;  // legs and back
+  double kp_arm = 300.0, kd_arm = 0.5;   // arms and neck
+};
+
+struct ControllerParameters {
+  double gravity = 9.81;  // m/s^2
+  CoreParameters core;
+  BalanceParameters balance;
+  TaskGains pelvis{50.0, 150.0, 25.0};  // pelvis orientation (guess)
+  TaskGains chest{20.0, 150.0, 25.0};   // chest orientation (guess)
+  // Privileged posture (w = 5 let the flat feet creep 6.6 mm in 10 s; guess).
+  TaskGains posture{2.0, 60.0, 15.0};
+  std::string chest_link = "utorso";
+  FootParameters feet;
+  KneeParameters knee;
+  ToeOffParameters toe_off;
+  double w_vdot = 0.005;  // joint acceleration regularisation (IHMC)
+  // A passive toe's acceleration is the dynamics', not to be regularised.
+  double w_vdot_passive = 1e-8;
+  double w_rho = 1e-5;    // contact force multipliers (IHMC)
+  double rho_min = 0.0;   // N per basis vector of a contact that may push
+  FallbackGains fallback;
+};
+
+}  // namespace hallux::controller

@@ -1,0 +1,95 @@
+#pragma once
+// The walking layer: what a gait asks of the whole body each tick.  From the
+// measured state and the planner's newest command it keeps each foot's mode
+// (foot_modes.hpp) and each knee's state (knee_state_machine.hpp), holds the
+// feet where they landed, decides toe-off, and turns the ICP reference into a
+// desired momentum rate; then it writes all of it as plain data for the
+// whole-body core (WholeBodyCommand): motion tasks, contacts, the privileged
+// posture, the passive toes.  Without a walking command it balances over the
+// middle of the feet.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "hallux/controller/controller_parameters.hpp"
+#include "hallux/controller/icp_feedback.hpp"
+#include "hallux/controller/robot_state_input.hpp"
+#include "hallux/controller/walking_command.hpp"
+#include "hallux/controller/whole_body_command.hpp"
+#include "hallux/model/robot_pose.hpp"
+
+namespace hallux::controller {
+
+// What the walking layer decided this tick, for logs, plots and tests.
+struct WalkingStatus {
+  bool walking = false;  // a walking command is being followed
+  FootMode foot_mode[2] = {FootMode::Support, FootMode::Support};
+  KneeState knee_state[2] = {KneeState::Straight, KneeState::Straight};
+  double knee_desired[2] = {0.0, 0.0};  // rad, the knees' privileged targets
+  IcpFeedbackResult icp;
+  Eigen::Vector2d icp_reference = Eigen::Vector2d::Zero();  // the ICP being tracked (planner's or standing)
+  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
+  bool have_measured_cmp = false;  // the heel parts carry weight
+  Eigen::Vector2d measured_cmp = Eigen::Vector2d::Zero();  // from the heel-part wrenches (toe links excluded)
+};
+
+class WalkingLayer {
+ public:
+  // `nominal`: the standing posture (privileged joints, pelvis and chest
+  // orientation, CoM height).
+  WalkingLayer(const model::RobotModel& model, const ControllerParameters& parameters,
+               const model::RobotPose& nominal, double mass);
+
+  void set_walking_command(const WalkingCommand& cmd) {
+    command_ = cmd;
+    have_command_ = true;
+  }
+  void clear_walking_command() { have_command_ = false; }
+  // Re-latch the feet's hold poses next tick.
+  void reset_standing_reference() { have_holds_ = false; }
+  double nominal_com_height() const { return nominal_com_height_; }
+  // The planner's command in use, or null without one.
+  const WalkingCommand* walking_command() const { return have_command_ ? &command_ : nullptr; }
+
+  // `dyn` holds `state`.  Fills `out` (contacts in the model's contact order).
+  void update(const RobotStateInput& state, const RobotDynamics& dyn, WholeBodyCommand& out);
+  const WalkingStatus& status() const { return status_; }
+
+ private:
+  void latch_holds(const RobotStateInput& state, const RobotDynamics& dyn);
+  void update_modes(const RobotStateInput& state, const RobotDynamics& dyn);
+  void set_contacts(WholeBodyCommand& out) const;
+  void balance(const RobotStateInput& state, const RobotDynamics& dyn, WholeBodyCommand& out);
+  void add_foot_tasks(double t, WholeBodyCommand& out) const;
+  void add_toe_limit_tasks(const RobotStateInput& state, WholeBodyCommand& out) const;
+  void set_posture(const RobotStateInput& state, const RobotDynamics& dyn, WholeBodyCommand& out);
+  void set_passive_toes(const RobotStateInput& state, WholeBodyCommand& out) const;
+  void set_regularisation(int nv, const RobotDynamics& dyn, WholeBodyCommand& out) const;
+  double toe_angle_bound(int side, double load, double stiffness) const;
+
+  const model::RobotModel& model_;
+  ControllerParameters p_;
+  double mass_;
+  model::RobotPose nominal_;
+  Eigen::Matrix3d pelvis_des_, chest_des_;
+  int chest_link_ = -1;
+  double nominal_com_height_ = 0.0;
+  int knee_joint_[2] = {-1, -1}, hip_pitch_joint_[2] = {-1, -1}, ankle_pitch_joint_[2] = {-1, -1};
+  Eigen::Vector3d front_edge_[2];  // centre of the sole's front edge, foot link frame
+  double pivot_x_[2] = {0.0, 0.0};  // foot frame x of the toe-off pivot line
+  double toe_lever_[2] = {0.0, 0.0};  // mean distance of the toe link's sole points ahead of its joint
+
+  WalkingCommand command_;
+  bool have_command_ = false;
+  FootModeTracker feet_[2];
+  KneeStateMachine knees_[2];
+  Eigen::Isometry3d foot_hold_[2], toe_hold_[2];  // where the feet landed
+  bool have_holds_ = false;
+  Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];  // actual minus planned foot pose at lift-off
+  double knee_target_[2] = {0.0, 0.0};  // rate-limited privileged knee angle
+  long long last_tick_ = -1;
+  Eigen::Vector2d last_cmp_ = Eigen::Vector2d::Zero();  // last tick's desired CMP (toe-off readiness)
+  WalkingStatus status_;
+};
+
+}  // namespace hallux::controller

@@ -1,0 +1,122 @@
+// The walking layer's motion tasks for the feet, the toe-off bound on the toe
+// angle, the passive toes and the regularisation weights.
+#include <algorithm>
+
+#include "hallux/controller/walking_layer.hpp"
+#include "motion_goals.hpp"
+
+namespace hallux::controller {
+
+void WalkingLayer::add_foot_tasks(double t, WholeBodyCommand& out) const {
+  static const char* foot_names[2] = {"left_foot", "right_foot"};
+  static const char* toe_names[2] = {"left_toe", "right_toe"};
+  const TaskGains& c = p_.feet.contact;
+  const TaskGains& sw = p_.feet.swing;
+  for (int s = 0; s < 2; ++s) {
+    const int foot = model_.foot_link[s], toe = model_.toe_link[s];
+    switch (feet_[s].mode()) {
+      case FootMode::Support:
+        out.motion.push_back(still_goal(foot_names[s], foot, foot_hold_[s], c.kp, c.kd, c.weight));
+        // The toe link on the ground is held by the ground and its spring:
+        // pulling it to its touchdown pose fought the foot's hold when the toe
+        // had landed bent, so it is only kept from accelerating (kp = 0).
+        if (toe >= 0) out.motion.push_back(still_goal(toe_names[s], toe, toe_hold_[s], 0.0, c.kd, c.weight));
+        break;
+      case FootMode::ToeOff:
+        // Toe model: the toe link stays flat where it is, so the point on the
+        // toe axis keeps its place, roll and yaw, and the foot's pitch about
+        // the axis is free.  Flat foot: the same about the sole's front edge.
+        if (toe >= 0) {
+          out.motion.push_back(still_goal(toe_names[s], toe, toe_hold_[s], 0.0, c.kd, c.weight));
+        } else {
+          MotionTask pivot;
+          pivot.kind = MotionTask::Kind::Pivot;
+          pivot.name = foot_names[s];
+          pivot.link = foot;
+          pivot.point = front_edge_[s];
+          pivot.hold = foot_hold_[s] * front_edge_[s];
+          pivot.kp = c.kp, pivot.kd = c.kd, pivot.weight = c.weight;
+          out.motion.push_back(pivot);
+        }
+        break;
+      case FootMode::Swing: {
+        // Blend from the lift-off pose onto the plan (smoothstep of the phase).
+        const double blend = p_.feet.swing_blend_phase;
+        const double u = blend > 0.0 ? std::clamp(command_.swing_phase / blend, 0.0, 1.0) : 1.0;
+        const double keep = 1.0 - u * u * (3.0 - 2.0 * u);
+        Eigen::Isometry3d target = command_.swing.pose;
+        target.translation() += keep * liftoff_dp_[s];
+        target.linear() = Eigen::AngleAxisd(keep * liftoff_drot_[s].norm(),
+                                            liftoff_drot_[s].norm() > 1e-12 ? liftoff_drot_[s].normalized()
+                                                                            : Eigen::Vector3d::UnitZ())
+                              .toRotationMatrix() *
+                          target.linear();
+        out.motion.push_back(pose_goal(foot_names[s], foot, target, command_.swing.velocity,
+                                       command_.swing.acceleration, sw.kp, sw.kd, sw.weight));
+        break;
+      }
+      case FootMode::Landing: {
+        // Keep descending from the swing's end until the ground is felt.
+        Eigen::Isometry3d target = feet_[s].last_swing().pose;
+        const Eigen::Vector3d down(0, 0, -p_.feet.modes.landing_speed);
+        target.translation() += down * (t - feet_[s].landing_since());
+        out.motion.push_back(pose_goal(foot_names[s], foot, target, down, Eigen::Vector3d::Zero(), sw.kp, sw.kd,
+                                       sw.weight));
+        break;
+      }
+    }
+  }
+}
+
+// The toe angle a toe link pressed by `load` (N) can hold flat against the
+// spring, k |theta| = load * lever, capped at max_angle.
+double WalkingLayer::toe_angle_bound(int side, double load, double stiffness) const {
+  return std::min(p_.toe_off.max_angle, load * toe_lever_[side] / std::max(stiffness, 1e-6));
+}
+
+// One-sided: inside the bound the toe angle is free and emerges from the QP
+// and the spring, as in the paper.
+void WalkingLayer::add_toe_limit_tasks(const RobotStateInput& state, WholeBodyCommand& out) const {
+  const TaskGains& g = p_.toe_off.limit;
+  for (int s = 0; s < 2; ++s) {
+    const int toe = model_.toe_joint[s];
+    if (toe < 0 || feet_[s].mode() != FootMode::ToeOff || !(g.weight > 0.0)) continue;
+    const double cap =
+        toe_angle_bound(s, p_.toe_off.load_share * std::max(0.0, state.vertical_load(s)), state.toe_stiffness);
+    const double q = state.q[toe], qd = state.qd[toe];
+    if (q > -cap) continue;
+    MotionTask limit;
+    limit.kind = MotionTask::Kind::JointAcceleration;
+    limit.name = s == 0 ? "left_toe_limit" : "right_toe_limit";
+    limit.joint = toe;
+    limit.joint_acceleration = g.kp * (-cap - q) - g.kd * qd;
+    limit.weight = g.weight;
+    out.motion.push_back(limit);
+  }
+}
+
+// The toe springs' torques are known to the QP.  In the air the 0.3 kg toe on
+// its spring rings at ~730 rad/s, beyond a 1 kHz loop: the QP plans a still
+// toe and the spring's release is a disturbance (planning with its true
+// 1e5 rad/s^2 at lift-off put 1 kN m of coupling torque on the hip).
+void WalkingLayer::set_passive_toes(const RobotStateInput& state, WholeBodyCommand& out) const {
+  out.passive.clear();
+  for (int s = 0; s < 2; ++s) {
+    const int j = model_.toe_joint[s];
+    if (j < 0) continue;
+    PassiveJointCommand p;
+    p.joint = j;
+    p.torque = -state.toe_stiffness * state.q[j] - state.toe_damping * state.qd[j];
+    const FootMode mode = feet_[s].mode();
+    p.hold_still = mode == FootMode::Swing || mode == FootMode::Landing;
+    out.passive.push_back(p);
+  }
+}
+
+void WalkingLayer::set_regularisation(int nv, const RobotDynamics& dyn, WholeBodyCommand& out) const {
+  out.vdot_weight = Eigen::VectorXd::Constant(nv, p_.w_vdot);
+  for (int s = 0; s < 2; ++s)
+    if (model_.toe_joint[s] >= 0) out.vdot_weight[dyn.joint_v(model_.toe_joint[s])] = p_.w_vdot_passive;
+}
+
+}  // namespace hallux::controller
