@@ -3,8 +3,10 @@ include(GoogleTest)
 
 # hallux_gtest(name SOURCES sources... LIBS libs... [PREFIX p]): one GoogleTest
 # executable, its cases registered with ctest (named p + Suite.Case, so
-# `ctest -R p` selects them).  HALLUX_SOURCE_DIR and HALLUX_SHARED_DIR (the
-# team's ../shared, absent in a user's clone) reach the tests as definitions.
+# `ctest -R p` selects them).  HALLUX_SOURCE_DIR and HALLUX_HUMAN_GRF_DIR
+# (measured human GRF files, docs/human-grf.md; empty: those tests skip)
+# reach the tests as definitions.
+set(HALLUX_HUMAN_GRF_DIR "" CACHE PATH "Folder of the human GRF .mot files of docs/human-grf.md (tests that read them skip without)")
 function(hallux_gtest name)
   cmake_parse_arguments(arg "" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
@@ -14,7 +16,7 @@ function(hallux_gtest name)
   target_compile_definitions(${name} PRIVATE
     HALLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HALLUX_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    HALLUX_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    HALLUX_HUMAN_GRF_DIR="${HALLUX_HUMAN_GRF_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${arg_PREFIX}" PROPERTIES LABELS "${arg_LABELS}")
 endfunction()
 

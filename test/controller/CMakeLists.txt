@@ -11,3 +11,6 @@ hallux_gtest(controller_push_tests SOURCES push_test.cpp LIBS hallux_walk_run LA
 hallux_gtest(controller_walking_state_tests SOURCES walking_state_test.cpp LIBS hallux_controller LABELS controller)
 # The controller's parameter table (config files, assignments, errors).
 hallux_gtest(controller_parameter_tests SOURCES parameter_table_test.cpp LIBS hallux_controller LABELS controller)
+# The whole-body core driven by hand-made commands.
+hallux_gtest(controller_core_tests SOURCES whole_body_core_test.cpp LIBS hallux_controller LABELS controller)
+hallux_gtest(controller_toe_spring_tests SOURCES toe_spring_test.cpp LIBS hallux_controller hallux_plant LABELS controller)

@@ -1,14 +1,14 @@
-// The fit on the team's measured human GRF (shared/data/human_grf): every
-// file is read into the reference (with the body mass documented for it, not
-// a guess), and a short fit ends below the cost it started from.  Nothing
-// here depends on the value found.  Skips when shared/ is absent.
+// The fit on measured human GRF (docs/human-grf.md, HALLUX_HUMAN_GRF_DIR):
+// every file is read into the reference (with the body mass documented for
+// it, not a guess), and a short fit ends below the cost it started from.
+// Nothing here depends on the value found.  Skips without the files.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 
 #include "fit/fit.hpp"
-#include "hallux/test/shared_human_grf.hpp"
+#include "hallux/test/human_grf_files.hpp"
 #include "fit/human_reference.hpp"
 
 namespace fs = std::filesystem;

@@ -4,7 +4,7 @@ hallux_gtest(grf_synthetic_test SOURCES synthetic_files.cpp synthetic_test.cpp f
 hallux_gtest(grf_error_test SOURCES synthetic_files.cpp error_test.cpp LIBS hallux_grf LABELS grf)
 hallux_gtest(grf_reference_test SOURCES reference_test.cpp LIBS hallux_grf LABELS grf)
 # Reads shared/data/human_grf; skips itself in a clone without shared/.
-hallux_gtest(grf_shared_data_test SOURCES shared_data_test.cpp LIBS hallux_grf LABELS grf)
+hallux_gtest(grf_human_files_test SOURCES human_files_test.cpp LIBS hallux_grf LABELS grf)
 
 add_test(NAME grf_exe_help COMMAND hallux-grf-profile --help)
 set_tests_properties(grf_exe_help PROPERTIES LABELS grf

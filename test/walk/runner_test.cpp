@@ -77,6 +77,27 @@ TEST(WalkRunner, ReportsThePlansFootholdsAndWhereTheFeetAre) {
   EXPECT_NEAR(t.plant + t.planner + t.controller + t.recording + t.messaging, t.wall, 1e-6 + 1e-3 * t.wall);
 }
 
+// Observers see every tick once, in order, after the controller's answer and
+// before the plant integrates it; and watching does not change the run.
+TEST(WalkRunner, ObserversSeeEveryTickOnceAndChangeNothing) {
+  walk::WalkOptions o = standing_start("flat", 0.5);
+  std::vector<long long> ticks;
+  long long mismatched = 0;
+  o.observers.push_back([&](const walk::TickView& v) {
+    ticks.push_back(v.state.tick);
+    if (v.plant.tick() != v.state.tick) ++mismatched;  // the plant has not stepped past it
+    if (v.controller.output().tau.size() != v.plant.model().num_joints()) ++mismatched;
+  });
+  const walk::WalkResult watched = walk::run_walk(o);
+  o.observers.clear();
+  const walk::WalkResult plain = walk::run_walk(o);
+  ASSERT_STREQ(walk::to_string(watched.end), "completed") << watched.message;
+  ASSERT_EQ(ticks.size(), 500u);
+  for (size_t i = 0; i < ticks.size(); ++i) EXPECT_EQ(ticks[i], static_cast<long long>(i));
+  EXPECT_EQ(mismatched, 0);
+  EXPECT_EQ(watched.base.matrix(), plain.base.matrix());
+}
+
 TEST(WalkRunner, DurationIsThePlansEndPlusTheSettleTime) {
   walk::WalkOptions o;
   o.model = "flat";

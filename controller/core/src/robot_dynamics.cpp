@@ -42,12 +42,8 @@ SimTK::MassProperties to_mass_properties(const model::Inertial& in) {
 
 }  // namespace
 
-RobotDynamics::RobotDynamics(const model::RobotModel& model, double gravity)
+DynamicsModel::DynamicsModel(const model::RobotModel& model, double gravity)
     : model_(model), gravity_(gravity), matter_(system_) {
-  build();
-}
-
-void RobotDynamics::build() {
   using namespace SimTK;
   bodies_.resize(model_.links.size());
   bodies_[0] = MobilizedBody::Free(matter_.Ground(), Transform(),
@@ -60,12 +56,12 @@ void RobotDynamics::build() {
                                                Body::Rigid(to_mass_properties(model_.links[j.child_link].inertial)),
                                                Transform(R));
   }
-  state_ = system_.realizeTopology();
-  system_.realizeModel(state_);
-  nv_ = state_.getNU();
+  default_state_ = system_.realizeTopology();
+  system_.realizeModel(default_state_);
+  nv_ = default_state_.getNU();
   joint_v_.resize(model_.joints.size());
   for (int j = 0; j < model_.num_joints(); ++j)
-    joint_v_[j] = bodies_[model_.joints[j].child_link].getFirstUIndex(state_);
+    joint_v_[j] = bodies_[model_.joints[j].child_link].getFirstUIndex(default_state_);
   chain_.assign(model_.links.size(), {});
   for (size_t l = 1; l < model_.links.size(); ++l) {
     std::vector<int> c;
@@ -75,8 +71,16 @@ void RobotDynamics::build() {
     chain_[l] = c;
   }
   mass_ = model_.total_mass();
+}
+
+RobotDynamics::RobotDynamics(const model::RobotModel& model, double gravity)
+    : RobotDynamics(std::make_shared<const DynamicsModel>(model, gravity)) {}
+
+RobotDynamics::RobotDynamics(std::shared_ptr<const DynamicsModel> model)
+    : dm_(std::move(model)), nv_(dm_->nv()), state_(dm_->default_state()) {
+  const model::RobotModel& m = dm_->model();
   v_ = Eigen::VectorXd::Zero(nv_);
-  q_ = Eigen::VectorXd::Zero(model_.num_joints());
+  q_ = Eigen::VectorXd::Zero(m.num_joints());
   qd_ = q_;
   zero_mobility_.resize(nv_);
   zero_mobility_ = 0;
@@ -84,40 +88,39 @@ void RobotDynamics::build() {
   residual_.resize(nv_);
   unit_.resize(nv_);
   column_.resize(nv_);
-  body_forces_.resize(matter_.getNumBodies());
+  body_forces_.resize(dm_->matter().getNumBodies());
   m_rows_.setZero(nv_, nv_);
   m_row_valid_.assign(nv_, 0);
-  link_jacobian_.assign(model_.links.size(), Matrix6X::Zero(6, nv_));
-  link_bias_.assign(model_.links.size(), Vector6::Zero());
-  link_valid_.assign(model_.links.size(), 0);
+  link_jacobian_.assign(m.links.size(), Matrix6X::Zero(6, nv_));
+  link_bias_.assign(m.links.size(), Vector6::Zero());
+  link_valid_.assign(m.links.size(), 0);
   bias_.setZero(nv_);
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  set_state(base, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(model_.num_joints()),
-            Eigen::VectorXd::Zero(model_.num_joints()));
+  set_state(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+            Eigen::VectorXd::Zero(m.num_joints()), Eigen::VectorXd::Zero(m.num_joints()));
 }
 
 void RobotDynamics::set_state(const Eigen::Isometry3d& base, const Eigen::Vector3d& base_omega,
                               const Eigen::Vector3d& base_velocity, const Eigen::VectorXd& q,
                               const Eigen::VectorXd& qd) {
-  if (q.size() != model_.num_joints() || qd.size() != model_.num_joints())
+  if (q.size() != model().num_joints() || qd.size() != model().num_joints())
     throw std::invalid_argument("RobotDynamics::set_state: " + std::to_string(q.size()) + " angles, " +
                                 std::to_string(qd.size()) + " rates for " +
-                                std::to_string(model_.num_joints()) + " joints");
+                                std::to_string(model().num_joints()) + " joints");
   const Eigen::Quaterniond qb(base.linear());
-  bodies_[0].setQToFitTransform(
+  dm_->body(0).setQToFitTransform(
       state_, SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
                                to_vec3(base.translation())));
-  for (int j = 0; j < model_.num_joints(); ++j) bodies_[model_.joints[j].child_link].setOneQ(state_, 0, q[j]);
+  for (int j = 0; j < model().num_joints(); ++j) dm_->body(model().joints[j].child_link).setOneQ(state_, 0, q[j]);
   SimTK::Vector& u = state_.updU();
   for (int k = 0; k < 3; ++k) {
     u[k] = base_omega[k];
     u[3 + k] = base_velocity[k];
   }
-  for (int j = 0; j < model_.num_joints(); ++j) u[joint_v_[j]] = qd[j];
+  for (int j = 0; j < model().num_joints(); ++j) u[dm_->joint_v(j)] = qd[j];
   for (int i = 0; i < nv_; ++i) v_[i] = u[i];
   q_ = q;
   qd_ = qd;
-  system_.realize(state_, SimTK::Stage::Velocity);
+  dm_->system().realize(state_, SimTK::Stage::Velocity);
   std::fill(m_row_valid_.begin(), m_row_valid_.end(), 0);
   std::fill(link_valid_.begin(), link_valid_.end(), 0);
   have_bias_ = false;
@@ -125,7 +128,7 @@ void RobotDynamics::set_state(const Eigen::Isometry3d& base, const Eigen::Vector
 }
 
 Eigen::Isometry3d RobotDynamics::link_pose(int link) const {
-  const SimTK::Transform& X = bodies_[link].getBodyTransform(state_);
+  const SimTK::Transform& X = dm_->body(link).getBodyTransform(state_);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = to_eigen(X.R());
   T.translation() = to_eigen(X.p());
@@ -133,7 +136,7 @@ Eigen::Isometry3d RobotDynamics::link_pose(int link) const {
 }
 
 Vector6 RobotDynamics::link_twist(int link) const {
-  const SimTK::SpatialVec& V = bodies_[link].getBodyVelocity(state_);
+  const SimTK::SpatialVec& V = dm_->body(link).getBodyVelocity(state_);
   Vector6 t;
   t << to_eigen(V[0]), to_eigen(V[1]);
   return t;
@@ -141,7 +144,7 @@ Vector6 RobotDynamics::link_twist(int link) const {
 
 void RobotDynamics::mass_matrix(Eigen::MatrixXd& M) const {
   SimTK::Matrix m;
-  matter_.calcM(state_, m);
+  dm_->matter().calcM(state_, m);
   M.resize(nv_, nv_);
   for (int r = 0; r < nv_; ++r)
     for (int c = 0; c < nv_; ++c) M(r, c) = m(r, c);
@@ -159,7 +162,7 @@ Eigen::MatrixXd::ConstRowXpr RobotDynamics::mass_matrix_row(int i) const {
   if (!m_row_valid_[i]) {
     unit_ = 0;
     unit_[i] = 1.0;
-    matter_.multiplyByM(state_, unit_, column_);
+    dm_->matter().multiplyByM(state_, unit_, column_);
     for (int c = 0; c < nv_; ++c) m_rows_(i, c) = column_[c];
     m_row_valid_[i] = 1;
   }
@@ -167,11 +170,11 @@ Eigen::MatrixXd::ConstRowXpr RobotDynamics::mass_matrix_row(int i) const {
 }
 
 void RobotDynamics::add_gravity(SimTK::Vector_<SimTK::SpatialVec>& forces) const {
-  const SimTK::Vec3 g(0, 0, -gravity_);
-  for (size_t l = 0; l < bodies_.size(); ++l) {
-    const SimTK::MobilizedBody& b = bodies_[l];
-    const double m = model_.links[l].inertial.mass;
-    const SimTK::Vec3 r = b.getBodyRotation(state_) * to_vec3(model_.links[l].inertial.com);
+  const SimTK::Vec3 g(0, 0, -gravity());
+  for (size_t l = 0; l < model().links.size(); ++l) {
+    const SimTK::MobilizedBody& b = dm_->body(l);
+    const double m = model().links[l].inertial.mass;
+    const SimTK::Vec3 r = b.getBodyRotation(state_) * to_vec3(model().links[l].inertial.com);
     forces[b.getMobilizedBodyIndex()] += SimTK::SpatialVec(r % (m * g), m * g);
   }
 }
@@ -179,7 +182,7 @@ void RobotDynamics::add_gravity(SimTK::Vector_<SimTK::SpatialVec>& forces) const
 void RobotDynamics::coriolis_forces(Eigen::VectorXd& c) const {
   body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
   udot_ = 0;
-  matter_.calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
+  dm_->matter().calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
   c.resize(nv_);
   for (int i = 0; i < nv_; ++i) c[i] = residual_[i];
 }
@@ -189,7 +192,7 @@ void RobotDynamics::bias_forces(Eigen::VectorXd& h) const {
     body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
     add_gravity(body_forces_);
     udot_ = 0;
-    matter_.calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
+    dm_->matter().calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
     for (int i = 0; i < nv_; ++i) bias_[i] = residual_[i];
     have_bias_ = true;
   }
@@ -216,11 +219,11 @@ void RobotDynamics::build_frame_jacobian(int link, const Eigen::Vector3d& point,
   J.block<3, 3>(0, 0).setIdentity();
   J.block<3, 3>(3, 0) = -skew(p - link_pose(0).translation());
   J.block<3, 3>(3, 3).setIdentity();
-  for (int j : chain_[link]) {
-    const model::Joint& joint = model_.joints[j];
+  for (int j : dm_->chain(link)) {
+    const model::Joint& joint = model().joints[j];
     const Eigen::Isometry3d C = link_pose(joint.child_link);  // the pin's axis passes through the child origin
     const Eigen::Vector3d axis = C.linear() * joint.axis;
-    const int col = joint_v_[j];
+    const int col = dm_->joint_v(j);
     J.block<3, 1>(0, col) = axis;
     J.block<3, 1>(3, col) = axis.cross(p - C.translation());
   }
@@ -228,7 +231,7 @@ void RobotDynamics::build_frame_jacobian(int link, const Eigen::Vector3d& point,
 
 void RobotDynamics::simbody_frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const {
   SimTK::Matrix m;
-  matter_.calcFrameJacobian(state_, bodies_[link].getMobilizedBodyIndex(), to_vec3(point), m);
+  dm_->matter().calcFrameJacobian(state_, dm_->body(link).getMobilizedBodyIndex(), to_vec3(point), m);
   J.resize(6, nv_);
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < nv_; ++c) J(r, c) = m(r, c);
@@ -238,7 +241,7 @@ Vector6 RobotDynamics::frame_bias(int link, const Eigen::Vector3d& point) const 
   const bool origin = point.isZero(0.0);
   if (origin && (link_valid_[link] & 2)) return link_bias_[link];
   const SimTK::SpatialVec b =
-      matter_.calcBiasForFrameJacobian(state_, bodies_[link].getMobilizedBodyIndex(), to_vec3(point));
+      dm_->matter().calcBiasForFrameJacobian(state_, dm_->body(link).getMobilizedBodyIndex(), to_vec3(point));
   Vector6 out;
   out << to_eigen(b[0]), to_eigen(b[1]);
   if (origin) {
@@ -248,10 +251,10 @@ Vector6 RobotDynamics::frame_bias(int link, const Eigen::Vector3d& point) const 
   return out;
 }
 
-Eigen::Vector3d RobotDynamics::com() const { return to_eigen(matter_.calcSystemMassCenterLocationInGround(state_)); }
+Eigen::Vector3d RobotDynamics::com() const { return to_eigen(dm_->matter().calcSystemMassCenterLocationInGround(state_)); }
 
 Eigen::Vector3d RobotDynamics::com_velocity() const {
-  return to_eigen(matter_.calcSystemMassCenterVelocityInGround(state_));
+  return to_eigen(dm_->matter().calcSystemMassCenterVelocityInGround(state_));
 }
 
 void RobotDynamics::centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) const {
@@ -267,7 +270,7 @@ void RobotDynamics::centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) con
   for (int i = 0; i < 6; ++i) A.row(i) = mass_matrix_row(i);
   A.topRows<3>() -= S * A.bottomRows<3>();
   if (!have_bias_) bias_forces(column_h_);
-  const Eigen::Vector3d weight(0.0, 0.0, -mass_ * gravity_);
+  const Eigen::Vector3d weight(0.0, 0.0, -mass() * gravity());
   const Eigen::Vector3d c_ang = bias_.head<3>() + r.cross(weight);
   const Eigen::Vector3d c_lin = bias_.segment<3>(3) + weight;
   Adot_v.head<3>() = c_ang - S * c_lin;
@@ -283,7 +286,7 @@ const Centroidal& RobotDynamics::centroidal() const {
 }
 
 Vector6 RobotDynamics::centroidal_momentum() const {
-  const SimTK::SpatialVec h = matter_.calcSystemCentralMomentum(state_);
+  const SimTK::SpatialVec h = dm_->matter().calcSystemCentralMomentum(state_);
   Vector6 out;
   out << to_eigen(h[0]), to_eigen(h[1]);
   return out;
@@ -294,13 +297,13 @@ void RobotDynamics::inverse_dynamics(const Eigen::VectorXd& vdot, const std::vec
   body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
   add_gravity(body_forces_);
   for (const PointForce& f : forces) {
-    const SimTK::MobilizedBody& b = bodies_[f.link];
+    const SimTK::MobilizedBody& b = dm_->body(f.link);
     const SimTK::Vec3 r = to_vec3(f.point) - b.getBodyOriginLocation(state_);
     const SimTK::Vec3 F = to_vec3(f.force);
     body_forces_[b.getMobilizedBodyIndex()] += SimTK::SpatialVec(r % F, F);
   }
   for (int i = 0; i < nv_; ++i) udot_[i] = vdot[i];
-  matter_.calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
+  dm_->matter().calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
   tau.resize(nv_);
   for (int i = 0; i < nv_; ++i) tau[i] = residual_[i];
 }

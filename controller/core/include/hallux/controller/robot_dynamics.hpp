@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "hallux/model/robot_model.hpp"
@@ -37,17 +38,55 @@ struct PointForce {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // world
 };
 
-class RobotDynamics {
+// The immutable part (Pinocchio's Model): Simbody's matter subsystem of the
+// robot, its mobilizer indices and kinematic chains.  Built once; any number
+// of RobotDynamics workspaces may share it.
+class DynamicsModel {
  public:
-  RobotDynamics(const model::RobotModel& model, double gravity = 9.81);
-  RobotDynamics(const RobotDynamics&) = delete;
-  RobotDynamics& operator=(const RobotDynamics&) = delete;
+  DynamicsModel(const model::RobotModel& model, double gravity = 9.81);
+  DynamicsModel(const DynamicsModel&) = delete;
+  DynamicsModel& operator=(const DynamicsModel&) = delete;
 
   const model::RobotModel& model() const { return model_; }
   int nv() const { return nv_; }
   int joint_v(int joint) const { return joint_v_[joint]; }  // index in v of model joint j
   double mass() const { return mass_; }
   double gravity() const { return gravity_; }
+  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const SimTK::MobilizedBody& body(int link) const { return bodies_[link]; }
+  const std::vector<int>& chain(int link) const { return chain_[link]; }  // joints from the root to the link
+  const SimTK::State& default_state() const { return default_state_; }
+
+ private:
+  model::RobotModel model_;
+  double gravity_;
+  double mass_ = 0.0;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  std::vector<SimTK::MobilizedBody> bodies_;
+  SimTK::State default_state_;
+  int nv_ = 0;
+  std::vector<int> joint_v_;
+  std::vector<std::vector<int>> chain_;
+};
+
+// A workspace on a DynamicsModel (Pinocchio's Data): one state and
+// everything computed from it, cached until the next set_state.
+class RobotDynamics {
+ public:
+  explicit RobotDynamics(std::shared_ptr<const DynamicsModel> model);
+  // With a model of its own.
+  RobotDynamics(const model::RobotModel& model, double gravity = 9.81);
+  RobotDynamics(const RobotDynamics&) = delete;
+  RobotDynamics& operator=(const RobotDynamics&) = delete;
+
+  const DynamicsModel& dynamics_model() const { return *dm_; }
+  const model::RobotModel& model() const { return dm_->model(); }
+  int nv() const { return nv_; }
+  int joint_v(int joint) const { return dm_->joint_v(joint); }
+  double mass() const { return dm_->mass(); }
+  double gravity() const { return dm_->gravity(); }
 
   // Base pose in world, base twist (angular, origin linear; world axes),
   // joint angles and rates in model order.  Realises the state to velocity.
@@ -100,25 +139,17 @@ class RobotDynamics {
   void inverse_dynamics(const Eigen::VectorXd& vdot, const std::vector<PointForce>& forces,
                         Eigen::VectorXd& tau) const;
 
-  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return dm_->matter(); }
   const SimTK::State& state() const { return state_; }
-  const SimTK::MobilizedBody& body(int link) const { return bodies_[link]; }
+  const SimTK::MobilizedBody& body(int link) const { return dm_->body(link); }
 
  private:
-  void build();
   void add_gravity(SimTK::Vector_<SimTK::SpatialVec>& forces) const;
   void build_frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const;
 
-  model::RobotModel model_;
-  double gravity_;
-  double mass_ = 0.0;
-  SimTK::MultibodySystem system_;
-  SimTK::SimbodyMatterSubsystem matter_;
-  std::vector<SimTK::MobilizedBody> bodies_;
-  SimTK::State state_;
+  std::shared_ptr<const DynamicsModel> dm_;
   int nv_ = 0;
-  std::vector<int> joint_v_;
-  std::vector<std::vector<int>> chain_;  // per link: joints from the root to the link
+  SimTK::State state_;
   Eigen::VectorXd v_, q_, qd_;
   // scratch (mutable: const queries reuse them)
   mutable SimTK::Vector zero_mobility_, udot_, residual_, unit_, column_;

@@ -1,7 +1,6 @@
-// Every human trial in the team's shared/data/human_grf parses with its
-// documented body mass and gives characteristic values inside the ranges
-// CHARACTERISTICS.md / SOURCE.md report for these very files.  Skips when the
-// shared folder is absent (a user's clone has none).
+// Every human trial of docs/human-grf.md (the folder HALLUX_HUMAN_GRF_DIR)
+// parses with its documented body mass and gives characteristic values inside
+// the ranges measured from these very files.  Skips without the files.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +11,7 @@
 #include <vector>
 
 #include "grf/characteristics.hpp"
-#include "hallux/test/shared_human_grf.hpp"
+#include "hallux/test/human_grf_files.hpp"
 #include "grf/load.hpp"
 #include "grf/resample.hpp"
 
