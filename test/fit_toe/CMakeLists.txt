@@ -3,7 +3,7 @@
 # synthetic recovery (about 30 walks).
 hallux_gtest(fit_toe_residual_test SOURCES residual_test.cpp LIBS hallux_fit_toe LABELS fit)
 hallux_gtest(fit_toe_simulation_test SOURCES simulation_test.cpp LIBS hallux_fit_toe LABELS fit_sim)
-# Reads shared/data/human_grf; skips itself in a clone without shared/.
+# Reads the human GRF files of HALLUX_HUMAN_GRF_DIR; skips itself without them.
 hallux_gtest(fit_toe_human_data_test SOURCES human_data_test.cpp LIBS hallux_fit_toe LABELS fit_sim)
 hallux_gtest(fit_toe_recovery_test SOURCES recovery_test.cpp LIBS hallux_fit_toe LABELS fit_long)
 

@@ -32,7 +32,7 @@ TEST(FitHumanData, EveryFileGoesIntoTheReferenceWithItsDocumentedMass) {
   for (const std::string& f : files) {
     const grf::GrfTrial t = grf::load_grf(f, {});
     EXPECT_NE(t.mass_source, "option") << f;
-    EXPECT_GT(t.body_mass_kg, 40.0) << f;  // the per-file values are checked in grf_shared_data_test
+    EXPECT_GT(t.body_mass_kg, 40.0) << f;  // the per-file values are checked in grf_human_files_test
     EXPECT_LT(t.body_mass_kg, 120.0) << f;
     EXPECT_FALSE(t.stances.empty()) << f;
     stances += t.stances.size();

@@ -3,7 +3,7 @@ hallux_gtest(grf_synthetic_test SOURCES synthetic_files.cpp synthetic_test.cpp f
              LIBS hallux_grf LABELS grf)
 hallux_gtest(grf_error_test SOURCES synthetic_files.cpp error_test.cpp LIBS hallux_grf LABELS grf)
 hallux_gtest(grf_reference_test SOURCES reference_test.cpp LIBS hallux_grf LABELS grf)
-# Reads shared/data/human_grf; skips itself in a clone without shared/.
+# Reads the human GRF files of HALLUX_HUMAN_GRF_DIR; skips itself without them.
 hallux_gtest(grf_human_files_test SOURCES human_files_test.cpp LIBS hallux_grf LABELS grf)
 
 add_test(NAME grf_exe_help COMMAND hallux-grf-profile --help)

@@ -24,7 +24,7 @@ const fs::path kDir = test::human_grf_dir();
 std::vector<fs::path> mot_files() { return test::human_grf_files(); }
 #define SKIP_WITHOUT_SHARED() HALLUX_SKIP_WITHOUT_HUMAN_GRF()
 
-// Body masses as SOURCE.md states them per file (kg), written out here
+// Body masses as docs/human-grf.md states them per file (kg), written out here
 // independently of the library's table so a typo there is caught.
 const std::map<std::string, double> kDocumentedMass = {
     {"opensim_gait2354_subject01_walk1_grf", 72.6},
@@ -46,7 +46,7 @@ struct Range {
   double lo, hi;
 };
 
-// Per-stance bounds: the min-max over the 39 stances SOURCE.md lists
+// Per-stance bounds: the min-max over the 39 stances docs/human-grf.md lists
 // (F1 0.94-1.49, valley 0.36-0.90, F2 1.03-1.45, braking -0.371 to -0.081,
 // propulsive 0.098-0.344, stance 0.450-0.822 s; timings F1 20-33 %, valley
 // 39-56 %, F2 74-81 %, braking 16-22 %, propulsive 83-90 %), widened by a
@@ -58,7 +58,7 @@ constexpr Range kF1At{18, 35}, kValleyAt{36, 58}, kF2At{72, 83}, kBrakingAt{14, 
 #define EXPECT_IN(v, r) \
   EXPECT_TRUE((v) >= (r).lo && (v) <= (r).hi) << #v " = " << (v) << " not in [" << (r).lo << ", " << (r).hi << "]"
 
-TEST(GrfSharedData, EveryFileParsesWithDocumentedMassAndPlausibleStances) {
+TEST(GrfHumanFiles, EveryFileParsesWithDocumentedMassAndPlausibleStances) {
   SKIP_WITHOUT_SHARED();
   const auto files = mot_files();
   ASSERT_FALSE(files.empty()) << "no .mot files in " << kDir;
@@ -66,9 +66,9 @@ TEST(GrfSharedData, EveryFileParsesWithDocumentedMassAndPlausibleStances) {
     SCOPED_TRACE(f.filename().string());
     const GrfTrial t = load_grf(f.string());
     const double kg = documented_mass(f.stem().string());
-    ASSERT_GT(kg, 0) << "test knows no documented mass for this file; add it from SOURCE.md";
+    ASSERT_GT(kg, 0) << "test knows no documented mass for this file; add it from docs/human-grf.md";
     EXPECT_NEAR(t.body_mass_kg, kg, 1e-9);
-    // SOURCE.md lists one clean stance per foot per file, except subject 11
+    // docs/human-grf.md lists one clean stance per foot per file, except subject 11
     // (B1), whose right foot has two.
     EXPECT_EQ(t.stances.size(), f.stem().string().find("subject11") != std::string::npos ? 3u : 2u);
     bool left = false, right = false;
@@ -93,11 +93,11 @@ TEST(GrfSharedData, EveryFileParsesWithDocumentedMassAndPlausibleStances) {
   }
 }
 
-// Pooled over all files, the means must match SOURCE.md's "ALL" row
+// Pooled over all files, the means must match the "ALL" row of docs/human-grf.md
 // (39 stances: stance 0.649 s, F1 1.12, valley 0.72, F2 1.19, braking -0.182,
 // propulsive 0.210 BW) to within a few hundredths, which a wrong mass, foot,
 // axis or normalisation would break.
-TEST(GrfSharedData, PooledMeansMatchTheDocumentedSummary) {
+TEST(GrfHumanFiles, PooledMeansMatchTheDocumentedSummary) {
   SKIP_WITHOUT_SHARED();
   std::vector<Stance> all;
   for (const auto& f : mot_files())
@@ -123,8 +123,8 @@ TEST(GrfSharedData, PooledMeansMatchTheDocumentedSummary) {
 }
 
 // Foot selection on the plate files uses the documented plate->foot map:
-// SOURCE.md lists schreiber2019_2014007_C5_04 plate 1 = right, plate 2 = left.
-TEST(GrfSharedData, PlateFootMapping) {
+// docs/human-grf.md lists schreiber2019_2014007_C5_04 plate 1 = right, plate 2 = left.
+TEST(GrfHumanFiles, PlateFootMapping) {
   SKIP_WITHOUT_SHARED();
   GrfOptions o;
   o.foot = Foot::right;

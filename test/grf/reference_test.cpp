@@ -1,5 +1,5 @@
 // The built-in reference has its extremes exactly at the documented knots
-// (CHARACTERISTICS.md table 1a) and is a smooth, overshoot-free curve.
+// (docs/human-grf.md, typical walking at 1.0-1.5 m/s) and is a smooth, overshoot-free curve.
 #include <gtest/gtest.h>
 
 #include <cmath>

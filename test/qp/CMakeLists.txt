@@ -1,4 +1,4 @@
-hallux_gtest(test_qp_solver
-  SOURCES test_qp_solver.cpp alloc_counter.cpp
+hallux_gtest(qp_solver_tests
+  SOURCES qp_solver_test.cpp alloc_counter.cpp
   LIBS hallux_qp
   LABELS qp)

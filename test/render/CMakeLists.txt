@@ -2,10 +2,10 @@
 if(NOT TARGET hallux_render)
   return()  # OSMesa/libpng missing: render/ said so at configure time
 endif()
-hallux_gtest(test_render_overlays SOURCES test_overlays.cpp test_camera.cpp
+hallux_gtest(render_overlay_tests SOURCES overlays_test.cpp camera_test.cpp
              LIBS hallux_render LABELS render unit)
-hallux_gtest(test_render_image SOURCES test_image.cpp LIBS hallux_render LABELS render)
-hallux_gtest(test_render_cli SOURCES test_cli.cpp LIBS hallux_render Threads::Threads LABELS render integration)
+hallux_gtest(render_image_tests SOURCES image_test.cpp LIBS hallux_render LABELS render)
+hallux_gtest(render_cli_tests SOURCES cli_test.cpp LIBS hallux_render Threads::Threads LABELS render integration)
 # The CLI test runs the real program as a user would.
-add_dependencies(test_render_cli hallux-render)
-target_compile_definitions(test_render_cli PRIVATE HALLUX_RENDER_EXE="$<TARGET_FILE:hallux-render>")
+add_dependencies(render_cli_tests hallux-render)
+target_compile_definitions(render_cli_tests PRIVATE HALLUX_RENDER_EXE="$<TARGET_FILE:hallux-render>")

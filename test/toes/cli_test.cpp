@@ -23,7 +23,7 @@ struct Result {
 
 Result run(std::vector<std::string> args) {
   std::ostringstream out, err;
-  const int code = hallux::toes::runAddToes(args, out, err);
+  const int code = hallux::toes::run_add_toes(args, out, err);
   return {code, out.str(), err.str()};
 }
 
@@ -48,7 +48,7 @@ TEST(ToesCli, WritesTheModelAndReportsTheSplit) {
   std::ifstream written(kOut);
   std::stringstream s;
   s << written.rdbuf();
-  EXPECT_EQ(s.str(), hallux::toes::addToesToFile(kFlat, {}));
+  EXPECT_EQ(s.str(), hallux::toes::add_toes_to_file(kFlat, {}));
 }
 
 TEST(ToesCli, MissingInputFile) {
@@ -109,13 +109,13 @@ TEST(ToesCli, NoFootInModel) {
 }
 
 TEST(ToesNames, DerivedFromTheFootName) {
-  using hallux::toes::toeNamesFor;
-  EXPECT_EQ(toeNamesFor("l_foot").link, "l_toe");
-  EXPECT_EQ(toeNamesFor("l_foot").joint, "l_leg_toe");
-  EXPECT_EQ(toeNamesFor("r_foot").joint, "r_leg_toe");
-  EXPECT_EQ(toeNamesFor("LeftFoot").link, "LeftToe");
-  EXPECT_EQ(toeNamesFor("LeftFoot").joint, "Left_leg_toe");
-  EXPECT_EQ(toeNamesFor("LF").link, "LF_toe");
-  EXPECT_EQ(toeNamesFor("LF").joint, "LF_leg_toe");
-  EXPECT_EQ(toeNamesFor("foot").joint, "leg_toe");
+  using hallux::toes::toe_names_for;
+  EXPECT_EQ(toe_names_for("l_foot").link, "l_toe");
+  EXPECT_EQ(toe_names_for("l_foot").joint, "l_leg_toe");
+  EXPECT_EQ(toe_names_for("r_foot").joint, "r_leg_toe");
+  EXPECT_EQ(toe_names_for("LeftFoot").link, "LeftToe");
+  EXPECT_EQ(toe_names_for("LeftFoot").joint, "Left_leg_toe");
+  EXPECT_EQ(toe_names_for("LF").link, "LF_toe");
+  EXPECT_EQ(toe_names_for("LF").joint, "LF_leg_toe");
+  EXPECT_EQ(toe_names_for("foot").joint, "leg_toe");
 }

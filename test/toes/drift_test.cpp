@@ -15,7 +15,7 @@ namespace {
 
 const std::string kModels = std::string(HALLUX_SOURCE_DIR) + "/plant/models/";
 
-std::string readFile(const std::string& path) {
+std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
@@ -23,7 +23,7 @@ std::string readFile(const std::string& path) {
 }
 
 // Top-level elements by "tag name", printed compactly.
-std::map<std::string, std::string> topLevel(const std::string& text) {
+std::map<std::string, std::string> top_level(const std::string& text) {
   tinyxml2::XMLDocument doc;
   EXPECT_EQ(doc.Parse(text.c_str()), tinyxml2::XML_SUCCESS);
   std::map<std::string, std::string> out;
@@ -38,16 +38,16 @@ std::map<std::string, std::string> topLevel(const std::string& text) {
 }  // namespace
 
 TEST(ToesDrift, CommittedToeModelIsTheToolsOutput) {
-  const std::string expected = hallux::toes::addToesToFile(kModels + "atlas_v3_flat.urdf", {});
-  const std::string committed = readFile(kModels + "atlas_v3_toe.urdf");
+  const std::string expected = hallux::toes::add_toes_to_file(kModels + "atlas_v3_flat.urdf", {});
+  const std::string committed = read_file(kModels + "atlas_v3_toe.urdf");
   EXPECT_TRUE(committed == expected)
       << "plant/models/atlas_v3_toe.urdf is stale; regenerate it with\n"
          "  hallux-add-toes --in plant/models/atlas_v3_flat.urdf --out plant/models/atlas_v3_toe.urdf";
 }
 
 TEST(ToesDrift, EverythingButTheFeetIsUnchanged) {
-  const auto flat = topLevel(readFile(kModels + "atlas_v3_flat.urdf"));
-  const auto toes = topLevel(readFile(kModels + "atlas_v3_toe.urdf"));
+  const auto flat = top_level(read_file(kModels + "atlas_v3_flat.urdf"));
+  const auto toes = top_level(read_file(kModels + "atlas_v3_toe.urdf"));
   for (const auto& [key, text] : flat) {
     if (key == "link l_foot" || key == "link r_foot") continue;
     const auto it = toes.find(key);
@@ -60,7 +60,7 @@ TEST(ToesDrift, EverythingButTheFeetIsUnchanged) {
 // Re-running on the output must not add a second pair of toes.
 TEST(ToesDrift, ToeModelIsRejectedAsInput) {
   try {
-    hallux::toes::addToesToFile(kModels + "atlas_v3_toe.urdf", {});
+    hallux::toes::add_toes_to_file(kModels + "atlas_v3_toe.urdf", {});
     FAIL() << "no error";
   } catch (const hallux::toes::ToeError& e) {
     EXPECT_NE(std::string(e.what()).find("already"), std::string::npos) << e.what();

@@ -13,7 +13,7 @@ constexpr double kTol = 1e-12;
 
 ht::AlignedBox box(Eigen::Vector3d min, Eigen::Vector3d max) { return {min, max}; }
 
-void expectSameBody(const ht::RigidInertia& a, const ht::RigidInertia& b, double tol) {
+void expect_same_body(const ht::RigidInertia& a, const ht::RigidInertia& b, double tol) {
   EXPECT_NEAR(a.mass, b.mass, tol);
   EXPECT_LT((a.com - b.com).cwiseAbs().maxCoeff(), tol);
   EXPECT_LT((a.inertia - b.inertia).cwiseAbs().maxCoeff(), tol);
@@ -28,10 +28,10 @@ TEST(ToesMassSplit, UniformBoxSplitsIntoTwoSolidBoxes) {
   ht::RigidInertia foot;
   foot.mass = 2.0;
   foot.com = sole.centre();
-  foot.inertia = ht::solidBoxInertia(foot.mass, sole.size());
+  foot.inertia = ht::solid_box_inertia(foot.mass, sole.size());
   const double split = sole.min.x() + 0.75 * sole.size().x();
 
-  const ht::MassSplit s = ht::splitMass(foot, sole, split);
+  const ht::MassSplit s = ht::split_mass(foot, sole, split);
   EXPECT_DOUBLE_EQ(s.toe_mass_scale, 1.0);
   EXPECT_NEAR(s.toe.mass, 0.5, kTol);
   EXPECT_NEAR(s.heel.mass, 1.5, kTol);
@@ -39,8 +39,8 @@ TEST(ToesMassSplit, UniformBoxSplitsIntoTwoSolidBoxes) {
   ht::AlignedBox heel_box = sole;
   heel_box.max.x() = split;
   EXPECT_LT((s.heel.com - heel_box.centre()).norm(), kTol);
-  EXPECT_LT((s.heel.inertia - ht::solidBoxInertia(1.5, heel_box.size())).cwiseAbs().maxCoeff(), kTol);
-  expectSameBody(ht::combine(s.heel, s.toe), foot, kTol);
+  EXPECT_LT((s.heel.inertia - ht::solid_box_inertia(1.5, heel_box.size())).cwiseAbs().maxCoeff(), kTol);
+  expect_same_body(ht::combine(s.heel, s.toe), foot, kTol);
 }
 
 // Atlas v3's foot figures: a 25 % uniform toe is not physical (its
@@ -55,33 +55,33 @@ TEST(ToesMassSplit, CompactFootReducesToeMassAndStillPreservesEverything) {
   foot.inertia = Eigen::Vector3d(0.002, 0.007, 0.008).asDiagonal();
   const double split = sole.min.x() + 0.75 * sole.size().x();
 
-  const ht::MassSplit s = ht::splitMass(foot, sole, split);
+  const ht::MassSplit s = ht::split_mass(foot, sole, split);
   EXPECT_LT(s.toe_mass_scale, 1.0);
   EXPECT_GT(s.toe.mass, 0.0);
   EXPECT_LT(s.toe.mass, 0.25 * foot.mass);
-  expectSameBody(ht::combine(s.heel, s.toe), foot, kTol);
-  EXPECT_TRUE(ht::isPhysicalInertia(s.heel.inertia));
-  EXPECT_TRUE(ht::isPhysicalInertia(s.toe.inertia));
+  expect_same_body(ht::combine(s.heel, s.toe), foot, kTol);
+  EXPECT_TRUE(ht::is_physical_inertia(s.heel.inertia));
+  EXPECT_TRUE(ht::is_physical_inertia(s.toe.inertia));
   // Toe CoM at its box part's centre along x, foot's CoM across.
   EXPECT_NEAR(s.toe.com.x(), 0.5 * (split + sole.max.x()), kTol);
   EXPECT_NEAR(s.toe.com.z(), foot.com.z(), kTol);
   // Heel keeps half the foot's RMS spread in every direction (the rule's floor).
   const Eigen::Matrix3d margin =
-      ht::secondMoment(s.heel.inertia) -
-      0.25 * (s.heel.mass / foot.mass) * ht::secondMoment(foot.inertia);
+      ht::second_moment(s.heel.inertia) -
+      0.25 * (s.heel.mass / foot.mass) * ht::second_moment(foot.inertia);
   EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(margin).eigenvalues().minCoeff(), -1e-15);
   // Whole grams.
   EXPECT_NEAR(s.toe.mass * 1000.0, std::round(s.toe.mass * 1000.0), 1e-9);
 }
 
 TEST(ToesMassSplit, PhysicalInertiaCheck) {
-  EXPECT_TRUE(ht::isPhysicalInertia(Eigen::Vector3d(1, 1, 1).asDiagonal()));
-  EXPECT_TRUE(ht::isPhysicalInertia(Eigen::Vector3d(1, 1, 2).asDiagonal()));   // flat plate
-  EXPECT_FALSE(ht::isPhysicalInertia(Eigen::Vector3d(1, 1, 2.1).asDiagonal())); // triangle
-  EXPECT_FALSE(ht::isPhysicalInertia(Eigen::Vector3d(1, -1, 1).asDiagonal()));
+  EXPECT_TRUE(ht::is_physical_inertia(Eigen::Vector3d(1, 1, 1).asDiagonal()));
+  EXPECT_TRUE(ht::is_physical_inertia(Eigen::Vector3d(1, 1, 2).asDiagonal()));   // flat plate
+  EXPECT_FALSE(ht::is_physical_inertia(Eigen::Vector3d(1, 1, 2.1).asDiagonal())); // triangle
+  EXPECT_FALSE(ht::is_physical_inertia(Eigen::Vector3d(1, -1, 1).asDiagonal()));
   Eigen::Matrix3d skew = Eigen::Matrix3d::Identity();
   skew(0, 1) = 0.1;
-  EXPECT_FALSE(ht::isPhysicalInertia(skew));  // not symmetric
+  EXPECT_FALSE(ht::is_physical_inertia(skew));  // not symmetric
 }
 
 TEST(ToesMassSplit, SplitOutsideTheBoxIsRejected) {
@@ -89,7 +89,7 @@ TEST(ToesMassSplit, SplitOutsideTheBoxIsRejected) {
   ht::RigidInertia foot;
   foot.mass = 1.0;
   foot.com = sole.centre();
-  foot.inertia = ht::solidBoxInertia(1.0, sole.size());
-  EXPECT_THROW(ht::splitMass(foot, sole, 1.0), std::invalid_argument);
-  EXPECT_THROW(ht::splitMass(foot, sole, -0.5), std::invalid_argument);
+  foot.inertia = ht::solid_box_inertia(1.0, sole.size());
+  EXPECT_THROW(ht::split_mass(foot, sole, 1.0), std::invalid_argument);
+  EXPECT_THROW(ht::split_mass(foot, sole, -0.5), std::invalid_argument);
 }

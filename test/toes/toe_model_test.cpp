@@ -69,7 +69,7 @@ struct Box {
 
 // Named box geometry of a link, in `frame_from_link`.
 template <class Element>
-Box namedBox(const std::vector<std::shared_ptr<Element>>& elements, const std::string& name,
+Box named_box(const std::vector<std::shared_ptr<Element>>& elements, const std::string& name,
              const Eigen::Isometry3d& frame_from_link) {
   for (const auto& e : elements) {
     if (e->name != name || e->geometry->type != urdf::Geometry::BOX) continue;
@@ -98,7 +98,7 @@ std::vector<Sphere> contacts(const urdf::Link& link, const Eigen::Isometry3d& fr
   return out;
 }
 
-double robotMass(const urdf::ModelInterface& m) {
+double robot_mass(const urdf::ModelInterface& m) {
   double total = 0;
   for (const auto& [name, link] : m.links_) {
     if (link->inertial) total += link->inertial->mass;
@@ -106,7 +106,7 @@ double robotMass(const urdf::ModelInterface& m) {
   return total;
 }
 
-urdf::ModelInterfaceSharedPtr parseFile(const std::string& path) {
+urdf::ModelInterfaceSharedPtr parse_file(const std::string& path) {
   auto model = urdf::parseURDFFile(path);
   EXPECT_TRUE(model) << path << " does not parse";
   return model;
@@ -117,7 +117,7 @@ struct Expected {
 };
 
 // Every check of one foot.
-void checkFoot(const urdf::ModelInterface& flat, const urdf::ModelInterface& toes,
+void check_foot(const urdf::ModelInterface& flat, const urdf::ModelInterface& toes,
                const std::string& side, const Expected& x) {
   SCOPED_TRACE(side + "_foot");
   const auto foot = flat.getLink(side + "_foot");
@@ -153,9 +153,9 @@ void checkFoot(const urdf::ModelInterface& flat, const urdf::ModelInterface& toe
   EXPECT_GT(t.com.x(), joint->parent_to_joint_origin_transform.position.x);  // toe CoM in front of the hinge
 
   // Sole boxes: toe = fraction of the length, the two together = the foot.
-  const Box sole = namedBox(foot->collision_array, "sole", id);
-  const Box heel_sole = namedBox(heel->collision_array, "sole", id);
-  const Box toe_sole = namedBox(toe->collision_array, "sole", foot_from_toe);
+  const Box sole = named_box(foot->collision_array, "sole", id);
+  const Box heel_sole = named_box(heel->collision_array, "sole", id);
+  const Box toe_sole = named_box(toe->collision_array, "sole", foot_from_toe);
   const double length = sole.max.x() - sole.min.x();
   const double split = sole.min.x() + (1 - x.fraction) * length;
   EXPECT_NEAR(toe_sole.max.x() - toe_sole.min.x(), x.fraction * length, kTol);
@@ -174,21 +174,21 @@ void checkFoot(const urdf::ModelInterface& flat, const urdf::ModelInterface& toe
   EXPECT_NEAR(foot_from_toe.translation().z(), 0.5 * (sole.min.z() + sole.max.z()), kTol);
 
   // Box visual split the same way; the mesh stays on the heel.
-  const Box vis = namedBox(foot->visual_array, "box", id);
-  const Box heel_vis = namedBox(heel->visual_array, "box", id);
-  const Box toe_vis = namedBox(toe->visual_array, "box", foot_from_toe);
+  const Box vis = named_box(foot->visual_array, "box", id);
+  const Box heel_vis = named_box(heel->visual_array, "box", id);
+  const Box toe_vis = named_box(toe->visual_array, "box", foot_from_toe);
   EXPECT_NEAR(heel_vis.min.x(), vis.min.x(), kTol);
   EXPECT_NEAR(heel_vis.max.x(), split, kTol);
   EXPECT_NEAR(toe_vis.min.x(), split, kTol);
   EXPECT_NEAR(toe_vis.max.x(), vis.max.x(), kTol);
-  auto hasMesh = [](const urdf::Link& l) {
+  auto has_mesh = [](const urdf::Link& l) {
     for (const auto& v : l.visual_array) {
       if (v->geometry->type == urdf::Geometry::MESH) return true;
     }
     return false;
   };
-  EXPECT_TRUE(hasMesh(*heel));
-  EXPECT_FALSE(hasMesh(*toe));
+  EXPECT_TRUE(has_mesh(*heel));
+  EXPECT_FALSE(has_mesh(*toe));
 
   // Contact spheres: 4 per part, unique names, on the sole plane, inside
   // the part's footprint; rear and front corners as documented.
@@ -225,20 +225,20 @@ void checkFoot(const urdf::ModelInterface& flat, const urdf::ModelInterface& toe
   }
 }
 
-void checkModel(const urdf::ModelInterface& flat, const urdf::ModelInterface& toes, const Expected& x) {
+void check_model(const urdf::ModelInterface& flat, const urdf::ModelInterface& toes, const Expected& x) {
   EXPECT_EQ(toes.joints_.size(), flat.joints_.size() + 2);
   EXPECT_EQ(toes.links_.size(), flat.links_.size() + 2);
-  EXPECT_NEAR(robotMass(toes), robotMass(flat), kTol);
-  for (const char* side : {"l", "r"}) checkFoot(flat, toes, side, x);
+  EXPECT_NEAR(robot_mass(toes), robot_mass(flat), kTol);
+  for (const char* side : {"l", "r"}) check_foot(flat, toes, side, x);
 }
 
 }  // namespace
 
 TEST(ToesModel, CommittedToeModelMatchesFlatModel) {
-  const auto flat = parseFile(kModels + "atlas_v3_flat.urdf");
-  const auto toes = parseFile(kModels + "atlas_v3_toe.urdf");
+  const auto flat = parse_file(kModels + "atlas_v3_flat.urdf");
+  const auto toes = parse_file(kModels + "atlas_v3_toe.urdf");
   ASSERT_TRUE(flat && toes);
-  checkModel(*flat, *toes, Expected{});
+  check_model(*flat, *toes, Expected{});
 }
 
 // Non-default options reach the model.
@@ -247,17 +247,17 @@ TEST(ToesModel, OtherFractionAndRangeOfMotion) {
   o.toe_fraction = 0.2;
   o.flexion_deg = 30;
   o.extension_deg = 60;
-  const std::string text = hallux::toes::addToesToFile(kModels + "atlas_v3_flat.urdf", o);
-  const auto flat = parseFile(kModels + "atlas_v3_flat.urdf");
+  const std::string text = hallux::toes::add_toes_to_file(kModels + "atlas_v3_flat.urdf", o);
+  const auto flat = parse_file(kModels + "atlas_v3_flat.urdf");
   const auto toes = urdf::parseURDF(text);
   ASSERT_TRUE(flat && toes);
-  checkModel(*flat, *toes, Expected{0.2, 30, 60});
+  check_model(*flat, *toes, Expected{0.2, 30, 60});
 }
 
 TEST(ToesModel, OneFootOnly) {
   hallux::toes::ToeOptions o;
   o.feet = {"r_foot"};
-  const auto toes = urdf::parseURDF(hallux::toes::addToesToFile(kModels + "atlas_v3_flat.urdf", o));
+  const auto toes = urdf::parseURDF(hallux::toes::add_toes_to_file(kModels + "atlas_v3_flat.urdf", o));
   ASSERT_TRUE(toes);
   EXPECT_TRUE(toes->getLink("r_toe"));
   EXPECT_FALSE(toes->getLink("l_toe"));

@@ -1,4 +1,4 @@
-# tools/fit_toe: the toe-stiffness fit (issue 6).  The human-GRF input side is
+# tools/fit_toe: the toe-stiffness fit.  The human-GRF input side is
 # the library in grf/; hallux-grf-profile inspects what it reads.  fit/ is
 # the fit itself (hallux_fit_toe): simulated profile, residual, Ceres.
 add_subdirectory(grf)

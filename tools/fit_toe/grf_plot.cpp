@@ -43,7 +43,7 @@ std::string plot_profile_png(const std::string& png, const grf::Profile& p,
     << "set grid\nset xrange [0:100]\nset key top right\n"
     << "set style fill transparent solid 0.25 noborder\n"
     << "set ylabel 'vertical GRF [BW]'\nset yrange [0:*]\n";
-  const std::string ref_v = ref ? ", $data using 1:6 with lines lw 2 dt 2 lc rgb '#444444' title 'reference (CHARACTERISTICS.md 1a)'" : "";
+  const std::string ref_v = ref ? ", $data using 1:6 with lines lw 2 dt 2 lc rgb '#444444' title 'reference (docs/human-grf.md, 1.0-1.5 m/s)'" : "";
   const std::string ref_x = ref ? ", $data using 1:7 with lines lw 2 dt 2 lc rgb '#444444' title 'reference'" : "";
   g << "plot $data using 1:($2-$3):($2+$3) with filledcurves lc rgb '#1f77b4' title 'mean +- SD', "
     << "$data using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'mean (n=" << p.n_stances << ")'"

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
       "chosen foot, normalises them by body weight and stance duration, prints their\n"
       "characteristic points and writes the averaged profile as CSV and PNG (gnuplot).\n"
       "Body mass: --body-mass, else a `body_mass_kg=` header line, else the documented value\n"
-      "for the trials in shared/data/human_grf.",
+      "for the trials of docs/human-grf.md.",
       "hallux-grf-profile"};
   std::vector<std::string> files;
   grf::GrfOptions opt;

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "hallux/walk/walk_options.hpp"
-#include "tick_timing.hpp"
+#include "hallux/walk/tick_timing.hpp"
 
 namespace hallux::tools {
 
@@ -26,7 +26,7 @@ class TraceObserver {
   int print_every_;
   std::ofstream csv_;
   int knee_[2], ankle_[2];
-  TickTiming timing_all_, timing_walk_;
+  walk::TickTiming timing_all_, timing_walk_;
   long long qp_failures_ = 0;
   // the last tick's swing-leg accelerations, to compare with the next state's rates
   long long prev_tick_ = -1;

@@ -42,7 +42,7 @@ struct UsageError {
   std::string message;
 };
 
-double parseNumber(const std::string& option, const std::string& text) {
+double parse_number(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
@@ -53,7 +53,7 @@ double parseNumber(const std::string& option, const std::string& text) {
 
 }  // namespace
 
-int runAddToes(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run_add_toes(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   ToeOptions options;
   std::string in_path, out_path;
   try {
@@ -68,13 +68,13 @@ int runAddToes(const std::vector<std::string>& args, std::ostream& out, std::ost
       if (a == "--in") in_path = v;
       else if (a == "--out") out_path = v;
       else if (a == "--foot") options.feet.push_back(v);
-      else if (a == "--toe-fraction") options.toe_fraction = parseNumber(a, v);
-      else if (a == "--flexion-deg") options.flexion_deg = parseNumber(a, v);
-      else if (a == "--extension-deg") options.extension_deg = parseNumber(a, v);
-      else if (a == "--damping") options.damping = parseNumber(a, v);
+      else if (a == "--toe-fraction") options.toe_fraction = parse_number(a, v);
+      else if (a == "--flexion-deg") options.flexion_deg = parse_number(a, v);
+      else if (a == "--extension-deg") options.extension_deg = parse_number(a, v);
+      else if (a == "--damping") options.damping = parse_number(a, v);
       else if (a == "--robot-name") options.robot_name = v;
-      else if (a == "--effort") options.effort = parseNumber(a, v);
-      else if (a == "--velocity") options.velocity = parseNumber(a, v);
+      else if (a == "--effort") options.effort = parse_number(a, v);
+      else if (a == "--velocity") options.velocity = parse_number(a, v);
       else throw UsageError{"unknown option \"" + a + "\""};
     }
     if (in_path.empty() || out_path.empty()) throw UsageError{"both --in and --out are required"};
@@ -89,7 +89,7 @@ int runAddToes(const std::vector<std::string>& args, std::ostream& out, std::ost
 
   try {
     std::vector<FootReport> reports;
-    const std::string text = addToesToFile(in_path, options, &reports);
+    const std::string text = add_toes_to_file(in_path, options, &reports);
     std::ofstream file(out_path, std::ios::binary);
     if (!(file << text) || !file.flush()) {
       throw ToeError("cannot write output '" + out_path + "': check that its folder exists and is writable");

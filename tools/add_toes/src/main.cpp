@@ -6,6 +6,6 @@
 #include "hallux/toes/cli.hpp"
 
 int main(int argc, char** argv) {
-  return hallux::toes::runAddToes(std::vector<std::string>(argv + 1, argv + argc), std::cout,
+  return hallux::toes::run_add_toes(std::vector<std::string>(argv + 1, argv + argc), std::cout,
                                   std::cerr);
 }

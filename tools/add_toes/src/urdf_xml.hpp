@@ -9,29 +9,29 @@ namespace hallux::toes::xml {
 
 // %.12g: far below every tolerance that matters (1e-12 relative) yet
 // readable; "-0" is written as "0".
-std::string formatNumber(double value);
-std::string formatVector(const Eigen::Vector3d& v);
+std::string format_number(double value);
+std::string format_vector(const Eigen::Vector3d& v);
 
 // "x y z"; throws ToeError naming `what` if it is not three numbers.
-Eigen::Vector3d parseVector(const char* text, const std::string& what);
+Eigen::Vector3d parse_vector(const char* text, const std::string& what);
 // A number attribute; throws ToeError naming `what` if absent or malformed.
-double numberAttribute(const tinyxml2::XMLElement& el, const char* name, const std::string& what);
+double number_attribute(const tinyxml2::XMLElement& el, const char* name, const std::string& what);
 
 // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z.
-Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy);
+Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy);
 
 struct Origin {
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
 };
 // The <origin> child of `el` (URDF default: identity when absent).
-Origin readOrigin(const tinyxml2::XMLElement& el, const std::string& what);
+Origin read_origin(const tinyxml2::XMLElement& el, const std::string& what);
 // Sets the <origin> child's xyz (creating it, rpy "0 0 0", if absent).
-void writeOriginXyz(tinyxml2::XMLElement& el, const Eigen::Vector3d& xyz);
+void write_origin_xyz(tinyxml2::XMLElement& el, const Eigen::Vector3d& xyz);
 
-tinyxml2::XMLElement* findNamedChild(tinyxml2::XMLElement& parent, const char* tag,
+tinyxml2::XMLElement* find_named_child(tinyxml2::XMLElement& parent, const char* tag,
                                      const std::string& name);
 // The <geometry><shape> grandchild of `el`, or nullptr.
-tinyxml2::XMLElement* geometryShape(tinyxml2::XMLElement& el, const char* shape);
+tinyxml2::XMLElement* geometry_shape(tinyxml2::XMLElement& el, const char* shape);
 
 }  // namespace hallux::toes::xml

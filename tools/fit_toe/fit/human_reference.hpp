@@ -1,7 +1,7 @@
 #pragma once
 // The human profile to fit: the average of every stance in the given GRF
 // files (hallux_grf), or the built-in normal-walking reference when no file
-// is given (grf/reference.cpp: shared/data/human_grf/CHARACTERISTICS.md 1a).
+// is given (grf/reference.cpp: docs/human-grf.md, typical walking at 1.0-1.5 m/s).
 #include <string>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 // The characteristic points of a walking stance, picked exactly as in
-// CHARACTERISTICS.md section 1 so our numbers compare with the documented ones:
+// docs/human-grf.md so our numbers compare with the documented ones:
 // F1 = max vertical in 0-50 %, F2 = max in 50-100 %, valley = min between them,
 // peak braking = min fore-aft in 0-60 %, peak propulsive = max in 40-100 %,
 // crossover = last braking->propulsive sign change between those two peaks.

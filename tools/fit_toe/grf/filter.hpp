@@ -1,6 +1,6 @@
 #pragma once
 // Zero-lag low-pass, as in the documented characteristic-value method
-// (SOURCE.md: "4th-order zero-lag Butterworth, 20 Hz").
+// (docs/human-grf.md: "4th-order zero-lag Butterworth, 20 Hz").
 #include <vector>
 
 namespace hallux::grf {

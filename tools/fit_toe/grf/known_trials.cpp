@@ -17,7 +17,7 @@ struct Subject {
 };
 
 // Schreiber & Moissenet 2019, data/anthropometrics.csv of aaronsfox/zmp-opensim
-// (as listed per file in SOURCE.md section C).
+// (as listed per file in docs/human-grf.md).
 constexpr Subject kSchreiber[] = {
     {"2014001", 67.0}, {"2014007", 65.0}, {"2014014", 92.0}, {"2014015", 67.0},
     {"2014022", 59.8}, {"2015026", 51.5}, {"2015032", 50.8}, {"2015035", 81.5},
@@ -28,7 +28,7 @@ struct PlateFeet {
   Foot plate1, plate2;
 };
 
-// From each trial's <trial>_grf.xml in the same repository (SOURCE.md section C).
+// From each trial's <trial>_grf.xml in the same repository (docs/human-grf.md).
 constexpr Foot L = Foot::left, R = Foot::right;
 constexpr PlateFeet kSchreiberPlates[] = {
     {"2014001_C4_05", L, R}, {"2014001_C5_01", L, R}, {"2014007_C4_04", L, R},

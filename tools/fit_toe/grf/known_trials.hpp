@@ -1,8 +1,8 @@
 #pragma once
-// Facts about the shared human trials that their .mot files do not carry:
+// Facts about the human trials of docs/human-grf.md that their .mot files do not carry:
 // body mass (no header states one) and, for force-plate files, which foot
 // hit which plate.  Values are those documented in
-// shared/data/human_grf/SOURCE.md; the file itself stays the only input.
+// docs/human-grf.md; the file itself stays the only input.
 #include <optional>
 #include <string>
 #include <vector>

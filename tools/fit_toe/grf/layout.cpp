@@ -39,7 +39,7 @@ void require(const Table& t, const std::string& col, const std::string& option) 
 
 }  // namespace
 
-// Known layouts, all checked against the files in shared/data/human_grf:
+// Known layouts, all checked against the files of docs/human-grf.md:
 //  - OpenSim Gait2354 example: ground_force_v* = right foot, 1_ground_force_v* = left
 //    (the example's grf.xml applies them to calcn_r / calcn_l).
 //  - Rajagopal / loaded-walking trials: ground_force_r_v*, ground_force_l_v*.

@@ -8,7 +8,7 @@
 
 namespace hallux::grf {
 
-// g used for BW = m g; 9.81 as in the documented method (SOURCE.md step 6).
+// g used for BW = m g; 9.81 as in the documented method (docs/human-grf.md).
 constexpr double kGravity = 9.81;
 
 // One stance on the fixed grid, hallux frame: x fore-aft (+ = direction of

@@ -7,7 +7,7 @@
 
 namespace hallux::grf {
 
-// Source of every number: shared/data/human_grf/CHARACTERISTICS.md, table 1a
+// Source of every number: docs/human-grf.md, typical walking at 1.0-1.5 m/s
 // ("Typical normal walking, 1.0-1.5 m/s", 25 stances measured from the shared
 // files; means).  The literature rows of section 2 (Perry, Winter: peaks
 // 1.1-1.2 BW, valley 0.75-0.8 BW, shear ~0.2 BW) agree but were not checked

@@ -6,7 +6,7 @@
 namespace hallux::grf {
 
 struct StanceOptions {
-  double threshold_n = 20.0;     // contact when vertical force > this (SOURCE.md method)
+  double threshold_n = 20.0;     // contact when vertical force > this (docs/human-grf.md)
   double min_duration_s = 0.25;  // shorter runs are taps or noise
   double max_duration_s = 2.0;   // longer ones are standing, not walking
 };

@@ -1,7 +1,8 @@
 #pragma once
 // Physical and numerical settings of the simulated world.  Defaults are the
-// values that held Atlas standing in our trials (see ../shared/NOTES-stack.md
-// in the team repo and README.md); each is a command-line option of hallux-plant.
+// values that held Atlas standing and walking in this simulator
+// (docs/RESULTS.md); each is a command-line option of hallux-plant
+// (plant_cli.hpp).
 
 #include <string>
 
@@ -32,40 +33,30 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;              // URDF
   double gravity = 9.81;               // m/s^2
-  // s, fixed-step semi-explicit Euler; 0 = automatic: a third of a tick
-  // (0.33 ms) with the implicit toe step below and stiction friction, else
-  // 0.25 ms.  Sweeps of 12 perturbed walks per model (hallux-walk-trace:
-  // gains, toe spring and damper, swing time): 12/12 each at 1/3 ms (toe also
-  // with k 30-3000 and toe damping down to 0.05), with the same contact-force
-  // peaks as at 0.25 ms (flat left foot 1891 / 2656 N at toe-off / heel
-  // strike against 1965 / 2653 N).  At 0.5 ms the flat model still walked
-  // 12/12 but its peaks grew to 3427 / 4129 N (the impacts are not
-  // resolved), and a toe-model touchdown diverged and its standing feet
-  // chattered at two steps' period (see implicit_contact).  Shortened if need
-  // be to divide the tick, so each tick ends on its boundary.
+  // s, fixed-step semi-explicit Euler; 0 = automatic: a third of a tick with
+  // the implicit toe step and stiction friction, else 0.25 ms.  A third of a
+  // tick is the longest step at which the impacts are resolved (the same
+  // contact-force peaks as at 0.25 ms; at 0.5 ms they grew 1.7x and a toe
+  // touchdown diverged: docs/RESULTS.md).  Shortened if need be to divide
+  // the tick, so each tick ends on its boundary.
   double integrator_step = 0.0;
   // Step the toe joints' velocity-dependent forces linearly implicitly
-  // (Plant::implicit_damping_correction): the toe damper, the limit stop and the
-  // toe-link contact's damping (Hunt-Crossley normal term, stiction damper or
-  // Stribeck slope).  The toe link is light (I ~ 5.5e-4 kg m^2 about its
-  // axis) and its loaded contact's damping, ~1.5 c f_H per sphere a few cm
-  // from the axis, passes explicit Euler's limit (d h / I < 2) at toe-off
-  // loads: stepped explicitly the toe-link force alternated 0 / 4-8 kN tick
-  // by tick and walks diverged; implicitly the plant's toe-off forces follow
-  // the controller's to a few per cent (hallux-walk-trace).
+  // (Plant::implicit_damping_correction): the toe damper, the limit stop and
+  // the toe-link contact's damping.  The 0.3 kg toe link's loaded contact
+  // damping passes explicit Euler's limit (d h / I < 2) at toe-off loads:
+  // stepped explicitly its force alternated 0 / 4-8 kN tick by tick.
   bool implicit_toe = true;
   // Step the feet's contact damping (Hunt-Crossley normal term, stiction
   // damper) linearly implicitly too, as one 6x6 spatial damping per foot
-  // body (stiction contact only).  Off: at the default step the explicit
-  // contact walks (12 of 12 perturbed walks per model) and the implicit one
-  // costs ~46 us a tick.  What it buys: at 0.5 ms the toe model's standing
-  // feet stop chattering in roll and yaw and a landing foot no longer
-  // diverges (3 kN to 1.6 MN in 4 ms explicitly), but 1 of 12 toe walks still
-  // fell there (the loaded toe link's contact stiffness stays explicit).
+  // body (stiction contact only).  Off: the explicit contact is stable at
+  // the default step and this costs ~46 us a tick; it keeps the feet from
+  // chattering at 0.5 ms.
   bool implicit_contact = false;
   double tick = 1e-3;                  // s, one control tick
-  double toe_stiffness = 300.0;        // N m/rad; a guess until hallux-fit-toe fits it
-  double toe_damping = 0.5;            // N m s/rad; a guess
+  // The toe springs, tau = -k q - b qd, published in ROBOT_STATE (the
+  // controller plans with them).
+  double toe_stiffness = 300.0;        // N m/rad (a guess)
+  double toe_damping = 0.5;            // N m s/rad (a guess)
   double limit_stiffness = 2000.0;     // N m/rad, joint-limit stop
   double limit_dissipation = 1.0;      // s/rad, joint-limit stop (Hunt-Crossley)
   bool joint_damping_from_urdf = true; // viscous damping of the URDF <dynamics> tags

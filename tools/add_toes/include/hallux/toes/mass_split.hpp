@@ -31,7 +31,7 @@ struct MassSplit {
 };
 
 // The heel must keep at least this fraction of the foot's RMS mass spread
-// along every direction (see splitMass).  A uniform heel of 75 % of the foot's
+// along every direction (see split_mass).  A uniform heel of 75 % of the foot's
 // length would keep 0.75 along x and 1.0 across, so 0.5 only rejects heels
 // whose mass would be squeezed towards a plane or a line.
 inline constexpr double kMinHeelSpread = 0.5;
@@ -40,15 +40,15 @@ inline constexpr double kMinHeelSpread = 0.5;
 // I = tr(S) E - S; S is what must stay positive semi-definite for the
 // inertia to belong to a real mass distribution (that is the triangle
 // inequalities plus positivity).
-Eigen::Matrix3d secondMoment(const Eigen::Matrix3d& inertia);
-Eigen::Matrix3d inertiaFromSecondMoment(const Eigen::Matrix3d& second_moment);
+Eigen::Matrix3d second_moment(const Eigen::Matrix3d& inertia);
+Eigen::Matrix3d inertia_from_second_moment(const Eigen::Matrix3d& second_moment);
 
 // True if `inertia` is symmetric and realisable by a non-negative mass
 // distribution, i.e. positive definite with the triangle inequalities.
-bool isPhysicalInertia(const Eigen::Matrix3d& inertia, double tolerance = 1e-12);
+bool is_physical_inertia(const Eigen::Matrix3d& inertia, double tolerance = 1e-12);
 
 // Solid box inertia about its centre, box axes.
-Eigen::Matrix3d solidBoxInertia(double mass, const Eigen::Vector3d& size);
+Eigen::Matrix3d solid_box_inertia(double mass, const Eigen::Vector3d& size);
 
 // Two bodies as one (same frame).
 RigidInertia combine(const RigidInertia& a, const RigidInertia& b);
@@ -70,7 +70,7 @@ RigidInertia combine(const RigidInertia& a, const RigidInertia& b);
 //     value that satisfies it, rounded down to whole grams.  Shrinking only the
 //     toe's own inertia cannot help when, as for Atlas v3, the parallel-axis
 //     terms of a 25 % toe alone exceed the foot's pitch inertia.
-MassSplit splitMass(const RigidInertia& foot, const AlignedBox& sole, double split_x,
+MassSplit split_mass(const RigidInertia& foot, const AlignedBox& sole, double split_x,
                     double min_heel_spread = kMinHeelSpread);
 
 }  // namespace hallux::toes

@@ -42,7 +42,7 @@ struct ToeNames {
   std::string link;
   std::string joint;
 };
-ToeNames toeNamesFor(const std::string& foot);
+ToeNames toe_names_for(const std::string& foot);
 
 struct FootReport {
   std::string foot;
@@ -59,16 +59,16 @@ struct FootReport {
 void validate(const ToeOptions& options);
 
 // Links of `doc` that have a <collision name="sole"> with a box.
-std::vector<std::string> linksWithSoleBox(const tinyxml2::XMLDocument& doc);
+std::vector<std::string> links_with_sole_box(const tinyxml2::XMLDocument& doc);
 
 // Edits `doc` in place; throws ToeError (doc then partially edited).
-std::vector<FootReport> addToes(tinyxml2::XMLDocument& doc, const ToeOptions& options);
+std::vector<FootReport> add_toes(tinyxml2::XMLDocument& doc, const ToeOptions& options);
 
 // The URDF text as the tool writes it (two-space indentation).
-std::string printUrdf(const tinyxml2::XMLDocument& doc);
+std::string print_urdf(const tinyxml2::XMLDocument& doc);
 
 // Reads `in_path`, adds toes, returns the output text; throws ToeError.
-std::string addToesToFile(const std::string& in_path, const ToeOptions& options,
+std::string add_toes_to_file(const std::string& in_path, const ToeOptions& options,
                           std::vector<FootReport>* reports = nullptr);
 
 }  // namespace hallux::toes

@@ -7,7 +7,7 @@
 
 #include "hallux/controller/walking_controller.hpp"
 
-namespace hallux::tools {
+namespace hallux::walk {
 
 class TickTiming {
  public:
@@ -37,4 +37,4 @@ class TickTiming {
   std::vector<double> part_[kParts];
 };
 
-}  // namespace hallux::tools
+}  // namespace hallux::walk

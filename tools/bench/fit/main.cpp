@@ -1,5 +1,5 @@
-// hallux-bench-fit: wall time of one toe-spring fit (issue 6's target: <= 10
-// minutes on the 2-core machine).  Prints figures; asserts nothing.
+// hallux-bench-fit: wall time of one toe-spring fit.  Prints figures;
+// asserts nothing.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>

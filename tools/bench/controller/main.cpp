@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-#include "../walk_trace/tick_timing.hpp"
+#include "hallux/walk/tick_timing.hpp"
 #include "hallux/walk/walk_cli.hpp"
 #include "hallux/walk/walk_runner.hpp"
 
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       cli.gait.insert(cli.gait.begin(), {"steps=0", "closing_step=false"});
     }
     if (walk::finish_walk_options(cli)) return 0;
-    tools::TickTiming timing;
+    walk::TickTiming timing;
     cli.options.observers.push_back([&timing](const walk::TickView& v) { timing.add(v.controller); });
     const walk::WalkResult r = walk::run_walk(cli.options);
     std::printf("hallux-bench-controller: %s model, %s, %s: %s\n", cli.options.model.c_str(),
