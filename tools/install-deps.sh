@@ -16,8 +16,11 @@ packages=(
   libgtest-dev     # the ctest suite
   libalglib-dev    # reference QP solver in the QP benchmark
   libassimp-dev    # Atlas meshes in the renderer
+  nlohmann-json3-dev  # hallux-view's page data
   # running: private network namespaces, lcm-spy's jar, plots, video, meshes
   iproute2 util-linux liblcm-java default-jdk-headless gnuplot-nox ffmpeg dart-doc
+  # hallux-view: three.js inlined in its page; the page's browser test
+  libjs-three chromium chromium-driver python3-selenium python3-pil
 )
 
 if [[ $(id -u) -ne 0 ]]; then
