@@ -74,6 +74,8 @@ class Checks:
 def browser(user_dir):
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.remote.remote_connection import RemoteConnection
+    RemoteConnection.set_timeout(60)  # no driver command may hang (its default waits forever)
     o = webdriver.ChromeOptions()
     o.binary_location = shutil.which('chromium')
     # As root Chromium needs --no-sandbox; the network switches keep it from
@@ -178,11 +180,15 @@ def main():
                  'slider moved the toe robot: pelvis %s -> %s' % (before, after))
         slider.send_keys(Keys.END)
         wait_for(d, view + 'time() >= %r' % (t1 - 1e-6), 10, 'End on the slider did not go to the end')
+        # The final state is the plant one tick after the last logged state:
+        # they differ by one tick's motion (< 1 mm at walking speed), a wrong
+        # frame (10 ms: ~5 mm) or the other robot (cm) by more.
         for i, model in enumerate(('toe', 'flat')):
             want = final_pelvis(finals[model])
             got = d.execute_script(view + 'pelvis(%d)' % i)
             err = max(abs(a - b) for a, b in zip(got, want))
-            c.expect(err < 1e-4, '%s pelvis at the slider end %s = final state %s' % (model, got, want))
+            c.expect(err < 2e-3, '%s pelvis at the slider end %s is the final state %s (%.2f mm)' % (
+                model, got, want, 1e3 * err))
         c.expect(d.execute_script(view + 'pelvis(0)[0]') - before[0] > 0.05,
                  'the toe robot walked forward between the slider ends')
 
@@ -203,12 +209,38 @@ def main():
         d.execute_script(view + 'setTime(0)')
         d.find_element(By.ID, 'next-strike').click()
         c.expect(strikes and abs(d.execute_script(view + 'time()') - strikes[0]) < 1e-9, 'next heel strike')
+        shown = [d.execute_script(view + 'frameTime(%d)' % i) for i in (0, 1)]
+        c.expect(strikes and strikes[0] in shown, 'a robot shows its heel-strike state itself: %s' % shown)
+        d.execute_script(view + 'setTime(arguments[0])', t1)
+        d.find_element(By.ID, 'prev-strike').click()
+        c.expect(strikes and abs(d.execute_script(view + 'time()') - strikes[-1]) < 1e-9, 'previous heel strike')
 
-        # Play for a moment, then the other layout.
+        # The renderer's views, and orbiting with the mouse, change the picture.
+        d.execute_script(view + 'setTime(1.5)')
+        side = image_stats(canvas.screenshot_as_png)[0]
+        d.find_element(By.CSS_SELECTOR, 'button[data-view="front"]').click()
+        front = image_stats(canvas.screenshot_as_png)[0]
+        c.expect(changed_fraction(side, front) > 0.01, 'front view differs from the side view')
+        ActionChains(d).move_to_element(canvas).click_and_hold().move_by_offset(120, 40).release().perform()
+        orbited_png = canvas.screenshot_as_png
+        with open(os.path.join(args.out, 'scene-orbited.png'), 'wb') as f:
+            f.write(orbited_png)
+        c.expect(changed_fraction(front, image_stats(orbited_png)[0]) > 0.01, 'a mouse drag orbits the camera')
+
+        # Play for a moment, then pause.  At 0.1x a frame moves the clock by
+        # at most 20 ms (the page's 0.2 s cap), so the end is 145 frames
+        # away: the pause comes long before however slowly the browser draws
+        # (software WebGL on a loaded machine: 2 frames/s; the test's
+        # commands then wait for frames too, ~60 of them seen).
+        from selenium.webdriver.support.ui import Select
+        Select(d.find_element(By.ID, 'speed')).select_by_value('0.1')
+        d.execute_script(view + 'setTime(0)')
         d.find_element(By.ID, 'play').click()
-        wait_for(d, view + 'time() > %r' % (strikes[0] + 0.05 if strikes else 0.05), 20, 'playing did not advance')
+        wait_for(d, view + 'time() > 0.1', 60, 'playing did not advance')
         d.find_element(By.ID, 'play').click()
         c.expect(d.execute_script(view + 'playing()') is False, 'pause')
+        t_paused = d.execute_script(view + 'time()')
+        c.expect(0.1 < t_paused < t1, 'paused during the walk, at %.3f s' % t_paused)
         layout = d.execute_script(view + 'layout()')
         d.find_element(By.ID, 'layout').click()
         c.expect(d.execute_script(view + 'layout()') != layout, 'layout switch (%s -> %s)' % (
@@ -224,12 +256,14 @@ def main():
         # Nothing logged as an error, nothing fetched from outside the file.
         severe = [e['message'] for e in d.get_log('browser') if e['level'] == 'SEVERE']
         c.expect(not severe, 'no console errors: %s' % severe)
+        # (chrome:// and the like are the browser's own start page.)
+        local = ('file', 'data', 'blob', 'about', 'chrome', 'chrome-extension', 'devtools')
         fetched = []
         for e in d.get_log('performance'):
             m = json.loads(e['message'])['message']
             if m.get('method') == 'Network.requestWillBeSent':
                 url = m['params']['request']['url']
-                if not url.startswith(('file:', 'data:', 'blob:')):
+                if url.split(':', 1)[0] not in local:
                     fetched.append(url)
         c.expect(not fetched, 'the page fetched nothing: %s' % fetched)
     finally:

@@ -5,6 +5,7 @@
 #include <glib.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -111,6 +112,22 @@ TEST(Page, FramesAreExactLoggedStatesAtTheRate) {
     EXPECT_NEAR(poses[i * links * 7], 0.3 * t[i], 1e-6);
     EXPECT_NEAR(poses[i * links * 7 + 6], 1.0, 1e-6);  // quaternion w: upright
   }
+}
+
+TEST(Page, GaitEventsAreFramesToo) {
+  SyntheticLog spec;
+  spec.lift = 0.3037;  // off the 10 ms grid: toe-off at 0.304 (the first state off the ground)
+  spec.land = 0.6053;  // heel strike at 0.606
+  const Page p = write_page("events", {{"flat", flat_log("events", spec), "--flat"}});
+  const json& r = p.data.at("robots").at(0);
+  const auto t = blob<double>(r.at("frames").at("t"));
+  ASSERT_EQ(t.size(), 123u);  // the grid's 121 and the two events
+  const double strike = r.at("heel_strikes").at(0).at(0), toe_off = r.at("toe_offs").at(0).at(0);
+  EXPECT_NEAR(strike, 0.606, 1e-9);
+  EXPECT_NEAR(toe_off, 0.304, 1e-9);
+  EXPECT_NE(std::find(t.begin(), t.end(), strike), t.end());
+  EXPECT_NE(std::find(t.begin(), t.end(), toe_off), t.end());
+  EXPECT_TRUE(std::is_sorted(t.begin(), t.end()));
 }
 
 TEST(Page, OverlaysKneeStatesAndPlanFollowTheLog) {

@@ -90,7 +90,7 @@ void add_events(const walk_report::WalkSeries& series, double contact_hold, Walk
   for (int side = 0; side < 2; ++side) {
     const auto events = walk_report::contact_events(series, side, contact_hold);
     for (const auto& e : events)
-      (e.edge == walk_report::ContactEdge::HeelStrike ? t.heel_strikes : t.toe_offs).push_back({e.t, side});
+      (e.edge == walk_report::ContactEdge::HeelStrike ? t.heel_strikes : t.toe_offs).push_back({e.t, side, e.index});
     if (side == 0)
       for (const auto& st : walk_report::complete_stances(events))
         t.left_stances.emplace_back(series.samples[st.begin].t, series.samples[st.end].t);
@@ -135,7 +135,11 @@ WalkTrack make_track(const std::string& label, const run_log::RunLog& run, const
 
   std::vector<double> times;
   for (const robot_state_t& s : run.states) times.push_back(static_cast<double>(s.utime) * 1e-6);
-  const std::vector<std::size_t> frames = select_frames(times, options.rate_hz);
+  std::vector<std::size_t> frames = select_frames(times, options.rate_hz);
+  for (const auto* events : {&t.heel_strikes, &t.toe_offs})
+    for (const GaitEvent& e : *events) frames.push_back(e.state);
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
 
   render::StatePoser poser(model);
   std::vector<Eigen::Isometry3d> poses;

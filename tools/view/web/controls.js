@@ -65,7 +65,9 @@ hallux.controls = (function () {
     const slider = $('slider');
     slider.min = doc.t0;
     slider.max = doc.t1;
-    slider.step = 1 / doc.rate_hz;
+    // Any value: a grid step would keep the slider off a last frame that is
+    // not on it (e.g. 2.999 s); the arrow keys step frames instead.
+    slider.step = 'any';
     slider.value = doc.t0;
     slider.addEventListener('input', function () { player.seek(parseFloat(slider.value)); });
     $('play').addEventListener('click', player.toggle);

@@ -14,7 +14,9 @@ hallux.player = (function () {
     function tick(now) {
       if (!playing) return;
       if (last !== null) {
-        const next = t + (now - last) / 1000 * speed;
+        // At most 0.2 s of wall time per frame: where drawing is slow
+        // (software WebGL) the replay slows down instead of jumping.
+        const next = t + Math.min(0.2, (now - last) / 1000) * speed;
         if (next >= doc.t1) {
           playing = false;
           set(doc.t1);

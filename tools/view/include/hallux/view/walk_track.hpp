@@ -33,7 +33,8 @@ inline constexpr int kFloats = 36;
 
 struct GaitEvent {
   double t = 0;
-  int side = 0;  // 0 left, 1 right
+  int side = 0;           // 0 left, 1 right
+  std::size_t state = 0;  // index of the logged state (always also a frame)
 };
 
 struct WalkTrack {
@@ -42,7 +43,9 @@ struct WalkTrack {
   double body_weight_n = 0;  // model mass x g, the plots' BW
   render::FootOutline foot;  // for the planned footholds' outlines
 
-  // Frames.  poses: per frame, per drawn link (RobotGeometry::links order),
+  // Frames: the rate's grid (frame_selection) and every gait event's state,
+  // so a jump to a heel strike shows that very state.  poses: per frame, per
+  // drawn link (RobotGeometry::links order),
   // position x y z and quaternion x y z w (three.js order), world.
   std::vector<double> frame_t;  // exact log times, s
   std::vector<float> poses;
