@@ -79,11 +79,13 @@ def browser(user_dir):
     o = webdriver.ChromeOptions()
     o.binary_location = shutil.which('chromium')
     # As root Chromium needs --no-sandbox; the network switches keep it from
-    # waiting on a closed network; SwiftShader gives WebGL without a GPU.
+    # waiting on a closed network; SwiftShader gives WebGL without a GPU; a
+    # container's small /dev/shm must not crash it.
     for a in ('--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
               '--disable-background-networking', '--disable-component-update', '--disable-sync',
-              '--disable-default-apps', '--disable-extensions', '--use-angle=swiftshader',
-              '--enable-unsafe-swiftshader', '--window-size=1280,1000', '--user-data-dir=' + user_dir):
+              '--disable-default-apps', '--disable-extensions', '--disable-dev-shm-usage',
+              '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1280,1000',
+              '--user-data-dir=' + user_dir):
         o.add_argument(a)
     o.set_capability('goog:loggingPrefs', {'browser': 'ALL', 'performance': 'ALL'})
     d = webdriver.Chrome(service=Service(shutil.which('chromedriver')), options=o)

@@ -107,6 +107,12 @@ TEST(ViewErrors, MissingLogThreeJsAndBadFlags) {
   expect_one_line_error(twice, out, "two logs are labelled 'flat'");
 }
 
+TEST(ViewErrors, BadFlagsExitTwo) {
+  EXPECT_EQ(run("").code, 2);  // --out is required
+  EXPECT_EQ(run("--out x.html --rate 0").code, 2);
+  EXPECT_EQ(run("--help").code, 0);
+}
+
 TEST(ViewErrors, AGoodRunSaysWhatItWrote) {
   SyntheticLog spec;
   spec.seconds = 0.2;

@@ -38,6 +38,7 @@ add_library(hallux_view STATIC
   src/page_data.cpp
   src/web_assets.cpp
   src/html_page.cpp
+  src/pending_file.cpp
   src/view_app.cpp
   ${web_cpp})
 target_include_directories(hallux_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

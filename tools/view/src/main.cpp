@@ -49,7 +49,11 @@ int main(int argc, char** argv) {
   app.footer(
       "At least one walk.  Open the file in a browser (file:// works; nothing is fetched).  Exit code 0 on "
       "success, 1 on bad input (one line naming it), 2 on bad flags.");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help is a ParseError too
+  }
   try {
     o.meshes = hallux::render::parse_mesh_mode(meshes);
     if (!toe.empty()) o.runs.push_back({"toe", toe, "--toe"});

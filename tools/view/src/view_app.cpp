@@ -1,7 +1,5 @@
 #include "hallux/view/view_app.hpp"
 
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +15,7 @@
 #include "hallux/view/html_page.hpp"
 #include "hallux/view/human_band.hpp"
 #include "hallux/view/page_data.hpp"
+#include "hallux/view/pending_file.hpp"
 #include "hallux/view/view_error.hpp"
 
 namespace hallux::view {
@@ -29,44 +28,6 @@ std::string mb(std::size_t bytes) {
   std::snprintf(s, sizeof s, "%.2f MB", static_cast<double>(bytes) / 1e6);
   return s;
 }
-
-// The output is written to a temporary file beside it and renamed when
-// complete, so a failed run never leaves half a page.  Opening it first
-// finds an unwritable path before any work is done.
-class PendingFile {
- public:
-  explicit PendingFile(const std::string& path)
-      : path_(path), tmp_(path + ".tmp" + std::to_string(::getpid())) {
-    if (path.empty()) throw ViewError("--out: no output file given; pass --out FILE.html");
-    std::error_code ec;
-    if (fs::is_directory(path, ec))
-      throw ViewError("--out '" + path + "' is a directory; give a file name, e.g. " +
-                      (fs::path(path) / "walks.html").string());
-    out_.open(tmp_, std::ios::binary | std::ios::trunc);
-    if (!out_)
-      throw ViewError("cannot write --out '" + path + "' (" + std::strerror(errno) +
-                      "); give a path in an existing, writable directory");
-  }
-  ~PendingFile() {
-    if (!done_) {
-      out_.close();
-      std::remove(tmp_.c_str());
-    }
-  }
-  void commit(const std::string& text) {
-    out_ << text;
-    out_.close();
-    if (!out_) throw ViewError("writing '" + tmp_ + "' failed (disk full?)");
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-      throw ViewError("cannot rename '" + tmp_ + "' to '" + path_ + "': " + std::strerror(errno));
-    done_ = true;
-  }
-
- private:
-  std::string path_, tmp_;
-  std::ofstream out_;
-  bool done_ = false;
-};
 
 std::string find_urdf(const RunInput& in, const robot_state_t& s, const ViewOptions& o) {
   const auto given = o.models.find(in.label);
