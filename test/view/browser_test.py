@@ -206,6 +206,9 @@ def main():
         t_step = d.execute_script(view + 'time()')
         c.expect(abs(t_step - (1.0 + 1.0 / rate)) < 1e-6, 'one frame on from 1.0 s: %.4f s' % t_step)
         c.expect(abs(d.execute_script(view + 'frameTime(0)') - t_step) < 1e-9, 'the frame shown is the exact log time')
+        d.execute_script(view + 'setTime(1.015)')  # between frames: 1.01 is shown
+        d.find_element(By.ID, 'step-back').click()
+        c.expect(abs(d.execute_script(view + 'time()') - 1.0) < 1e-6, 'one frame back from 1.015 s shows 1.00 s')
         strikes = d.execute_script(view + 'strikes')
         c.expect(len(strikes) >= 2, 'heel strikes found: %s' % strikes)
         d.execute_script(view + 'setTime(0)')

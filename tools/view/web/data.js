@@ -52,19 +52,18 @@ hallux.data = (function () {
   // The frame a robot shows at time t: its last frame at or before t.
   function frameAt(r, t) { return hallux.lastAtOrBefore(r.frames.t, t); }
 
-  // The next (dir > 0) or previous frame time of any robot from t, or t.
+  // The time of the nearest frame change of any robot after (dir > 0) or
+  // before the frames shown at t; t itself when there is none.
   function stepFrame(doc, t, dir) {
-    let best = t;
+    let best = null;
     for (const r of doc.robots) {
-      const ft = r.frames.t, n = r.frames.count;
-      const i = hallux.lastAtOrBefore(ft, t);
-      let c;
-      if (dir > 0) c = ft[i] > t + 1e-9 ? ft[i] : (i + 1 < n ? ft[i + 1] : t);
-      else c = ft[i] < t - 1e-9 ? ft[i] : (i > 0 ? ft[i - 1] : t);
-      if (c === t) continue;
-      if (best === t || (dir > 0 ? c < best : c > best)) best = c;
+      const ft = r.frames.t, n = r.frames.count, i = hallux.lastAtOrBefore(ft, t);
+      const shown = ft[i] <= t + 1e-9;  // false while t is before the robot's first frame
+      const c = dir > 0 ? (shown ? (i + 1 < n ? ft[i + 1] : null) : ft[i]) : (shown && i > 0 ? ft[i - 1] : null);
+      if (c === null) continue;
+      if (best === null || (dir > 0 ? c < best : c > best)) best = c;
     }
-    return best;
+    return best === null ? t : best;
   }
 
   return { load: load, frameAt: frameAt, stepFrame: stepFrame };
