@@ -96,8 +96,8 @@ hallux.controls = (function () {
     });
     showLayout();
     document.addEventListener('keydown', function (e) {
-      if (e.target && (e.target.tagName === 'SELECT' || e.target.tagName === 'INPUT' && e.target.type !== 'range'))
-        return;
+      const t = e.target;  // typing in a field is not a shortcut (the slider's keys are)
+      if (t && (t.tagName === 'SELECT' || (t.tagName === 'INPUT' && t.type !== 'range'))) return;
       const keys = { ' ': player.toggle, ArrowLeft: function () { player.step(-1); },
                      ArrowRight: function () { player.step(1); }, PageUp: function () { player.strike(-1); },
                      PageDown: function () { player.strike(1); } };
@@ -120,7 +120,10 @@ hallux.controls = (function () {
       viewports.forEach(function (vp) {
         vp.robots.forEach(function (r, k) {
           const i = scene.robots.indexOf(r), f = r.frame, ks = r.data.frames.knee_state;
-          const knee = function (side) { const s = ks[2 * f + side]; return s >= 0 ? doc.knee_states[s] : '-'; };
+          const knee = function (side) {
+            const s = ks[2 * f + side];
+            return s >= 0 ? doc.knee_states[s] : '-';
+          };
           const text = r.data.label + '   log t = ' + r.data.frames.t[f].toFixed(3) + ' s\n' +
                        'knee L ' + knee(0) + ', R ' + knee(1);
           captions.appendChild(hallux.el('div', {

@@ -59,7 +59,8 @@ hallux.data = (function () {
     for (const r of doc.robots) {
       const ft = r.frames.t, n = r.frames.count, i = hallux.lastAtOrBefore(ft, t);
       const shown = ft[i] <= t + 1e-9;  // false while t is before the robot's first frame
-      const c = dir > 0 ? (shown ? (i + 1 < n ? ft[i + 1] : null) : ft[i]) : (shown && i > 0 ? ft[i - 1] : null);
+      const c = dir > 0 ? (shown ? (i + 1 < n ? ft[i + 1] : null) : ft[i])
+                        : (shown && i > 0 ? ft[i - 1] : null);
       if (c === null) continue;
       if (best === null || (dir > 0 ? c < best : c > best)) best = c;
     }

@@ -112,7 +112,8 @@ hallux.plots = (function () {
       }
       c.save();
       c.beginPath();
-      c.rect(kMargin.left, kMargin.top, p.width - kMargin.left - kMargin.right, p.height - kMargin.top - kMargin.bottom);
+      c.rect(kMargin.left, kMargin.top, p.width - kMargin.left - kMargin.right,
+             p.height - kMargin.top - kMargin.bottom);
       c.clip();
       if (p.spec.human) drawHuman(c, p);
       doc.robots.forEach(function (r, i) {

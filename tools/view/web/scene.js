@@ -37,7 +37,8 @@ hallux.scene = (function () {
     texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
     texture.repeat.set(2 * n, 2 * n);
     texture.anisotropy = anisotropy;
-    const plane = new THREE.Mesh(new THREE.PlaneBufferGeometry(n, n), new THREE.MeshLambertMaterial({ map: texture }));
+    const plane = new THREE.Mesh(new THREE.PlaneBufferGeometry(n, n),
+                                 new THREE.MeshLambertMaterial({ map: texture }));
     plane.position.set(cx, 0, 0);
     plane.receiveShadow = true;
     return plane;
