@@ -9,9 +9,13 @@ add_library(hallux_walk_report STATIC
   src/series_csv.cpp
   src/report_tables.cpp
   src/walk_plots.cpp
-  src/walk_report.cpp)
+  src/walk_report.cpp
+  src/stance_metrics.cpp
+  src/gnuplot_draw.cpp
+  src/stance_plots.cpp
+  src/stance_tables.cpp)
 target_include_directories(hallux_walk_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hallux_walk_report PUBLIC hallux_run_log)
+target_link_libraries(hallux_walk_report PUBLIC hallux_run_log hallux_grf)
 hallux_warnings(hallux_walk_report)
 
 add_executable(hallux-walk-report src/main.cpp)

@@ -81,8 +81,8 @@ void add_series(const walk_report::WalkSeries& series, double weight, WalkTrack&
     t.series_t.push_back(a.t);
     t.knee_left.push_back(static_cast<float>(a.knee[0]));
     t.com_z.push_back(static_cast<float>(a.com[2]));
-    t.grf_x_bw.push_back(static_cast<float>(a.grf_left[0] / weight));
-    t.grf_z_bw.push_back(static_cast<float>(a.grf_left[1] / weight));
+    t.grf_x_bw.push_back(static_cast<float>(a.grf_x[0] / weight));
+    t.grf_z_bw.push_back(static_cast<float>(a.grf_z[0] / weight));
   }
 }
 

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
                  "last part of each left stance searched for the toe-off GRF peak")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 1.0));
+  app.add_option("--body-mass", o.metrics.stance.body_mass_kg,
+                 "kg, for forces in body weights (default: from the ground force of the standing start)")
+      ->check(CLI::Range(1.0, 1000.0));
   app.add_flag("--no-plots", [&](std::int64_t) { o.plots = false; }, "write the CSVs and the table only");
   app.footer("At least one of --toe and --flat.  Exit code 0 on success, 1 on bad input (the message names it).");
   CLI11_PARSE(app, argc, argv);

@@ -6,6 +6,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include "stance_tables.hpp"
+
 namespace hallux::walk_report {
 namespace {
 
@@ -74,6 +76,33 @@ const std::vector<Row>& rows() {
       {"positive joint work [J]", "positive_work_J", [](const ModelRun& m) { return m.metrics.positive_work; }, 1},
       {"energy per metre [J/m]", "energy_per_m_J_per_m",
        [](const ModelRun& m) { return m.metrics.energy_per_metre; }, 1},
+      {"cost of transport (mechanical)", "cost_of_transport",
+       [](const ModelRun& m) { return m.metrics.cost_of_transport; }, 3},
+      {"clean stances, both feet", "clean_stances",
+       [](const ModelRun& m) { return static_cast<double>(m.metrics.stance.stances.size()); }, 0},
+      {"largest raw vertical force [BW]", "max_raw_vertical_bw",
+       [](const ModelRun& m) { return m.metrics.stance.max_raw_bw; }, 2},
+      {"lift-off load, largest [BW]", "max_liftoff_load_bw",
+       [](const ModelRun& m) { return m.metrics.stance.max_liftoff_load_bw; }, 3},
+      {"mean stance F1 [BW]", "mean_f1_bw", [](const ModelRun& m) { return m.metrics.stance.mean_points.f1.value; },
+       2},
+      {"mean stance valley [BW]", "mean_valley_bw",
+       [](const ModelRun& m) { return m.metrics.stance.mean_points.valley.value; }, 2},
+      {"mean stance F2 [BW]", "mean_f2_bw", [](const ModelRun& m) { return m.metrics.stance.mean_points.f2.value; },
+       2},
+      {"F2, weakest stance [BW]", "min_f2_bw", [](const ModelRun& m) { return m.metrics.stance.min_f2_bw; }, 2},
+      {"mean stance braking peak [BW]", "mean_braking_bw",
+       [](const ModelRun& m) { return m.metrics.stance.mean_points.braking.value; }, 3},
+      {"mean stance propulsion peak [BW]", "mean_propulsive_bw",
+       [](const ModelRun& m) { return m.metrics.stance.mean_points.propulsive.value; }, 3},
+      {"propulsion, weakest stance [BW]", "min_propulsive_bw",
+       [](const ModelRun& m) { return m.metrics.stance.min_propulsive_bw; }, 3},
+      {"mean stance crossover [% stance]", "mean_crossover_pct",
+       [](const ModelRun& m) { return m.metrics.stance.mean_points.crossover_percent; }, 0},
+      {"RMS from people, vertical [BW]", "rms_vertical_bw",
+       [](const ModelRun& m) { return m.metrics.stance.rms_vertical_bw; }, 3},
+      {"RMS from people, fore-aft [BW]", "rms_fore_aft_bw",
+       [](const ModelRun& m) { return m.metrics.stance.rms_fore_aft_bw; }, 3},
   };
   return r;
 }
@@ -112,6 +141,7 @@ void per_step_sections(std::ostream& md, const ModelRun& r) {
          << fixed(g.fz, 1) << " |\n";
     md << '\n';
   }
+  write_stance_section(md, r);
   md << "Work counted over " << r.series.actuated_joints.size() << " actuated joints ("
      << (r.series.actuated_from_command ? "those JOINT_COMMAND names" : "no JOINT_COMMAND: every joint but *_toe")
      << "); " << r.series.commands_matched << " of " << r.series.samples.size() << " ticks have a JOINT_COMMAND, "
@@ -170,8 +200,8 @@ void write_report_md(const std::string& path, const std::vector<ModelRun>& runs,
         "left toe-off or the end of the analysed part, if earlier).  The first peak of a step is the swing's "
         "knee bend; this one is the leading leg's bend under load (paper, Sec. V).  Mean and max over the left "
         "heel strikes.\n"
-     << "* **Toe-off GRF peak**: left-foot ground reaction force (sole + toe link, world x forward and z up); "
-        "for each complete left stance (heel strike to toe-off) the maximum of x and of z over its last "
+     << "* **Toe-off GRF peak**: left-foot ground reaction force (sole + toe link, world x forward and z up, "
+        "20 Hz zero-lag low-pass); for each complete left stance (heel strike to toe-off) the maximum of x and of z over its last "
      << fraction << " % of time; the table gives the maximum over the stances.\n"
      << "* **Positive joint work**: sum over actuated joints j of the integral of max(tau_j qd_j, 0) dt "
         "(ROBOT_STATE tau = applied torque), trapezoid rule, over the analysed part; toe springs are passive "
@@ -181,6 +211,7 @@ void write_report_md(const std::string& path, const std::vector<ModelRun>& runs,
         "spring's -k theta - b dtheta/dt, so this reads back the spring the run had (a check that a column is "
         "the run it claims), not an independent measurement.\n"
      << "* Knee states (JOINT_COMMAND knee_state): 0 Straighten, 1 Straight, 2 Collapse, 3 Bent, -1 none.\n";
+  write_stance_definitions(md, options);
   if (std::any_of(runs.begin(), runs.end(), [](const ModelRun& r) { return r.label != "toe" && r.label != "flat"; }))
     md << "* **Further columns** (`--extra LABEL=LOG`): more walks, in the table and the per-step lists but "
           "not in the figures; the label says what differs (tools/main-job's `toe-kK`: the toe model with a "

@@ -1,5 +1,6 @@
 #include "hallux/walk_report/series_csv.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -41,8 +42,12 @@ const std::vector<Column>& columns() {
       {"toe_r", [](const Sample& s) { return number(s.toe[1]); }},
       {"toe_tau_l", [](const Sample& s) { return number(s.toe_tau[0]); }},
       {"toe_tau_r", [](const Sample& s) { return number(s.toe_tau[1]); }},
-      {"grf_l_x", [](const Sample& s) { return number(s.grf_left[0]); }},
-      {"grf_l_z", [](const Sample& s) { return number(s.grf_left[1]); }},
+      {"grf_l_x", [](const Sample& s) { return number(s.grf_x[0]); }},
+      {"grf_l_z", [](const Sample& s) { return number(s.grf_z[0]); }},
+      {"grf_r_x", [](const Sample& s) { return number(s.grf_x[1]); }},
+      {"grf_r_z", [](const Sample& s) { return number(s.grf_z[1]); }},
+      {"cop_l_x", [](const Sample& s) { return std::isnan(s.cop_x[0]) ? "" : number(s.cop_x[0]); }},
+      {"cop_r_x", [](const Sample& s) { return std::isnan(s.cop_x[1]) ? "" : number(s.cop_x[1]); }},
       {"foot_contact_l", [](const Sample& s) { return integer(s.foot_contact[0]); }},
       {"toe_contact_l", [](const Sample& s) { return integer(s.toe_contact[0]); }},
       {"foot_contact_r", [](const Sample& s) { return integer(s.foot_contact[1]); }},

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "grf/filter.hpp"
+
 namespace hallux::walk_report {
 namespace {
 
@@ -81,6 +83,13 @@ WalkMetrics compute_metrics(const WalkSeries& w, const MetricOptions& options) {
   }
   mean_and_max(peaks, m.knee_peak_mean, m.knee_peak_max);
 
+  // Toe-off force on the 20 Hz zero-lag low-passed force, like the gait
+  // lab's characteristic points (raw peaks are in the stance numbers).
+  std::vector<double> fx_raw, fz_raw;
+  for (const Sample& a : s) fx_raw.push_back(a.grf_x[0]), fz_raw.push_back(a.grf_z[0]);
+  const double hz = s.size() > 1 ? static_cast<double>(s.size() - 1) / (s.back().t - s.front().t) : 1000.0;
+  const std::vector<double> fx_f = grf::lowpass_zero_lag(fx_raw, hz, 20.0);
+  const std::vector<double> fz_f = grf::lowpass_zero_lag(fz_raw, hz, 20.0);
   for (const Interval& stance : complete_stances(m.left_events)) {
     if (stance.end > end) continue;
     ToeOffGrf g;
@@ -90,8 +99,8 @@ WalkMetrics compute_metrics(const WalkSeries& w, const MetricOptions& options) {
     bool any = false;
     for (std::size_t i = stance.begin; i < stance.end; ++i) {
       if (s[i].t < t_from) continue;
-      g.fx = any ? std::max(g.fx, s[i].grf_left[0]) : s[i].grf_left[0];
-      g.fz = any ? std::max(g.fz, s[i].grf_left[1]) : s[i].grf_left[1];
+      g.fx = any ? std::max(g.fx, fx_f[i]) : fx_f[i];
+      g.fz = any ? std::max(g.fz, fz_f[i]) : fz_f[i];
       any = true;
     }
     if (!any) continue;  // a stance of a sample or two (only with --contact-hold 0)
@@ -103,6 +112,10 @@ WalkMetrics compute_metrics(const WalkSeries& w, const MetricOptions& options) {
   for (std::size_t i = 1; i < end; ++i)
     m.positive_work += 0.5 * (s[i - 1].positive_power + s[i].positive_power) * (s[i].t - s[i - 1].t);
   if (m.distance >= 0.01) m.energy_per_metre = m.positive_work / m.distance;
+
+  m.stance = stance_summary(w, end, options.stance);
+  if (m.distance >= 0.01 && m.stance.body_weight_n > 0)
+    m.cost_of_transport = m.positive_work / (m.stance.body_weight_n * m.distance);
 
   // The spring the run had, from its own log: least squares of tau = -k theta
   // over both toes (the damper's share averages out over the oscillations).

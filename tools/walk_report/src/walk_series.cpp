@@ -87,8 +87,13 @@ WalkSeries make_series(const run_log::RunLog& run) {
       a.foot_contact[side] = s.foot_contact[side];
       a.toe_contact[side] = s.toe_contact[side];
     }
-    a.grf_left[0] = s.foot_wrench[0][0] + s.toe_wrench[0][0];
-    a.grf_left[1] = s.foot_wrench[0][2] + s.toe_wrench[0][2];
+    for (int side = 0; side < 2; ++side) {
+      a.grf_x[side] = s.foot_wrench[side][0] + s.toe_wrench[side][0];
+      a.grf_z[side] = s.foot_wrench[side][2] + s.toe_wrench[side][2];
+      // Moment about the world origin, ground at z = 0: CoP_x = -m_y / f_z.
+      const double my = s.foot_wrench[side][4] + s.toe_wrench[side][4];
+      if (a.grf_z[side] > 20.0) a.cop_x[side] = -my / a.grf_z[side];
+    }
     for (int j : idx.actuated) a.positive_power += std::max(s.tau[j] * s.qd[j], 0.0);
 
     while (ci < run.commands.size() && run.commands[ci].tick < s.tick) ++ci;

@@ -6,6 +6,7 @@
 
 #include "hallux/walk_report/gait_events.hpp"
 #include "hallux/walk_report/run_outcome.hpp"
+#include "hallux/walk_report/stance_metrics.hpp"
 #include "hallux/walk_report/walk_series.hpp"
 
 namespace hallux::walk_report {
@@ -13,6 +14,7 @@ namespace hallux::walk_report {
 struct MetricOptions {
   double contact_hold = 0.010;     // s a contact change must last (chatter filter)
   double toe_off_fraction = 0.30;  // last part of a stance searched for the toe-off GRF peak
+  StanceOptions stance;
 };
 
 // Second knee-angle peak of one left step: the maximum left knee angle from a
@@ -27,7 +29,8 @@ struct KneePeak {
 };
 
 // Toe-off GRF of one complete left stance: maxima of the left-foot GRF
-// (sole + toe link) x and z over the stance's last toe_off_fraction of time.
+// (sole + toe link, 20 Hz zero-lag low-pass) x and z over the stance's last
+// toe_off_fraction of time.
 struct ToeOffGrf {
   double t_strike = 0.0, t_toe_off = 0.0;
   double fx = 0.0, fz = 0.0;  // N
@@ -58,6 +61,9 @@ struct WalkMetrics {
   // analysed part (trapezoid rule), J; and that per metre of distance.
   double positive_work = 0.0;
   double energy_per_metre = kNaN;  // J/m; NaN when the distance is under 1 cm
+  // Mechanical cost of transport: positive work / (body weight * distance).
+  double cost_of_transport = kNaN;
+  StanceSummary stance;            // gait-lab numbers of both feet's clean stances
   // N m/rad: the toe spring, -tau/theta of the toe joints by least squares
   // over the log; NaN without toes (or toes that never moved).
   double toe_stiffness = kNaN;

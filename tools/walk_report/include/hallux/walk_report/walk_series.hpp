@@ -28,7 +28,11 @@ struct Sample {
   double knee[2] = {0, 0};     // l_leg_kny, r_leg_kny, rad
   double toe[2] = {kNaN, kNaN};      // l_leg_toe, r_leg_toe angle, rad; NaN without toes
   double toe_tau[2] = {kNaN, kNaN};  // their (spring) torque, N m
-  double grf_left[2] = {0, 0};  // x and z of the left foot: sole + toe link, N
+  // Ground force on each foot (sole + toe link), world x (forward) and z, N;
+  // its centre of pressure along x (world, m), NaN while the foot carries
+  // under 20 N.
+  double grf_x[2] = {0, 0}, grf_z[2] = {0, 0};
+  double cop_x[2] = {kNaN, kNaN};
   bool foot_contact[2] = {false, false};
   bool toe_contact[2] = {false, false};
   bool has_command = false;   // a JOINT_COMMAND of this tick is in the log
