@@ -11,6 +11,7 @@ add_library(hallux_controller STATIC
   src/walking_layer.cpp
   src/walking_balance.cpp
   src/walking_tasks.cpp
+  src/walking_load.cpp
   src/knee_posture.cpp
   src/fallback_hold.cpp
   src/walking_controller.cpp

@@ -64,15 +64,18 @@ TEST(WalkMetrics, ToeOffGrfPeakIsOverTheLastThirtyPercentOfTheStance) {
     const ModelRun run = analyse_synthetic(toes ? "grf_toe" : "grf_flat", walk);
     const WalkMetrics& m = run.metrics;
     ASSERT_EQ(m.toe_off.size(), 1u) << toes;
-    // Stance 1.2 .. 2.396 s.  x rises as 100 (t - 1.2), its maximum is at
-    // the last sample in contact; the 300 N spike at 1.3 s is early in the
-    // stance.  z: the 1500 N bump at 1.5 s is outside the last 30 %, the
-    // 1200 N one at 2.2 s inside.  With toes the force is split between sole
-    // and toe link, and at heel rise all on the toe link: the sum counts.
-    const double t_last = m.toe_off[0].t_toe_off - 1e-3;
-    EXPECT_NEAR(m.toe_off[0].fx, left_grf_x(t_last), 1e-6) << toes;
-    EXPECT_NEAR(m.toe_off_fx_max, 100.0 * (kSwing3 - 0.005 - kLand1), 0.15) << toes;
-    EXPECT_NEAR(m.toe_off_fz_max, 1200.0, 1e-6) << toes;
+    // Stance 1.2 .. 2.396 s, forces low-passed at 20 Hz before the peaks are
+    // taken.  x rises as 100 (t - 1.2) to ~120 N at lift-off; the 300 N
+    // spike at 1.3 s is early in the stance (and filtered away).  z: the
+    // 1500 N hump at 1.5 s is outside the last 30 %, the 1200 N one at 2.2 s
+    // inside.  With toes the force is split between sole and toe link, and
+    // at heel rise all on the toe link: the sum counts.  The filter rounds
+    // the ramp's end and the hump's tip by a few per cent.
+    const double ramp_end = 100.0 * (kSwing3 - 0.005 - kLand1);
+    EXPECT_NEAR(m.toe_off[0].fx, ramp_end, 0.03 * ramp_end) << toes;
+    EXPECT_NEAR(m.toe_off_fx_max, ramp_end, 0.03 * ramp_end) << toes;
+    EXPECT_NEAR(m.toe_off_fz_max, 1200.0, 0.02 * 1200.0) << toes;
+    EXPECT_LT(m.toe_off_fz_max, 1300.0) << toes << ": the early hump must not count";
   }
 }
 

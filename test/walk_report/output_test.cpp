@@ -134,7 +134,7 @@ TEST(WalkOutput, BothModelsGiveCsvsFiguresAndTable) {
   EXPECT_EQ(field(a, "outcome"), "completed");
   EXPECT_NEAR(std::stod(field(a, "distance_m")), com_x(kDuration - 1e-3), 1e-6);
   EXPECT_NEAR(std::stod(field(a, "knee_peak2_max_rad")), 0.8, 1e-6);
-  EXPECT_NEAR(std::stod(field(a, "toe_off_fz_peak_N")), 1200.0, 1e-6);
+  EXPECT_NEAR(std::stod(field(a, "toe_off_fz_peak_N")), 1200.0, 0.02 * 1200.0);  // 20 Hz low-passed
 }
 
 TEST(WalkOutput, PerTickCsvHasEveryTickAndEmptyToeFieldsOnFlatFeet) {

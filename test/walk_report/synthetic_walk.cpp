@@ -87,9 +87,12 @@ double left_grf_x(double t) {
 
 double left_grf_z(double t) {
   if (!in(t, kLand1, kSwing3)) return t < kSwing1 ? 700.0 : 0.0;
-  const double bump_early = 1500.0 * std::max(0.0, 1.0 - std::abs(t - 1.5) / 0.05);  // outside the last 30 %
-  const double bump_late = 1200.0 * std::max(0.0, 1.0 - std::abs(t - 2.2) / 0.05);   // inside
-  return std::max({800.0, bump_early, bump_late});
+  // Humps broad enough that the 20 Hz low-pass keeps their peaks.
+  auto hump = [t](double centre, double half_width) {
+    return std::max(0.0, 1.0 - std::abs(t - centre) / half_width);
+  };
+  return 800.0 + 700.0 * hump(1.5, 0.15)    // outside the last 30 %
+         + 400.0 * hump(2.2, 0.12);         // inside
 }
 
 // l_leg_hpy: tau = 30 sin(wt), qd = 2 sin(wt): power 60 sin^2(wt) >= 0.

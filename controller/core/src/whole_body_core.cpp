@@ -37,6 +37,33 @@ TaskRows motion_rows(const RobotDynamics& dyn, const MotionTask& t) {
   throw std::logic_error("motion task '" + t.name + "': unknown kind");
 }
 
+Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d S;
+  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return S;
+}
+
+// Rows on the rho block: the group's net force, then its moment about the
+// goal's CoP (x and y).
+TaskRows wrench_goal_rows(const ContactSet& contacts, int nv, const ContactWrenchGoal& g) {
+  TaskRows r;
+  r.name = g.name;
+  r.col = nv;
+  r.J = Eigen::MatrixXd::Zero(5, contacts.num_rho());
+  for (int i : g.points) {
+    const ContactPointState& p = contacts.points().at(static_cast<size_t>(i));
+    const Eigen::Matrix<double, 3, kBasisPerContact> moment = skew(p.position - g.cop) * p.Q;
+    r.J.block<3, kBasisPerContact>(0, kBasisPerContact * i) = p.Q;
+    r.J.block<2, kBasisPerContact>(3, kBasisPerContact * i) = moment.topRows<2>();
+  }
+  r.b = Eigen::VectorXd::Zero(5);
+  r.b.head<3>() = g.force;
+  r.w = Eigen::VectorXd::Zero(5);
+  r.w.head<3>() = g.force_weight;
+  r.w.tail<2>().setConstant(g.cop_weight);
+  return r;
+}
+
 const PassiveJointCommand* find_passive(const WholeBodyCommand& command, int joint) {
   for (const PassiveJointCommand& p : command.passive)
     if (p.joint == joint) return &p;
@@ -120,6 +147,7 @@ void WholeBodyCore::add_tasks(const RobotDynamics& dyn, const WholeBodyCommand& 
   null_space_projector(J_motion_, parameters_.null_space_damping, N_);
   for (TaskRows& t : motion) formulation_.add_task(std::move(t));
   formulation_.add_task(privileged_posture_task(dyn, command.posture, N_));
+  for (const ContactWrenchGoal& g : command.wrench_goals) formulation_.add_task(wrench_goal_rows(contacts_, nv, g));
 
   TaskRows vdot = regularisation_task("vdot", 0, nv, 0.0);
   vdot.w = command.vdot_weight;

@@ -140,6 +140,17 @@ void add_knee(Builder& b, KneeParameters& k) {
          "hip and ankle pitch follow this times the knee's privileged acceleration");
 }
 
+void add_load(Builder& b, LoadParameters& l) {
+  b.boolean("load.enabled", l.enabled, "hand the load over between the feet (force bounds and objectives)");
+  b.real("load.unload_start", l.unload_start, 0, 1, "", "transfer phase where the trailing foot's bound starts to fall");
+  b.real("load.unload_end", l.unload_end, 0, 1, "", "transfer phase where the trailing foot's bound reaches zero");
+  b.real("load.ramp_in_time", l.ramp_in_time, 0, 1, "s", "time over which a landed foot's force bound rises");
+  b.real("load.max_force", l.max_force, 0.1, 10, "BW", "a foot's force bound when not ramped");
+  b.real("load.floor", l.floor, 0, 1, "", "share of load.max_force an unloaded or landing foot may still carry");
+  b.real("load.force_weight", l.force_weight, 0, kInf, "N^-2", "weight of each foot's force objective");
+  b.real("load.cop_weight", l.cop_weight, 0, kInf, "(N m)^-2", "weight of each foot's CoP objective");
+}
+
 void add_toe_off(Builder& b, ToeOffParameters& t) {
   b.boolean("toe_off.enabled", t.enabled, "roll onto the toe link / front edge when the plan hints it");
   b.real("toe_off.cmp_distance", t.cmp_distance, 0, 1, "m",
@@ -160,6 +171,7 @@ ParameterTable::ParameterTable(ControllerParameters& p) {
   add_body_and_feet(b, p);
   add_knee(b, p.knee);
   add_toe_off(b, p.toe_off);
+  add_load(b, p.load);
 }
 
 const ParameterTable::Entry& ParameterTable::find(const std::string& key) const {

@@ -28,6 +28,12 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
   std::vector<Eigen::Vector2d> support_points;
   Eigen::Vector2d support_centre = Eigen::Vector2d::Zero();
   int n_centre = 0;
+  // A foot being unloaded counts for the CMP ever closer to the other foot,
+  // so by the end of the transfer the CMP is where the load can go.
+  double unload[2] = {unload_fraction(0), unload_fraction(1)};
+  Eigen::Vector2d refuge[2];
+  for (int side = 0; side < 2; ++side)
+    if (unload[side] > 0.0) refuge[side] = cop_reference(1 - side, false, dyn).head<2>();
   for (size_t i = 0; i < model_.contacts.size(); ++i) {
     if (!out.contacts[i].active) continue;
     const model::ContactPoint& c = model_.contacts[i];
@@ -38,10 +44,11 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
     // A toe point in full support can only push as hard as the toe spring
     // holds it: for the CMP it counts at the toe hinge (a CMP on the toe tips
     // bent the toes up and the feet slid).
+    Eigen::Vector2d point = position.head<2>();
     if (c.on_toe && feet_[c.foot].mode() == FootMode::Support)
-      support_points.push_back((X * Eigen::Vector3d(0.0, local.y(), local.z())).head<2>());
-    else
-      support_points.push_back(position.head<2>());
+      point = (X * Eigen::Vector3d(0.0, local.y(), local.z())).head<2>();
+    if (unload[c.foot] > 0.0) point += unload[c.foot] * (refuge[c.foot] - point);
+    support_points.push_back(point);
     // The standing ICP goes over the mean of the sole points (the standing
     // pose's CoM); over the toe hinges instead, the toe model's feet slipped
     // 2 cm in 10 s.

@@ -30,6 +30,11 @@ bool WalkingPlanDecoder::decode(const walking_plan_t& m, WalkingCommand& out, st
     error = which + "support " + std::to_string(m.support) + " (0 double, 1 left, 2 right, 3 standing)";
     return false;
   }
+  if (m.unloading_side < -1 || m.unloading_side > 1 || !std::isfinite(m.transfer_phase)) {
+    error = which + "unloading_side " + std::to_string(m.unloading_side) + " / transfer_phase " +
+            std::to_string(m.transfer_phase) + " (-1 none, 0 left, 1 right; a finite phase)";
+    return false;
+  }
   if (m.swing_side < -1 || m.swing_side > 1) {
     error = which + "swing_side " + std::to_string(m.swing_side) + " (-1 none, 0 left, 1 right)";
     return false;
@@ -41,6 +46,8 @@ bool WalkingPlanDecoder::decode(const walking_plan_t& m, WalkingCommand& out, st
   out.support = static_cast<PlanSupport>(m.support);
   out.swing_side = m.swing_side;
   out.swing_phase = m.swing_phase;
+  out.transfer_phase = m.transfer_phase;
+  out.unloading_side = m.unloading_side;
   out.toe_off[0] = m.toe_off[0];
   out.toe_off[1] = m.toe_off[1];
   // The preview starts at the current step (the one swinging, or the next).

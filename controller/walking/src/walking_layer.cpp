@@ -22,6 +22,16 @@ Eigen::Vector3d front_edge(const model::RobotModel& model, int side) {
   return sum / std::max(n, 1);
 }
 
+// Centre of one foot's sole points on the heel part (toe = false) or the toe
+// link, in that link's frame.
+Eigen::Vector3d sole_centre(const model::RobotModel& model, int side, bool toe) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const model::ContactPoint& c : model.contacts)
+    if (c.foot == side && c.on_toe == toe) sum += c.sole_point(), ++n;
+  return n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Zero();
+}
+
 // Mean distance of the toe link's sole points ahead of its joint.
 double toe_lever(const model::RobotModel& model, int side) {
   double lever = 0.0;
@@ -52,6 +62,8 @@ WalkingLayer::WalkingLayer(const model::RobotModel& model, const ControllerParam
     feet_[side] = FootModeTracker(p_.feet.modes);
     knees_[side] = KneeStateMachine(p_.knee.states);
     front_edge_[side] = front_edge(model_, side);
+    heel_centre_[side] = sole_centre(model_, side, false);
+    toe_centre_[side] = sole_centre(model_, side, true);
     pivot_x_[side] = front_edge_[side].x();
     if (model_.toe_joint[side] >= 0) {
       pivot_x_[side] = model_.joints[model_.toe_joint[side]].origin.translation().x();
@@ -64,7 +76,9 @@ void WalkingLayer::update(const RobotStateInput& state, const RobotDynamics& dyn
   if (!have_holds_) latch_holds(state, dyn);
   update_modes(state, dyn);
   set_contacts(out);
+  bound_foot_forces(out);
   balance(state, dyn, out);
+  distribute_load(state.time, dyn, out);
   out.motion.clear();
   out.motion.push_back(orientation_goal("pelvis", 0, pelvis_des_, p_.pelvis));
   out.motion.push_back(orientation_goal("chest", chest_link_, chest_des_, p_.chest));
@@ -108,6 +122,7 @@ void WalkingLayer::update_modes(const RobotStateInput& state, const RobotDynamic
       liftoff_drot_[side] = rotation_log(X.linear() * cmd.swing.pose.linear().transpose());
     }
     if (ev[side].touchdown) {  // hold the foot where it landed
+      touchdown_time_[side] = t;
       foot_hold_[side] = dyn.link_pose(model_.foot_link[side]);
       if (model_.toe_link[side] >= 0) toe_hold_[side] = dyn.link_pose(model_.toe_link[side]);
     }

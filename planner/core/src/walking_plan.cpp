@@ -134,10 +134,13 @@ PlanSample WalkingPlan::sample(double t) const {
     out.swing_side = side;
     out.swing_phase = std::clamp((t - ph.t0) / (ph.t1 - ph.t0), 0.0, 1.0);
     out.swing = SwingTrajectory(feet[side], s.foothold, s.swing_height, s.swing_time).at(t - ph.t0);
-  } else if (ph.type == PhaseType::Transfer && ph.step > 0 && setup_.toe_off_hints) {
+  } else {
+    out.transfer_phase = std::clamp((t - ph.t0) / (ph.t1 - ph.t0), 0.0, 1.0);
+    if (ph.type == PhaseType::Transfer) out.unloading_side = steps_[ph.step].foothold.side;
     // The foot about to swing trails: a hint that it may roll onto its toes
     // (or the front edge of a flat sole).
-    out.toe_off[steps_[ph.step].foothold.side] = true;
+    if (ph.type == PhaseType::Transfer && ph.step > 0 && setup_.toe_off_hints)
+      out.toe_off[steps_[ph.step].foothold.side] = true;
   }
   return out;
 }

@@ -128,6 +128,8 @@ walking_plan_t to_message(const WalkingPlan& plan, const PlanSample& s, int64_t 
   m.support = static_cast<int8_t>(s.support);
   m.swing_side = static_cast<int8_t>(s.swing_side);
   m.swing_phase = s.swing_phase;
+  m.transfer_phase = s.transfer_phase;
+  m.unloading_side = static_cast<int8_t>(s.unloading_side);
   for (int i = 0; i < 3; ++i) {
     m.swing_position[i] = s.swing.position[i];
     m.swing_velocity[i] = s.swing.velocity[i];

@@ -48,6 +48,19 @@ struct ContactCommand {
   double rho_weight = 1e-5;
 };
 
+// A desired net force and centre of pressure of a group of contact points (a
+// foot): rows sum_i f_i = force (weighted per axis) and the horizontal moment
+// of the forces about `cop` = 0 (weighted per axis).  Both are objectives,
+// not constraints: the QP trades them against the momentum task.
+struct ContactWrenchGoal {
+  std::string name;
+  std::vector<int> points;                                 // ContactSet indices
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();         // N, world
+  Eigen::Vector3d force_weight = Eigen::Vector3d::Zero();  // N^-2
+  Eigen::Vector3d cop = Eigen::Vector3d::Zero();           // world point the group's CoP should be at
+  double cop_weight = 0.0;                                 // (N m)^-2
+};
+
 // A passive joint (a toe spring): its torque is known, so its row of the
 // equations of motion is an equality.  `hold_still` plans it with zero
 // acceleration instead (a light link whose spring rings faster than the
@@ -64,6 +77,7 @@ struct WholeBodyCommand {
   std::vector<MotionTask> motion;              // stacked in this order; the posture acts in their null space
   PrivilegedPosture posture;                   // joint-space objective projected into the motion tasks' null space
   std::vector<ContactCommand> contacts;        // one per ContactSet point
+  std::vector<ContactWrenchGoal> wrench_goals; // per-foot force and CoP references (may be empty)
   std::vector<PassiveJointCommand> passive;    // one per passive joint
   Eigen::VectorXd vdot_weight;                 // nv, regularisation of the accelerations
 };

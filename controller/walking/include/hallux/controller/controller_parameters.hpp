@@ -91,6 +91,23 @@ struct ToeOffParameters {
   TaskGains limit{100.0, 400.0, 40.0};  // guess
 };
 
+// How the load passes between the feet.  The desired CMP splits the net
+// contact force between the feet in contact (the share that puts their
+// combined CoP at the CMP), each foot's force aimed from its CoP at the CoM,
+// as objectives of the QP; in a transfer the foot about to swing is unloaded
+// by a bound on its force that falls to zero, and a foot that has just landed
+// is ramped in (IHMC and TSID hand the load over the same way).
+struct LoadParameters {
+  bool enabled = false;  // off until the toe model's toe-off unloads too
+  double unload_start = 0.3;  // transfer phase where the unloading bound starts to fall (guess)
+  double unload_end = 0.9;    // ... and where it reaches zero: the foot leaves unloaded (guess)
+  double ramp_in_time = 0.05; // s over which a landed foot's force bound rises (guess)
+  double max_force = 2.0;     // BW: a foot's force bound when not ramped (guess)
+  double floor = 0.02;        // share of max_force an unloaded or landing foot may still carry
+  double force_weight = 1e-3; // N^-2, the per-foot force objective (guess)
+  double cop_weight = 1e-2;   // (N m)^-2, the per-foot CoP objective (guess)
+};
+
 // Joint PD that holds the robot when the QP fails (the plant tests' gains).
 struct FallbackGains {
   double kp_leg = 3000.0, kd_leg = 5.0;  // legs and back
@@ -109,6 +126,7 @@ struct ControllerParameters {
   FootParameters feet;
   KneeParameters knee;
   ToeOffParameters toe_off;
+  LoadParameters load;
   double w_vdot = 0.005;  // joint acceleration regularisation (IHMC)
   // A passive toe's acceleration is the dynamics', not to be regularised.
   double w_vdot_passive = 1e-8;

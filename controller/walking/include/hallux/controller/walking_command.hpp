@@ -32,6 +32,8 @@ struct WalkingCommand {
   int swing_side = -1;           // -1 none
   double swing_phase = -1.0;     // 0..1
   double swing_time = 0.0;       // s, of the step now swinging (or next)
+  double transfer_phase = -1.0;  // 0..1 in a double-support transfer, else -1
+  int unloading_side = -1;       // the foot the transfer unloads, -1 none
   SwingTarget swing;
   bool toe_off[2] = {false, false};
   bool walking() const { return support != PlanSupport::Standing; }

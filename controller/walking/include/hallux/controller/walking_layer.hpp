@@ -31,6 +31,7 @@ struct WalkingStatus {
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
   bool have_measured_cmp = false;  // the heel parts carry weight
   Eigen::Vector2d measured_cmp = Eigen::Vector2d::Zero();  // from the heel-part wrenches (toe links excluded)
+  double load_share[2] = {0.0, 0.0};  // each foot's wanted share of the net contact force
 };
 
 class WalkingLayer {
@@ -66,6 +67,12 @@ class WalkingLayer {
   void set_passive_toes(const RobotStateInput& state, WholeBodyCommand& out) const;
   void set_regularisation(int nv, const RobotDynamics& dyn, WholeBodyCommand& out) const;
   double toe_angle_bound(int side, double load, double stiffness) const;
+  double unload_fraction(int side) const;
+  double ramp_in_fraction(int side, double t) const;
+  void bound_foot_forces(WholeBodyCommand& out) const;
+  int trailing_foot() const;
+  Eigen::Vector3d cop_reference(int side, bool exit, const RobotDynamics& dyn) const;
+  void distribute_load(double t, const RobotDynamics& dyn, WholeBodyCommand& out);
 
   const model::RobotModel& model_;
   ControllerParameters p_;
@@ -78,6 +85,8 @@ class WalkingLayer {
   Eigen::Vector3d front_edge_[2];  // centre of the sole's front edge, foot link frame
   double pivot_x_[2] = {0.0, 0.0};  // foot frame x of the toe-off pivot line
   double toe_lever_[2] = {0.0, 0.0};  // mean distance of the toe link's sole points ahead of its joint
+  Eigen::Vector3d heel_centre_[2];  // centre of the heel part's sole points, foot link frame
+  Eigen::Vector3d toe_centre_[2];   // centre of the toe link's sole points, toe link frame
 
   WalkingCommand command_;
   bool have_command_ = false;
@@ -88,6 +97,7 @@ class WalkingLayer {
   Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];  // actual minus planned foot pose at lift-off
   double knee_target_[2] = {0.0, 0.0};  // rate-limited privileged knee angle
   long long last_tick_ = -1;
+  double touchdown_time_[2] = {-1e9, -1e9};  // s, when each foot last landed
   Eigen::Vector2d last_cmp_ = Eigen::Vector2d::Zero();  // last tick's desired CMP (toe-off readiness)
   WalkingStatus status_;
 };

@@ -64,6 +64,10 @@ struct PlanSample {
   int support = kStanding;
   int swing_side = -1;                   // -1 when no foot swings
   double swing_phase = -1.0;             // 0..1, -1 when no foot swings
+  // In a transfer, its progress 0..1 (-1 otherwise) and the foot it unloads:
+  // the one to swing next (-1 in the final transfer, which ends standing).
+  double transfer_phase = -1.0;
+  int unloading_side = -1;
   SwingSample swing;                     // zero when no foot swings
   bool toe_off[2] = {false, false};
   int step = -1;                         // current step index (-1 before the walk)

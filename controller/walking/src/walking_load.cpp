@@ -1,0 +1,129 @@
+// The walking layer's load hand-over between the feet: force bounds that
+// unload the foot about to swing and ramp in a foot that has just landed,
+// and per-foot force and CoP objectives that split the net contact force as
+// the desired CMP asks.
+#include <algorithm>
+#include <cmath>
+
+#include "hallux/controller/walking_layer.hpp"
+
+namespace hallux::controller {
+namespace {
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+bool in_contact(FootMode m) { return m == FootMode::Support || m == FootMode::ToeOff; }
+
+}  // namespace
+
+// How far the current transfer has unloaded `side`: 0 loaded .. 1 unloaded.
+double WalkingLayer::unload_fraction(int side) const {
+  const LoadParameters& l = p_.load;
+  if (!l.enabled || !status_.walking || command_.support != PlanSupport::Double ||
+      command_.unloading_side != side || command_.transfer_phase < 0.0 || !in_contact(feet_[1 - side].mode()))
+    return 0.0;  // never unload the only foot on the ground
+  const double span = std::max(l.unload_end - l.unload_start, 1e-6);
+  return smoothstep((command_.transfer_phase - l.unload_start) / span);
+}
+
+// How far a foot that landed has been ramped in: 0 just landed .. 1 loaded.
+double WalkingLayer::ramp_in_fraction(int side, double t) const {
+  if (!p_.load.enabled || p_.load.ramp_in_time <= 0.0) return 1.0;
+  return smoothstep((t - touchdown_time_[side]) / p_.load.ramp_in_time);
+}
+
+// Each active point of a foot may carry its share of the foot's bound: a
+// basis vector's normal component is 1/sqrt(1 + mu^2).
+void WalkingLayer::bound_foot_forces(WholeBodyCommand& out) const {
+  if (!p_.load.enabled) return;
+  const double weight = mass_ * p_.gravity, per_basis = std::sqrt(1.0 + p_.core.mu * p_.core.mu);
+  for (int side = 0; side < 2; ++side) {
+    // Only the unloading is a bound: a landing foot bounded below what the
+    // ground already pushed on it made the QP plan with forces the plant did
+    // not have, and the touchdown diverged.  A floor keeps the unloaded
+    // foot's contact in the QP's model until it lifts: with none, its toe
+    // link's dynamics looked free and the QP's answer flung the foot.
+    const double scale = std::max(1.0 - unload_fraction(side), p_.load.floor);
+    int active = 0;
+    for (size_t i = 0; i < model_.contacts.size(); ++i) active += model_.contacts[i].foot == side && out.contacts[i].active;
+    if (active == 0 || scale >= 1.0) continue;
+    const double bound = scale * p_.load.max_force * weight * per_basis / (kBasisPerContact * active);
+    for (size_t i = 0; i < model_.contacts.size(); ++i)
+      if (model_.contacts[i].foot == side && out.contacts[i].active) out.contacts[i].rho_max = bound;
+  }
+}
+
+// Where a foot's CoP is wanted in a transfer: the trailing foot's exit (the
+// toe link in toe-off, else the toe axis or the flat sole's front edge), the
+// leading foot's entry (the heel part's sole centre), on the ground.
+Eigen::Vector3d WalkingLayer::cop_reference(int side, bool exit, const RobotDynamics& dyn) const {
+  const Eigen::Isometry3d foot = dyn.link_pose(model_.foot_link[side]);
+  if (!exit) return foot * heel_centre_[side];
+  if (feet_[side].mode() == FootMode::ToeOff && model_.toe_link[side] >= 0)
+    return dyn.link_pose(model_.toe_link[side]) * toe_centre_[side];
+  return foot * Eigen::Vector3d(pivot_x_[side], heel_centre_[side].y(), heel_centre_[side].z());
+}
+
+// In double support the foot that landed last leads; the other trails.
+int WalkingLayer::trailing_foot() const {
+  if (status_.walking && command_.unloading_side >= 0) return command_.unloading_side;
+  if (touchdown_time_[0] == touchdown_time_[1]) return -1;  // both have stood since the start
+  return touchdown_time_[0] < touchdown_time_[1] ? 0 : 1;
+}
+
+void WalkingLayer::distribute_load(double t, const RobotDynamics& dyn, WholeBodyCommand& out) {
+  out.wrench_goals.clear();
+  status_.load_share[0] = status_.load_share[1] = 0.0;
+  if (!p_.load.enabled) return;
+  const bool contact[2] = {in_contact(feet_[0].mode()), in_contact(feet_[1].mode())};
+  Eigen::Vector3d cop[2];
+  const Eigen::Vector2d cmp = status_.icp.cmp;
+  if (contact[0] && contact[1]) {
+    const int found = trailing_foot();
+    const int trailing = found >= 0 ? found : 0, leading = 1 - trailing;
+    cop[trailing] = cop_reference(trailing, found >= 0, dyn);
+    cop[leading] = cop_reference(leading, false, dyn);
+    // The leading foot's share puts the feet's combined CoP at the CMP (along
+    // the line between their CoPs); it takes over as the other is unloaded,
+    // and a foot that has just landed takes its share over ramp_in_time.
+    const Eigen::Vector2d a = cop[trailing].head<2>(), d = cop[leading].head<2>() - a;
+    double share = d.squaredNorm() > 1e-9 ? std::clamp((cmp - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.5;
+    share = std::min(share, ramp_in_fraction(leading, t));
+    share = std::max(share, unload_fraction(trailing));
+    status_.load_share[leading] = share;
+    status_.load_share[trailing] = 1.0 - share;
+  } else {
+    for (int side = 0; side < 2; ++side)
+      if (contact[side]) {
+        status_.load_share[side] = 1.0;
+        const double ground = (dyn.link_pose(model_.foot_link[side]) * heel_centre_[side]).z();
+        cop[side] = Eigen::Vector3d(cmp.x(), cmp.y(), ground);
+      }
+  }
+  // The net contact force the momentum task asks for.
+  const double fz = std::max(out.momentum_rate[5] + mass_ * p_.gravity, 0.1 * mass_ * p_.gravity);
+  const Eigen::Vector3d com = status_.com;
+  static const char* names[2] = {"left_wrench", "right_wrench"};
+  for (int side = 0; side < 2; ++side) {
+    if (!contact[side]) continue;
+    ContactWrenchGoal g;
+    g.name = names[side];
+    for (size_t i = 0; i < model_.contacts.size(); ++i)
+      if (model_.contacts[i].foot == side && out.contacts[i].active) g.points.push_back(static_cast<int>(i));
+    if (g.points.empty()) continue;
+    // Aimed from the foot's CoP at the CoM, so the feet together make no
+    // moment about the CoM and each brakes or pushes as it stands.
+    const double height = std::max(com.z() - cop[side].z(), 0.1);
+    const double f = status_.load_share[side] * fz;
+    g.force = Eigen::Vector3d(f * (com.x() - cop[side].x()) / height, f * (com.y() - cop[side].y()) / height, f);
+    g.force_weight = Eigen::Vector3d::Constant(p_.load.force_weight);
+    g.cop = cop[side];
+    g.cop_weight = p_.load.cop_weight;
+    out.wrench_goals.push_back(g);
+  }
+}
+
+}  // namespace hallux::controller
