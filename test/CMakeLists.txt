@@ -21,3 +21,7 @@ function(hallux_gtest name)
 endfunction()
 
 hallux_add_component_dirs()
+
+# The sources follow .clang-format (tools/check-format --fix rewrites them).
+add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format)
+set_tests_properties(format.clang_format PROPERTIES LABELS format)

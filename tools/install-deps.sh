@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format
   # the design card's stack
   libeigen3-dev libsimbody-dev liblcm-dev liblcm-bin liburdfdom-dev libnlopt-cxx-dev
   libosmesa6-dev libceres-dev libpng-dev

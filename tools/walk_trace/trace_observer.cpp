@@ -1,5 +1,6 @@
 #include "trace_observer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -10,7 +11,8 @@ const char* kCsvHeader =
     "t,com_x,com_y,com_z,icp_x,icp_y,icp_ref_x,icp_ref_y,cmp_x,cmp_y,knee_l,knee_r,knee_des_l,knee_des_r,"
     "kstate_l,kstate_r,mode_l,mode_r,fz_l,fz_r,fx_l,fx_r,plant_fz_l,plant_fz_r,toe_l,toe_r,foot_lx,foot_lz,"
     "foot_rx,foot_rz,pelvis_z,qp_ok,tau_max,tau_max_joint,vdot_max,measured_cmp_x,measured_cmp_y,plant_toe_fz_l,"
-    "plant_toe_fz_r,toe_rate_l,toe_rate_r,tau_aky_l,tau_aky_r,qp_iterations,active_set\n";
+    "plant_toe_fz_r,toe_rate_l,toe_rate_r,tau_aky_l,tau_aky_r,qp_iterations,active_set,swing_side,swing_phase,"
+    "swing_des_x,swing_des_z,swing_des_vz,transfer_phase,load_share_l,load_share_r,foot_pitch_l,foot_pitch_r\n";
 }  // namespace
 
 TraceObserver::TraceObserver(const model::RobotModel& robot, int print_every, const std::string& csv_path)
@@ -68,7 +70,21 @@ void TraceObserver::write_csv_row(const walk::TickView& v) {
   else c << ',';
   c << ',' << fw.toe[0][2] << ',' << fw.toe[1][2] << ',' << (tl >= 0 ? in.qd[tl] : 0.0) << ','
     << (tr >= 0 ? in.qd[tr] : 0.0) << ',' << tau[ankle_[0]] << ',' << tau[ankle_[1]] << ','
-    << v.controller.diagnostics().qp_iterations << ',' << v.controller.diagnostics().active_set_size << '\n';
+    << v.controller.diagnostics().qp_iterations << ',' << v.controller.diagnostics().active_set_size << ',';
+  // The planned swing foot target, where the plan has one.
+  const controller::WalkingCommand* cmd = v.controller.walking_command();
+  if (cmd && cmd->swing_side >= 0)
+    c << cmd->swing_side << ',' << cmd->swing_phase << ',' << cmd->swing.pose.translation().x() << ','
+      << cmd->swing.pose.translation().z() << ',' << cmd->swing.velocity.z();
+  else
+    c << "-1,,,,";
+  c << ',' << (cmd ? cmd->transfer_phase : -1.0) << ',' << w.load_share[0] << ',' << w.load_share[1];
+  // Foot pitch, toe down positive: the angle of the sole's forward axis below the horizontal.
+  for (int s = 0; s < 2; ++s) {
+    const Eigen::Vector3d forward = v.plant.link_pose(robot_.foot_link[s]).linear().col(0);
+    c << ',' << std::asin(std::clamp(-forward.z(), -1.0, 1.0));
+  }
+  c << '\n';
 }
 
 void TraceObserver::print_line(const walk::TickView& v) const {

@@ -108,6 +108,9 @@ void add_body_and_feet(Builder& b, ControllerParameters& p) {
   b.gains("swing", p.feet.swing, "swing foot pose");
   b.real("feet.swing_blend_phase", p.feet.swing_blend_phase, 0, 1, "",
          "swing phase over which the foot blends from its lift-off pose onto the plan");
+  b.real("feet.landing_weight_scale", p.feet.landing_weight_scale, 1, 1e3, "",
+         "the swing task's weight is this times larger at the swing's end (from feet.landing_phase on)");
+  b.real("feet.landing_phase", p.feet.landing_phase, 0, 1, "", "swing phase where the swing weight starts to rise");
   b.real("feet.earliest_touchdown_phase", p.feet.modes.earliest_touchdown_phase, 0, 1, "",
          "swing phase after which measured contact ends the swing");
   b.real("feet.landing_speed", p.feet.modes.landing_speed, 0, 5, "m/s",

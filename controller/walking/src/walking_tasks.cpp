@@ -51,8 +51,11 @@ void WalkingLayer::add_foot_tasks(double t, WholeBodyCommand& out) const {
                                                                             : Eigen::Vector3d::UnitZ())
                               .toRotationMatrix() *
                           target.linear();
+        const double late = std::clamp((command_.swing_phase - p_.feet.landing_phase) /
+                                           std::max(1.0 - p_.feet.landing_phase, 1e-6), 0.0, 1.0);
+        const double weight = sw.weight * (1.0 + (p_.feet.landing_weight_scale - 1.0) * late * late * (3.0 - 2.0 * late));
         out.motion.push_back(pose_goal(foot_names[s], foot, target, command_.swing.velocity,
-                                       command_.swing.acceleration, sw.kp, sw.kd, sw.weight));
+                                       command_.swing.acceleration, sw.kp, sw.kd, weight));
         break;
       }
       case FootMode::Landing: {
@@ -61,7 +64,7 @@ void WalkingLayer::add_foot_tasks(double t, WholeBodyCommand& out) const {
         const Eigen::Vector3d down(0, 0, -p_.feet.modes.landing_speed);
         target.translation() += down * (t - feet_[s].landing_since());
         out.motion.push_back(pose_goal(foot_names[s], foot, target, down, Eigen::Vector3d::Zero(), sw.kp, sw.kd,
-                                       sw.weight));
+                                       sw.weight * p_.feet.landing_weight_scale));
         break;
       }
     }

@@ -58,6 +58,8 @@ const std::map<std::string, Setter>& setters() {
       {"step_width", dbl(&GaitParameters::step_width)},
       {"swing_height", dbl(&GaitParameters::swing_height)},
       {"swing_time", dbl(&GaitParameters::swing_time)},
+      {"touchdown_speed", dbl(&GaitParameters::touchdown_speed)},
+      {"touchdown_height", dbl(&GaitParameters::touchdown_height)},
       {"transfer_time", dbl(&GaitParameters::transfer_time)},
       {"initial_transfer_time", dbl(&GaitParameters::initial_transfer_time)},
       {"final_transfer_time", dbl(&GaitParameters::final_transfer_time)},

@@ -28,6 +28,10 @@ void GaitParameters::validate() const {
                          {"final_transfer_time", final_transfer_time}})
     require(finite(v) && v >= 0.05 && v <= 20.0,
             std::string(name) + " = " + std::to_string(v) + ": must be 0.05..20 s");
+  require(finite(touchdown_speed) && touchdown_speed >= 0.0 && touchdown_speed <= 1.0,
+          "touchdown_speed = " + std::to_string(touchdown_speed) + ": must be 0 (land at rest) .. 1 m/s");
+  require(finite(touchdown_height) && touchdown_height > 0.0 && touchdown_height <= 0.1,
+          "touchdown_height = " + std::to_string(touchdown_height) + ": must be in (0, 0.1] m");
   require(first_side == kLeft || first_side == kRight, "first_foot: must be left or right");
   require(preview_steps >= 0, "preview_steps: must be >= 0 (0 = all steps)");
   require(finite(start_delay) && start_delay >= 0.0, "start_delay: must be >= 0 s");

@@ -15,6 +15,7 @@ PlannerSetup make_setup(const model::RobotModel& model, const GaitParameters& p,
   s.preview_steps = p.preview_steps;
   s.final_transfer_time = p.final_transfer_time;
   s.min_initial_transfer = p.initial_transfer_time;
+  s.landing = SwingLanding{p.touchdown_speed, p.touchdown_height};
   return s;
 }
 
@@ -133,7 +134,7 @@ PlanSample WalkingPlan::sample(double t) const {
     out.support = side == kLeft ? kRightSupport : kLeftSupport;
     out.swing_side = side;
     out.swing_phase = std::clamp((t - ph.t0) / (ph.t1 - ph.t0), 0.0, 1.0);
-    out.swing = SwingTrajectory(feet[side], s.foothold, s.swing_height, s.swing_time).at(t - ph.t0);
+    out.swing = SwingTrajectory(feet[side], s.foothold, s.swing_height, s.swing_time, setup_.landing).at(t - ph.t0);
   } else {
     out.transfer_phase = std::clamp((t - ph.t0) / (ph.t1 - ph.t0), 0.0, 1.0);
     if (ph.type == PhaseType::Transfer) out.unloading_side = steps_[ph.step].foothold.side;

@@ -56,6 +56,11 @@ struct FootParameters {
   // The swing starts where the foot is (rolled onto its toes, not flat as
   // planned) and blends onto the plan over this fraction of the swing.
   double swing_blend_phase = 0.3;
+  // Towards touchdown the swing foot is held to its plan harder, so the
+  // pelvis's descent over the straight stance leg does not carry it into
+  // the ground (guess).
+  double landing_weight_scale = 1.0;
+  double landing_phase = 0.7;
 };
 
 struct KneeParameters {

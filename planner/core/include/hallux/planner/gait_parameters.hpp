@@ -24,6 +24,10 @@ struct GaitParameters {
   double step_width = 0.0;          // m between the sole centres; 0 = keep the initial stance
   double swing_height = 0.15;       // m, apex above the straight lift-off -> foothold line
   double swing_time = 0.70;         // s
+  // The swing's end: straight down from touchdown_height at touchdown_speed
+  // (0 = the bump lands at rest, SwingTrajectory).
+  double touchdown_speed = 0.0;     // m/s
+  double touchdown_height = 0.01;   // m
   double transfer_time = 0.25;      // s, double support before each step
   // The first transfer starts from rest, where the ICP must leave the CMP; a
   // longer one keeps the CMP that does this inside the feet.

@@ -41,6 +41,7 @@ struct PlannerSetup {
   // Toe-off hints for the trailing foot in transfer (the toe model rolls onto
   // its toe link, the flat foot onto the front edge of its sole).
   bool toe_off_hints = true;
+  SwingLanding landing;                  // every swing's end
 };
 
 // Builds the setup for a model and parameters (omega from com_height).
