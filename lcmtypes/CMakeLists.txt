@@ -14,12 +14,16 @@ add_custom_command(
   COMMENT "lcm-gen: C++ message headers")
 add_custom_target(hallux_lcmtypes_gen DEPENDS ${headers})
 
-add_library(hallux_lcmtypes INTERFACE)
+# The generated types, and what every process needs to take them off the bus
+# safely: the bounded wire check before decoding, the run id, the peers' loop.
+add_library(hallux_lcmtypes STATIC src/wire_cursor.cpp src/wire_layout.cpp src/run_id.cpp
+            src/warning_limiter.cpp src/run_follower.cpp src/serve_until_plant_ends.cpp)
 add_dependencies(hallux_lcmtypes hallux_lcmtypes_gen)
 # SYSTEM: lcm-gen output is not ours to keep -Wpedantic clean.
-target_include_directories(hallux_lcmtypes SYSTEM INTERFACE ${gen_dir})
-target_include_directories(hallux_lcmtypes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hallux_lcmtypes INTERFACE PkgConfig::LCM)
+target_include_directories(hallux_lcmtypes SYSTEM PUBLIC ${gen_dir})
+target_include_directories(hallux_lcmtypes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hallux_lcmtypes PUBLIC PkgConfig::LCM)
+hallux_warnings(hallux_lcmtypes)
 
 if(Java_FOUND AND LCM_JAR)
   include(UseJava)

@@ -26,7 +26,7 @@ add_library(hallux_render STATIC
 target_include_directories(hallux_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hallux_render
   PUBLIC hallux_model hallux_lcmtypes Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
+  PRIVATE PkgConfig::OSMESA PkgConfig::PNG hallux_lcm_log)
 # Where the default models live (model_name -> URDF lookup); HALLUX_MODEL_PATH adds more.
 target_compile_definitions(hallux_render PRIVATE
   HALLUX_MODELS_DIR="${PROJECT_SOURCE_DIR}/plant/models")

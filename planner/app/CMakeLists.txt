@@ -1,6 +1,6 @@
 add_executable(hallux-planner main.cpp)
-target_link_libraries(hallux-planner PRIVATE hallux_planner_node CLI11::CLI11)
+target_link_libraries(hallux-planner PRIVATE hallux_planner_node hallux_cli)
 hallux_warnings(hallux-planner)
 add_executable(hallux-send-footsteps send_footsteps.cpp)
-target_link_libraries(hallux-send-footsteps PRIVATE hallux_planner_node CLI11::CLI11)
+target_link_libraries(hallux-send-footsteps PRIVATE hallux_planner_node hallux_cli)
 hallux_warnings(hallux-send-footsteps)

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 
+#include "hallux/cli/number_checks.hpp"
 #include "hallux/model/kinematics.hpp"
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
@@ -67,14 +68,18 @@ int write_plan(const model::RobotModel& robot, const planner::GaitParameters& ga
 int main(int argc, char** argv) {
   CLI::App app{"hallux-planner: ICP walking planner. Answers each ROBOT_STATE with a WALKING_PLAN for the same\n"
                "tick; walks the default footsteps (or the latest FOOTSTEP_PLAN) after --start-delay s of standing.\n"
-               "Gait values: defaults < --config FILE < command-line options."};
+               "Gait values: defaults < --config FILE < command-line options.\n"
+               "Ends when the plant ends its run (exit 0), on SIGINT/SIGTERM (0), or when the plant has been silent\n"
+               "for --idle-timeout s (exit 2). Bad input exits 1 with what was wrong."};
   std::string model_name = "toe", lcm_url, config, write_dir, first_foot;
   double idle_timeout = 10.0;
+  long long run_id = 0;
   bool no_closing = false, no_replan = false;
   planner::GaitParameters cli;  // what the command line says
   std::vector<std::pair<CLI::Option*, std::function<void(planner::GaitParameters&)>>> overrides;
+  // Each is checked finite here; GaitParameters::validate() then checks its range.
   auto number = [&](const char* name, auto planner::GaitParameters::*field, const char* help) {
-    CLI::Option* o = app.add_option(name, cli.*field, help)->capture_default_str();
+    CLI::Option* o = app.add_option(name, cli.*field, help)->capture_default_str()->check(hallux::cli::Finite);
     overrides.push_back({o, [field, &cli](planner::GaitParameters& p) { p.*field = cli.*field; }});
   };
   app.add_option("--model", model_name, "flat, toe, or a URDF path (must match the plant's)")->capture_default_str();
@@ -95,9 +100,15 @@ int main(int argc, char** argv) {
   CLI::Option* first = app.add_option("--first-foot", first_foot, "left or right")->check(CLI::IsMember({"left", "right"}));
   CLI::Option* closing = app.add_flag("--no-closing-step", no_closing, "end with the feet apart");
   CLI::Option* replan = app.add_flag("--no-replan", no_replan, "do not follow measured footholds");
-  app.add_option("--idle-timeout", idle_timeout, "s without ROBOT_STATE before exiting")->capture_default_str();
+  app.add_option("--idle-timeout", idle_timeout,
+                 "wall s without the plant's ROBOT_STATE before giving up on it (exit 2); before any, the s after "
+                 "which to say what to check")
+      ->capture_default_str()
+      ->check(hallux::cli::InRange(0.1, 86400.0));
+  app.add_option("--run-id", run_id, "answer only this run (hallux-plant --run-id); 0 = the first plant heard")
+      ->check(hallux::cli::WholeInRange(0, 9007199254740991LL));
   app.add_option("--write-plan", write_dir, "plan from the model's standing posture, write CSV + PNG into DIR, exit");
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   try {
     planner::GaitParameters gait;
     if (!config.empty()) planner::read_config_file(config, gait);
@@ -118,13 +129,14 @@ int main(int argc, char** argv) {
     }
     planner::PlannerNodeOptions options;
     options.gait = gait;
+    options.run_id = run_id;
     planner::PlannerNode node(lcm, robot, options);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    serve_until_plant_ends(lcm, node, [&node] { return node.plans_sent(); }, g_stop, idle_timeout);
-    std::fprintf(stderr, "hallux-planner: %lld plans sent, %d replans, %d inputs rejected\n", node.plans_sent(),
-                 node.replans(), node.rejected());
-    return 0;
+    const PeerEnd end = serve_until_plant_ends(lcm, node.run(), g_stop, {"hallux-planner", lcm_url, idle_timeout});
+    std::fprintf(stderr, "hallux-planner: %s; %lld plans sent, %lld sent again, %d replans, %d inputs rejected\n",
+                 to_string(end), node.plans_sent(), node.plans_resent(), node.replans(), node.rejected());
+    return exit_code(end);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-planner: %s\n", e.what());
     return 1;

@@ -1,3 +1,3 @@
 add_executable(hallux-plant main.cpp)
-target_link_libraries(hallux-plant PRIVATE hallux_plant_node CLI11::CLI11)
+target_link_libraries(hallux-plant PRIVATE hallux_plant_node hallux_cli)
 hallux_warnings(hallux-plant)

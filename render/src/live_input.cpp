@@ -4,14 +4,16 @@
 #include <exception>
 #include <ostream>
 
+#include "hallux/inbox.hpp"
 #include "hallux/render/inputs.hpp"
+#include "hallux/run_follower.hpp"
 #include "hallux/sim_control_t.hpp"
 
 namespace hallux::render {
 namespace {
-// lcm-cpp 1.3 takes member-function handlers, not lambdas.  Handlers run
-// inside LCM's C code, so an exception must not cross it: it is kept and
-// rethrown by the loop.
+// What the subscriptions feed.  Handlers run inside LCM's C code: a
+// malformed message is dropped by the Inbox (hallux/inbox.hpp), and an
+// exception from the session is kept here and rethrown by the loop.
 struct Handlers {
   Session& session;
   bool stop_requested = false;
@@ -19,26 +21,15 @@ struct Handlers {
   std::chrono::steady_clock::time_point last_message = std::chrono::steady_clock::now();
 
   void touch() { last_message = std::chrono::steady_clock::now(); }
-  void state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* m) {
+  template <class F>
+  void guarded(F f) {
     touch();
     if (error) return;
     try {
-      session.on_state(*m);
+      f();
     } catch (...) {
       error = std::current_exception();
     }
-  }
-  void plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* m) {
-    touch();
-    session.on_plan(*m);
-  }
-  void steps(const lcm::ReceiveBuffer*, const std::string&, const footstep_plan_t* m) {
-    touch();
-    session.on_footsteps(*m);
-  }
-  void control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* m) {
-    touch();
-    if (m->command == sim_control_t::STOP) stop_requested = true;
   }
 };
 }  // namespace
@@ -46,18 +37,27 @@ struct Handlers {
 std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& channels,
                      Session& session, std::ostream& log, const volatile std::sig_atomic_t* stop) {
   Handlers h{session, false, nullptr, std::chrono::steady_clock::now()};
-  // Unsubscribed on return: `h` lives on this stack frame.
-  lcm::Subscription* subs[] = {bus.subscribe(channels.state, &Handlers::state, &h),
-                               bus.subscribe(channels.plan, &Handlers::plan, &h),
-                               bus.subscribe(channels.footsteps, &Handlers::steps, &h),
-                               bus.subscribe(channels.control, &Handlers::control, &h)};
-  struct Unsubscribe {
-    lcm::LCM& bus;
-    lcm::Subscription** subs;
-    ~Unsubscribe() {
-      for (int i = 0; i < 4; ++i) bus.unsubscribe(subs[i]);
-    }
-  } unsubscribe{bus, subs};
+  // Unsubscribed on return: `h` lives on this stack frame.  Only the run of
+  // the first state heard is drawn (another run on the bus is reported).
+  Inbox inbox(bus, [&log](const std::string& text) { log << "hallux-render: " << text << "\n"; });
+  RunFollower run;
+  run.on_foreign = [&](int64_t other) { log << "hallux-render: " << other_run_text(other, run.run_id()) << "\n"; };
+  inbox.subscribe<robot_state_t>(
+      channels.state, [&h](const robot_state_t& m) { h.guarded([&] { h.session.on_state(m); }); },
+      [&run](int64_t id) { return run.accept_state(id); });
+  inbox.subscribe<walking_plan_t>(
+      channels.plan, [&h](const walking_plan_t& m) { h.guarded([&] { h.session.on_plan(m); }); },
+      [&run](int64_t id) { return run.accept(id); });
+  inbox.subscribe<footstep_plan_t>(
+      channels.footsteps, [&h](const footstep_plan_t& m) { h.guarded([&] { h.session.on_footsteps(m); }); },
+      [&run](int64_t id) { return run.accept(id, true); });
+  inbox.subscribe<sim_control_t>(
+      channels.control,
+      [&h](const sim_control_t& m) {
+        h.touch();
+        if (m.command == sim_control_t::STOP) h.stop_requested = true;
+      },
+      [&run](int64_t id) { return run.accept(id, true); });
   log << "hallux-render: listening on " << (live.url.empty() ? "the default LCM URL" : live.url)
       << " for " << channels.state << " (Ctrl-C, a STOP on " << channels.control << " or --duration ends it)\n";
 

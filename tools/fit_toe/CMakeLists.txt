@@ -4,7 +4,7 @@
 add_subdirectory(grf)
 
 add_executable(hallux-grf-profile grf_profile_main.cpp grf_plot.cpp grf_csv_out.cpp)
-target_link_libraries(hallux-grf-profile PRIVATE hallux_grf CLI11::CLI11)
+target_link_libraries(hallux-grf-profile PRIVATE hallux_grf hallux_cli)
 hallux_warnings(hallux-grf-profile)
 
 # hallux_walk_run is defined later (tools/walk_run); CMake resolves the name at generate time.
@@ -16,5 +16,5 @@ target_link_libraries(hallux_fit_toe PUBLIC hallux_grf hallux_walk_run Ceres::ce
 hallux_warnings(hallux_fit_toe)
 
 add_executable(hallux-fit-toe fit_toe_main.cpp fit_report.cpp grf_plot.cpp)
-target_link_libraries(hallux-fit-toe PRIVATE hallux_fit_toe CLI11::CLI11)
+target_link_libraries(hallux-fit-toe PRIVATE hallux_fit_toe hallux_cli)
 hallux_warnings(hallux-fit-toe)

@@ -14,9 +14,11 @@
 #include "fit_report.hpp"
 #include "grf/error.hpp"
 #include "grf_plot.hpp"
+#include "hallux/cli/number_checks.hpp"
 
 namespace ft = hallux::fit_toe;
 namespace grf = hallux::grf;
+namespace cli = hallux::cli;
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -26,7 +28,8 @@ int main(int argc, char** argv) {
       "derivatives whose walks run in parallel.  Human profile: the average stance of the GRF\n"
       "files given (OpenSim .mot or CSV, read as hallux-grf-profile reads them), or the built-in\n"
       "normal-walking reference when none is given.  Writes fit.txt, profiles.csv and fit.png\n"
-      "(gnuplot) to --out.  Exit codes: 0 fitted, 1 bad input.",
+      "(gnuplot) to --out.  Exit codes: 0 fitted, 1 bad input, 2 the solver failed (the outputs are\n"
+      "still written, with Ceres' message).",
       "hallux-fit-toe"};
   std::vector<std::string> files;
   std::string foot = "both", out_dir = "fit-toe", model = "toe";
@@ -40,37 +43,45 @@ int main(int argc, char** argv) {
   std::optional<double> synthetic;
   app.add_option("files", files, "human GRF files (.mot/.sto/.csv); none: the built-in reference");
   app.add_option("--foot", foot, "human foot to average: left, right or both")->capture_default_str();
-  app.add_option("--body-mass", mass, "human body mass, kg, for every file (else header / documented value)");
+  app.add_option("--body-mass", mass, "human body mass, kg, for every file (else header / documented value)")
+      ->check(cli::Positive);
   app.add_option("--samples", gopt.samples, "grid points over 0-100 % stance")->capture_default_str()
-      ->check(CLI::Range(3, 10000));
+      ->check(cli::WholeInRange(3, 10000));
   app.add_option("--model", model, "robot: toe, or a URDF with toe joints")->capture_default_str();
   app.add_option("--steps", steps, "forward steps of the fit's walk (>= 3; the left stances between its "
-                 "left swings are used)")->capture_default_str()->check(CLI::Range(3, 20));
-  app.add_option("--start-stiffness", fo.start.stiffness, "first guess, N m/rad")->capture_default_str();
-  app.add_option("--start-damping", fo.start.damping, "first guess (or fixed value), N m s/rad")->capture_default_str();
+                 "left swings are used)")->capture_default_str()->check(cli::WholeInRange(3, 20));
+  app.add_option("--start-stiffness", fo.start.stiffness, "first guess, N m/rad")->capture_default_str()->check(cli::Positive);
+  app.add_option("--start-damping", fo.start.damping, "first guess (or fixed value), N m s/rad")->capture_default_str()
+      ->check(cli::Positive);
   app.add_flag("--fit-damping", fo.fit_damping, "fit the damping too");
-  app.add_option("--stiffness-min", fo.stiffness_min, "N m/rad")->capture_default_str();
-  app.add_option("--stiffness-max", fo.stiffness_max, "N m/rad")->capture_default_str();
-  app.add_option("--damping-min", fo.damping_min, "N m s/rad")->capture_default_str();
-  app.add_option("--damping-max", fo.damping_max, "N m s/rad")->capture_default_str();
-  app.add_option("--log-step", fo.log_step, "finite-difference step in ln(parameter)")->capture_default_str();
+  app.add_option("--stiffness-min", fo.stiffness_min, "N m/rad")->capture_default_str()->check(cli::Positive);
+  app.add_option("--stiffness-max", fo.stiffness_max, "N m/rad")->capture_default_str()->check(cli::Positive);
+  app.add_option("--damping-min", fo.damping_min, "N m s/rad")->capture_default_str()->check(cli::Positive);
+  app.add_option("--damping-max", fo.damping_max, "N m s/rad")->capture_default_str()->check(cli::Positive);
+  app.add_option("--log-step", fo.log_step, "finite-difference step in ln(parameter)")->capture_default_str()
+      ->check(cli::InRange(1e-4, 2.0));
   app.add_flag("--forward", forward, "forward instead of central differences (half the walks per Jacobian)");
   app.add_option("--scan", fo.scan, "log-spaced stiffness grid evaluated first (0 = none); Ceres starts at its best")
-      ->capture_default_str();
-  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")->capture_default_str();
-  app.add_option("--jobs", jobs, "walks at once (0 = cores)")->capture_default_str();
-  app.add_option("--w-vertical", ro.w_vertical, "weight of the vertical profile")->capture_default_str();
-  app.add_option("--w-fore-aft", ro.w_fore_aft, "weight of the fore-aft profile")->capture_default_str();
-  app.add_option("--fall-penalty", ro.fall_penalty, "residual of a fallen walk, BW")->capture_default_str();
+      ->capture_default_str()->check(cli::WholeInRange(0, 1000));
+  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")->capture_default_str()
+      ->check(cli::WholeInRange(0, 1000));
+  app.add_option("--jobs", jobs, "walks at once (0 = cores)")->capture_default_str()->check(cli::WholeInRange(0, 256));
+  app.add_option("--w-vertical", ro.w_vertical, "weight of the vertical profile")->capture_default_str()
+      ->check(cli::NonNegative);
+  app.add_option("--w-fore-aft", ro.w_fore_aft, "weight of the fore-aft profile")->capture_default_str()
+      ->check(cli::NonNegative);
+  app.add_option("--fall-penalty", ro.fall_penalty, "residual of a fallen walk, BW")->capture_default_str()
+      ->check(cli::NonNegative);
   app.add_option("--threshold", so.threshold_n, "robot contact threshold on the low-passed force, N")
-      ->capture_default_str();
+      ->capture_default_str()->check(cli::Positive);
   app.add_option("--synthetic-stiffness", synthetic, "reference = the robot's own profile at this stiffness "
-                 "(and --start-damping) instead of human data: a fit that must find it again");
+                 "(and --start-damping) instead of human data: a fit that must find it again")
+      ->check(cli::Positive);
   app.add_option("--lowpass", so.lowpass_hz, "zero-lag low-pass of the robot's GRF before stance search and "
-                 "resampling, Hz (the human data get 20 Hz)")->capture_default_str();
+                 "resampling, Hz (the human data get 20 Hz)")->capture_default_str()->check(cli::NonNegative);
   app.add_flag("--flat", flat, "also walk the flat-foot model and report its cost on the same reference");
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   fo.central = !forward;
   so.samples = gopt.samples;
 
@@ -80,6 +91,7 @@ int main(int argc, char** argv) {
     hallux::walk::WalkOptions walk;
     walk.model = model;
     walk.gait.steps = steps;
+    ft::validate(fo);
     const ft::SimulationSetup setup = ft::make_simulation_setup(walk, 0, so);
     if (synthetic && !files.empty()) throw grf::GrfError("give GRF files or --synthetic-stiffness, not both");
     const ft::HumanReference human = synthetic ? ft::synthetic_reference(setup, {*synthetic, fo.start.damping})
@@ -126,6 +138,11 @@ int main(int argc, char** argv) {
       if (!err.empty()) throw grf::GrfError("plotting " + out_dir + "/fit.png failed: " + err);
     }
     std::printf("wrote %s/fit.txt, profiles.csv, fit.png\n", out_dir.c_str());
+    if (fit.solver_failed) {
+      std::fprintf(stderr, "hallux-fit-toe: the solver failed: %s (the fitted values are not a fit; see %s/fit.txt)\n",
+                   fit.termination.c_str(), out_dir.c_str());
+      return 2;
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-fit-toe: %s\n", e.what());
     return 1;

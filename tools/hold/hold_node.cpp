@@ -1,27 +1,38 @@
 #include "hold_node.hpp"
 
+#include <cstdio>
+
 #include "hallux/joint_command_t.hpp"
+#include "hallux/make_status.hpp"
 #include "hallux/model/static_torques.hpp"
 
 namespace hallux::tools {
 
 HoldNode::HoldNode(lcm::LCM& lcm, const model::RobotModel& model, const HoldGains& gains,
-                   const std::string& state_channel, const std::string& command_channel)
-    : lcm_(lcm), model_(model), gains_(gains), command_channel_(command_channel) {
-  sub_ = lcm_.subscribe(state_channel, &HoldNode::on_state, this);
-  status_sub_ = lcm_.subscribe("STATUS", &HoldNode::on_status, this);
+                   const std::string& state_channel, const std::string& command_channel, int64_t run_id)
+    : lcm_(lcm),
+      model_(model),
+      gains_(gains),
+      command_channel_(command_channel),
+      run_(run_id),
+      inbox_(lcm, [this](const std::string& text) { warn("bad_message", text); }) {
+  run_.on_foreign = [this](int64_t other) { warn("other_run", other_run_text(other, run_.run_id())); };
+  inbox_.subscribe<robot_state_t>(
+      state_channel, [this](const robot_state_t& m) { on_state(m); },
+      [this](int64_t id) { return run_.accept_state(id); });
+  inbox_.subscribe<status_t>(
+      "STATUS", [this](const status_t& m) { run_.on_status(m); }, [this](int64_t id) { return run_.accept(id); });
 }
 
-HoldNode::~HoldNode() {
-  lcm_.unsubscribe(sub_);
-  lcm_.unsubscribe(status_sub_);
+void HoldNode::warn(const std::string& code, const std::string& text) {
+  const status_t s = make_status(run_.run_id(), run_.last_tick(), 0, "hallux-hold", status_t::WARN, code, text);
+  lcm_.publish("STATUS", &s);
+  std::fprintf(stderr, "hallux-hold: %s\n", text.c_str());
 }
 
-void HoldNode::on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* msg) {
-  if (msg->process == "hallux-plant" && msg->code == "end") plant_ended_ = true;
-}
-
-void HoldNode::on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
+void HoldNode::on_state(const robot_state_t& m) {
+  const robot_state_t* msg = &m;
+  run_.heard_tick(msg->tick);
   if (!have_reference_) {
     model::RobotPose pose;
     pose.q = Eigen::VectorXd::Zero(model_.num_joints());
@@ -39,6 +50,7 @@ void HoldNode::on_state(const lcm::ReceiveBuffer*, const std::string&, const rob
     have_reference_ = true;
   }
   joint_command_t cmd;
+  cmd.run_id = run_.run_id();
   cmd.tick = msg->tick;
   cmd.utime = msg->utime;
   cmd.source = "hallux-hold";

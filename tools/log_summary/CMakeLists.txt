@@ -1,3 +1,3 @@
 add_executable(hallux-log-summary main.cpp)
-target_link_libraries(hallux-log-summary PRIVATE hallux_run_log CLI11::CLI11)
+target_link_libraries(hallux-log-summary PRIVATE hallux_run_log hallux_cli)
 hallux_warnings(hallux-log-summary)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hallux/cli/number_checks.hpp"
 #include "hallux/run_log/run_log.hpp"
 
 using namespace hallux;
@@ -16,17 +17,20 @@ int main(int argc, char** argv) {
   std::string path, channel = "ROBOT_STATE";
   app.add_option("log", path, "LCM log file")->required();
   app.add_option("--state-channel", channel, "robot state channel")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  app.footer("Exit code 0 on success, 1 when the log cannot be read or holds no state (the message says why). "
+             "Corrupt events are skipped with a warning.");
+  HALLUX_CLI_PARSE(app, argc, argv);
 
   run_log::Channels channels;
   channels.state = channel;
   run_log::RunLog run;
   try {
     run = run_log::read_run_log(path, run_log::kStates | run_log::kStatuses, channels);
-  } catch (const run_log::LogError& e) {
+  } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-log-summary: %s\n", e.what());
     return 1;
   }
+  for (const std::string& p : run.problems) std::fprintf(stderr, "hallux-log-summary: warning: %s\n", p.c_str());
   if (run.states.empty()) {
     std::fprintf(stderr, "hallux-log-summary: '%s' has no %s messages: was the plant running?\n", path.c_str(),
                  channel.c_str());

@@ -31,6 +31,8 @@ double to_double(const std::string& key, const std::string& v) {
 int to_int(const std::string& key, const std::string& v) {
   const double x = to_double(key, v);
   if (x != std::floor(x)) throw ConfigError(key + " = '" + v + "': not a whole number");
+  // Beyond int the cast is undefined; every int key's own range is far inside it.
+  if (std::abs(x) > 1e9) throw ConfigError(key + " = '" + v + "': out of range");
   return static_cast<int>(x);
 }
 

@@ -29,8 +29,8 @@ void GaitParameters::validate() const {
     require(finite(v) && v >= 0.05 && v <= 20.0,
             std::string(name) + " = " + std::to_string(v) + ": must be 0.05..20 s");
   require(first_side == kLeft || first_side == kRight, "first_foot: must be left or right");
-  require(preview_steps >= 0, "preview_steps: must be >= 0 (0 = all steps)");
-  require(finite(start_delay) && start_delay >= 0.0, "start_delay: must be >= 0 s");
+  require(preview_steps >= 0 && preview_steps <= 1000, "preview_steps: must be 0 (all steps) .. 1000");
+  require(finite(start_delay) && start_delay >= 0.0 && start_delay <= 3600.0, "start_delay: must be 0..3600 s");
   require(finite(com_height) && (com_height == 0.0 || (com_height > 0.2 && com_height < 3.0)),
           "com_height = " + std::to_string(com_height) + ": must be 0 (from the model) or 0.2..3 m");
   require(finite(gravity) && gravity > 0.0, "gravity: must be > 0");

@@ -1,6 +1,7 @@
 #include "hallux/planner/messages.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace hallux::planner {
 namespace {
@@ -47,6 +48,7 @@ Footstep from_message(const footstep_t& m) {
 
 footstep_plan_t to_message(const std::vector<Footstep>& steps, bool replace, int64_t utime) {
   footstep_plan_t m;
+  m.run_id = 0;  // for every run
   m.utime = utime;
   m.replace = replace;
   for (const Footstep& s : steps) m.steps.push_back(to_message(s));
@@ -69,6 +71,39 @@ std::string check_footstep_plan(const footstep_plan_t& m) {
     if (!(s.swing_height >= 0.0 && s.swing_height <= 0.5)) return which + "swing_height must be 0..0.5 m";
     if (!(s.swing_time >= 0.05 && s.swing_time <= 20.0) || !(s.transfer_time >= 0.05 && s.transfer_time <= 20.0))
       return which + "swing_time and transfer_time must be 0.05..20 s";
+  }
+  return "";
+}
+
+std::string check_reach(const footstep_plan_t& m, const std::vector<Foothold>& before) {
+  auto where = [](const Eigen::Vector3d& p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.3g, %.3g, %.3g)", p.x(), p.y(), p.z());
+    return std::string(buf);
+  };
+  for (size_t i = 0; i < m.steps.size(); ++i) {
+    const Eigen::Vector3d p(m.steps[i].position[0], m.steps[i].position[1], m.steps[i].position[2]);
+    const Eigen::Vector3d* previous = nullptr;
+    Eigen::Vector3d step_before;
+    if (i > 0) {
+      step_before = Eigen::Vector3d(m.steps[i - 1].position[0], m.steps[i - 1].position[1], m.steps[i - 1].position[2]);
+      previous = &step_before;
+    } else {
+      for (const Foothold& f : before)
+        if (!previous || (f.xy() - p.head<2>()).norm() < (previous->head<2>() - p.head<2>()).norm())
+          previous = &f.position;
+    }
+    if (!previous) continue;
+    const double across = (p.head<2>() - previous->head<2>()).norm(), rise = std::abs(p.z() - previous->z());
+    if (!(across <= kStepReach && rise <= kStepRise)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " is %.3g m across and %.3g m up or down from ", across, rise);
+      char reach[160];
+      std::snprintf(reach, sizeof reach, ": a step must land within %.1f m across and %.1f m up or down of it",
+                    kStepReach, kStepRise);
+      return "FOOTSTEP_PLAN step " + std::to_string(i) + " at " + where(p) + buf +
+             (i > 0 ? "the step before it " : "the nearest foothold ") + where(*previous) + reach;
+    }
   }
   return "";
 }
@@ -115,6 +150,7 @@ model::RobotPose pose_from_state(const robot_state_t& m, const model::RobotModel
 
 walking_plan_t to_message(const WalkingPlan& plan, const PlanSample& s, int64_t tick, int64_t utime, int preview) {
   walking_plan_t m;
+  m.run_id = 0;  // the node sets the run it answers
   m.tick = tick;
   m.utime = utime;
   for (int i = 0; i < 2; ++i) {

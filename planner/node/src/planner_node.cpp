@@ -9,26 +9,43 @@
 
 namespace hallux::planner {
 
-PlannerNode::PlannerNode(lcm::LCM& lcm, const model::RobotModel& model, const PlannerNodeOptions& options)
-    : lcm_(lcm), model_(model), options_(options) {
-  options_.gait.validate();
-  subs_.push_back(lcm_.subscribe(options_.state_channel, &PlannerNode::on_state, this));
-  subs_.push_back(lcm_.subscribe(options_.footstep_channel, &PlannerNode::on_footsteps, this));
-  subs_.push_back(lcm_.subscribe(options_.status_channel, &PlannerNode::on_status, this));
-}
+namespace {
+constexpr size_t kRecentPlans = 8;  // a re-sent state names a plan at most one tick old
+}  // namespace
 
-PlannerNode::~PlannerNode() {
-  for (lcm::Subscription* s : subs_) lcm_.unsubscribe(s);
+PlannerNode::PlannerNode(lcm::LCM& lcm, const model::RobotModel& model, const PlannerNodeOptions& options)
+    : lcm_(lcm),
+      model_(model),
+      options_(options),
+      run_(options.run_id),
+      inbox_(lcm, [this](const std::string& text) { reject("bad_message", text); }) {
+  options_.gait.validate();
+  run_.on_foreign = [this](int64_t other) {
+    const std::string text = warnings_.note("other_run", other_run_text(other, run_.run_id()));
+    if (!text.empty()) publish_status(status_t::WARN, "other_run", text);
+  };
+  inbox_.subscribe<robot_state_t>(
+      options_.state_channel, [this](const robot_state_t& m) { on_state(m); },
+      [this](int64_t id) { return run_.accept_state(id); });
+  inbox_.subscribe<footstep_plan_t>(
+      options_.footstep_channel, [this](const footstep_plan_t& m) { on_footsteps(m); },
+      [this](int64_t id) { return run_.accept(id, true); });
+  inbox_.subscribe<status_t>(
+      options_.status_channel, [this](const status_t& m) { run_.on_status(m); },
+      [this](int64_t id) { return run_.accept(id); });
 }
 
 void PlannerNode::publish_status(int8_t level, const std::string& code, const std::string& message) {
-  const status_t s = make_status(last_tick_, last_utime_, "hallux-planner", level, code, message);
+  const status_t s = make_status(run_.run_id(), last_tick_, last_utime_, "hallux-planner", level, code, message);
   lcm_.publish(options_.status_channel, &s);
   if (level >= status_t::WARN && !options_.quiet) std::fprintf(stderr, "hallux-planner: %s\n", message.c_str());
 }
 
-void PlannerNode::on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* msg) {
-  if (msg->process == "hallux-plant" && msg->code == "end") plant_ended_ = true;
+// Bad input, counted; reported at most once a second per kind.
+void PlannerNode::reject(const std::string& code, const std::string& message) {
+  ++rejected_;
+  const std::string text = warnings_.note_kind(code, message);
+  if (!text.empty()) publish_status(status_t::ERROR, code, text);
 }
 
 void PlannerNode::start(const robot_state_t& msg) {
@@ -39,6 +56,11 @@ void PlannerNode::start(const robot_state_t& msg) {
                            msg.com[1] + msg.com_velocity[1] / setup.omega);
   plan_ = std::make_unique<WalkingPlan>(setup, feet, xi);
   const double t0 = msg.utime * 1e-6 + options_.gait.start_delay;
+  const std::string reach = pending_ ? check_reach(*pending_, feet) : "";
+  if (!reach.empty()) {
+    reject("bad_footsteps", reach + " (plan ignored: walking the default footsteps)");
+    pending_.reset();
+  }
   if (pending_) {
     std::vector<Footstep> steps;
     for (const footstep_t& s : pending_->steps) steps.push_back(from_message(s));
@@ -83,50 +105,78 @@ void PlannerNode::watch_touchdown(const robot_state_t& msg, double t) {
   ++replans_;
 }
 
-void PlannerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
-  const std::string error = check_state(*msg, model_);
+const walking_plan_t* PlannerNode::sent_plan(int64_t tick) const {
+  for (const walking_plan_t& p : recent_)
+    if (p.tick == tick) return &p;
+  return nullptr;
+}
+
+void PlannerNode::resend(int64_t tick) {
+  if (const walking_plan_t* p = sent_plan(tick)) {
+    lcm_.publish(options_.plan_channel, p);
+    ++resent_;
+  }
+}
+
+void PlannerNode::on_state(const robot_state_t& msg) {
+  const std::string error = check_state(msg, model_);
   if (!error.empty()) {
-    ++rejected_;
-    publish_status(status_t::ERROR, "bad_state", error + " (no plan for this tick)");
+    reject("bad_state", error + " (no plan for this tick)");
     return;
   }
-  const double t = msg->utime * 1e-6;
-  const bool fresh = msg->tick > last_tick_;  // the plant re-sends a state when a command is late
-  if (fresh) {
-    last_tick_ = msg->tick;
-    last_utime_ = msg->utime;
+  run_.heard_tick(msg.tick);
+  const double t = msg.utime * 1e-6;
+  const bool fresh = msg.tick > last_tick_;  // the plant re-sends a state when a command or a plan is late
+  if (!fresh) {
+    // Seen again: whoever missed a plan gets it again, the one the state
+    // names (the controller's) first, then this tick's (the plant's).
+    if (msg.plan_tick >= 0 && msg.plan_tick != msg.tick) resend(msg.plan_tick);
+    if (sent_plan(msg.tick)) {
+      resend(msg.tick);
+      return;
+    }
+  } else {
+    last_tick_ = msg.tick;
+    last_utime_ = msg.utime;
     try {
-      if (!plan_) start(*msg);
-      else watch_touchdown(*msg, t);
+      if (!plan_) start(msg);
+      else watch_touchdown(msg, t);
     } catch (const std::exception& e) {
-      ++rejected_;
-      publish_status(status_t::ERROR, "plan_failed", e.what());
+      reject("plan_failed", e.what());
       return;
     }
   }
   if (!plan_) return;
-  const walking_plan_t out =
-      to_message(*plan_, plan_->sample(t), msg->tick, msg->utime, options_.gait.preview_steps);
+  walking_plan_t out = to_message(*plan_, plan_->sample(t), msg.tick, msg.utime, options_.gait.preview_steps);
+  out.run_id = run_.run_id();
   lcm_.publish(options_.plan_channel, &out);
   ++sent_;
+  recent_.push_back(std::move(out));
+  if (recent_.size() > kRecentPlans) recent_.pop_front();
 }
 
-void PlannerNode::on_footsteps(const lcm::ReceiveBuffer*, const std::string&, const footstep_plan_t* msg) {
-  const std::string error = check_footstep_plan(*msg);
+void PlannerNode::on_footsteps(const footstep_plan_t& msg) {
+  std::string error = check_footstep_plan(msg);
+  if (error.empty() && plan_) {
+    // The first step lands near where the feet stand (replacing) or the last queued step (appending).
+    const double now = last_utime_ * 1e-6;
+    const PlanSample s = plan_->sample(now);
+    const std::vector<Foothold> stand = {s.feet[0], s.feet[1]};
+    error = check_reach(msg, msg.replace ? stand : plan_->feet_before(static_cast<int>(plan_->steps().size())));
+  }
   if (!error.empty()) {
-    ++rejected_;
-    publish_status(status_t::ERROR, "bad_footsteps", error + " (plan ignored)");
+    reject("bad_footsteps", error + " (plan ignored)");
     return;
   }
   if (!plan_) {
-    pending_ = *msg;
+    pending_ = msg;
     return;
   }
   std::vector<Footstep> steps;
-  for (const footstep_t& s : msg->steps) steps.push_back(from_message(s));
-  plan_->set_steps(last_utime_ * 1e-6, steps, msg->replace);
+  for (const footstep_t& s : msg.steps) steps.push_back(from_message(s));
+  plan_->set_steps(last_utime_ * 1e-6, steps, msg.replace);
   publish_status(status_t::OK, "footsteps", "accepted " + std::to_string(steps.size()) + " footsteps (" +
-                                                (msg->replace ? "replacing" : "appended to") + " the queue)");
+                                                (msg.replace ? "replacing" : "appended to") + " the queue)");
 }
 
 }  // namespace hallux::planner

@@ -7,7 +7,9 @@
 #include <thread>
 
 #include "hallux/make_status.hpp"
+#include "hallux/plant/push_spec.hpp"
 #include "hallux/robot_state_t.hpp"
+#include "hallux/run_id.hpp"
 #include "hallux/status_t.hpp"
 
 namespace hallux::plant {
@@ -38,34 +40,82 @@ const char* to_string(RunEnd end) {
   return "?";
 }
 
+namespace {
+
+void validate(const PlantNodeOptions& o) {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  require(std::isfinite(o.duration) && o.duration >= 0.0, "duration must be finite and >= 0 s (0: until stopped)");
+  require(std::isfinite(o.resend_after) && o.resend_after >= 0.001 && o.resend_after <= 60.0,
+          "resend_after must be 0.001..60 s");
+  require(std::isfinite(o.peer_timeout) && o.peer_timeout > 0.0 && o.peer_timeout <= 3600.0,
+          "peer_timeout must be > 0 and at most 3600 s");
+  require(std::isfinite(o.fall_height) && o.fall_height >= 0.0 && o.fall_height < 2.0,
+          "fall_height must be 0..2 m");
+  require(std::isfinite(o.slide_limit), "slide_limit must be finite (<= 0: off)");
+  require(o.state_every >= 1, "state_every must be >= 1");
+}
+
+}  // namespace
+
 PlantNode::PlantNode(lcm::LCM& lcm, Plant& plant, const RobotPose& initial,
                      const PlantNodeOptions& options)
-    : lcm_(lcm), plant_(plant), initial_(initial), options_(options), checker_(plant.model()),
-      slide_(plant.model(), options.slide_limit) {
+    : lcm_(lcm),
+      plant_(plant),
+      initial_(initial),
+      options_(options),
+      checker_(plant.model(), options.torque_limits),
+      run_id_(options.run_id != 0 ? options.run_id : new_run_id()),
+      slide_(plant.model(), options.slide_limit),
+      inbox_(lcm, [this](const std::string& text) {
+        publish_status(status_t::WARN, "bad_message", text);
+      }) {
+  validate(options_);
   for (const ScheduledPush& p : options_.pushes) {
     const int link = p.body.empty() ? 0 : plant_.model().find_link(p.body);
     if (link < 0) throw std::invalid_argument("push on unknown body '" + p.body + "': use a URDF link name");
-    if (!(p.duration > 0.0) || !(p.time >= 0.0) || !p.force.allFinite() || !p.point.allFinite())
-      throw std::invalid_argument("push at t=" + std::to_string(p.time) +
-                                  " s needs a time >= 0, a duration > 0 and finite force and point");
+    if (!(std::isfinite(p.time) && p.time >= 0.0))
+      throw std::invalid_argument("push at t=" + std::to_string(p.time) + " s: the time must be finite and >= 0");
+    const std::string problem = check_push(p.force, p.point, p.duration);
+    if (!problem.empty()) throw std::invalid_argument("push at t=" + std::to_string(p.time) + " s: " + problem);
     push_links_.push_back(link);
   }
-  command_sub_ = lcm_.subscribe(options_.command_channel, &PlantNode::on_command, this);
-  control_sub_ = lcm_.subscribe(options_.control_channel, &PlantNode::on_control, this);
-  plan_sub_ = lcm_.subscribe(options_.plan_channel, &PlantNode::on_plan, this);
+  inbox_.subscribe<joint_command_t>(
+      options_.command_channel, [this](const joint_command_t& m) { on_command(m); },
+      [this](int64_t id) { return own_run(id, options_.command_channel); });
+  inbox_.subscribe<sim_control_t>(
+      options_.control_channel, [this](const sim_control_t& m) { on_control(m); },
+      [this](int64_t id) { return id == 0 || own_run(id, options_.control_channel); });
+  inbox_.subscribe<walking_plan_t>(
+      options_.plan_channel, [this](const walking_plan_t& m) { on_plan(m); },
+      [this](int64_t id) { return own_run(id, options_.plan_channel); });
+  // Its own states come back over udpm: only another plant's are news.
+  inbox_.watch(options_.state_channel, [this](int64_t id) { return own_run(id, options_.state_channel); });
   plant_.reset(initial_);
 }
 
-PlantNode::~PlantNode() {
-  lcm_.unsubscribe(command_sub_);
-  lcm_.unsubscribe(control_sub_);
-  lcm_.unsubscribe(plan_sub_);
+// True for this run's messages; another run's are counted, and reported at
+// most once a second per channel.
+bool PlantNode::own_run(int64_t run_id, const std::string& channel) {
+  if (run_id == run_id_) return true;
+  ++other_run_messages_;
+  const bool plant = channel == options_.state_channel;
+  const std::string text = warnings_.note(
+      "other_run " + channel,
+      (plant ? "another plant (run " + std::to_string(run_id) + ") publishes " + channel + " on this bus"
+             : channel + " of another run (" + std::to_string(run_id) + ") ignored") +
+          ": this plant is run " + std::to_string(run_id_) +
+          ". Two runs share the LCM bus; give each its own --lcm-url (tools/hallux gives each run a private "
+          "network namespace unless --host-bus)");
+  if (!text.empty()) publish_status(status_t::WARN, "other_run", text);
+  return false;
 }
 
-void PlantNode::on_plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* msg) {
-  if (msg->tick < plan_tick_) return;  // an old one (re-sent state answered late)
-  plan_tick_ = msg->tick;
-  plan_support_ = msg->support;
+void PlantNode::on_plan(const walking_plan_t& msg) {
+  if (msg.tick < plan_tick_) return;  // an old one (re-sent state answered late)
+  plan_tick_ = msg.tick;
+  plan_support_ = msg.support;
 }
 
 bool PlantNode::inputs_ready() const {
@@ -81,31 +131,32 @@ void PlantNode::apply_scheduled_pushes() {
 }
 
 void PlantNode::publish_status(int8_t level, const std::string& code, const std::string& message) {
-  const status_t s = make_status(plant_.tick(), static_cast<int64_t>(plant_.time() * 1e6 + 0.5), "hallux-plant", level,
-                                 code, message, 0.0, static_cast<int32_t>(deadline_misses_));
+  const status_t s = make_status(run_id_, plant_.tick(), static_cast<int64_t>(plant_.time() * 1e6 + 0.5),
+                                 "hallux-plant", level, code, message, 0.0, static_cast<int32_t>(deadline_misses_));
   lcm_.publish(options_.status_channel, &s);
   if (level >= status_t::ERROR) last_error_ = message;
   if (level >= status_t::WARN) std::fprintf(stderr, "hallux-plant: %s\n", message.c_str());
 }
 
-void PlantNode::on_command(const lcm::ReceiveBuffer*, const std::string&, const joint_command_t* cmd) {
+void PlantNode::on_command(const joint_command_t& cmd) {
   // Lockstep takes only the command for the current tick: older ones are
   // stale duplicates, newer ones cannot exist yet.
-  if (!options_.realtime && cmd->tick != plant_.tick()) return;
-  const std::string error = checker_.check(*cmd);
+  if (!options_.realtime && cmd.tick != plant_.tick()) return;
+  const std::string error = checker_.check(cmd);
   if (!error.empty()) {
     ++rejected_;
     // One line per distinct problem is enough to find it; the count says how often.
     if (error != last_error_ || rejected_ % 1000 == 1)
       publish_status(status_t::ERROR, "bad_command", error + " (command rejected, tick " +
-                                                        std::to_string(cmd->tick) + ")");
+                                                        std::to_string(cmd.tick) + ")");
     return;
   }
-  command_ = *cmd;
+  command_ = cmd;
   have_command_ = true;
 }
 
-void PlantNode::on_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* msg) {
+void PlantNode::on_control(const sim_control_t& m) {
+  const sim_control_t* msg = &m;
   switch (msg->command) {
     case sim_control_t::RESET:
       plant_.reset(initial_);
@@ -123,12 +174,14 @@ void PlantNode::on_control(const lcm::ReceiveBuffer*, const std::string&, const 
                        "SIM_CONTROL push names unknown body '" + msg->body + "': use a URDF link name");
         return;
       }
-      if (!(msg->duration > 0.0)) {
-        publish_status(status_t::ERROR, "bad_push", "SIM_CONTROL push needs a duration > 0 s");
+      const Eigen::Vector3d force(msg->force[0], msg->force[1], msg->force[2]);
+      const Eigen::Vector3d point(msg->point[0], msg->point[1], msg->point[2]);
+      const std::string problem = check_push(force, point, msg->duration);
+      if (!problem.empty()) {
+        publish_status(status_t::ERROR, "bad_push", "SIM_CONTROL push on '" + msg->body + "': " + problem + " (ignored)");
         return;
       }
-      plant_.push(link, Eigen::Vector3d(msg->force[0], msg->force[1], msg->force[2]),
-                  Eigen::Vector3d(msg->point[0], msg->point[1], msg->point[2]), msg->duration);
+      plant_.push(link, force, point, msg->duration);
       break;
     }
     default:
@@ -141,6 +194,10 @@ void PlantNode::publish_state() {
   const auto t0 = Clock::now();
   robot_state_t msg;
   plant_.fill_state(msg);
+  msg.run_id = run_id_;
+  // Lockstep with a planner stepped tick k-1 after plan k-1 arrived: that is
+  // the plan this state's answer must use.
+  msg.plan_tick = !options_.realtime && options_.wait_for_plan ? plant_.tick() - 1 : -1;
   const auto t1 = Clock::now();
   timing_.state_seconds += std::chrono::duration<double>(t1 - t0).count();
   lcm_.publish(options_.state_channel, &msg);
@@ -151,7 +208,7 @@ bool PlantNode::step_with_command() {
   const auto t0 = Clock::now();
   apply_scheduled_pushes();
   const RobotPose pose = plant_.pose();
-  const Eigen::VectorXd tau = checker_.torques(command_, pose.q, plant_.joint_velocities());
+  const Eigen::VectorXd tau = checker_.torques(command_, pose.q, plant_.joint_velocities(), &torque_counts_);
   try {
     plant_.step(tau);
   } catch (const std::exception& e) {
@@ -195,10 +252,22 @@ RunEnd PlantNode::run() {
                 "publishing %.2f s), %lld commands rejected, %lld deadline misses, %lld states re-sent",
                 to_string(end), plant_.time(), wall, plant_.time() / std::max(wall, 1e-9), timing_.step_seconds,
                 timing_.state_seconds, timing_.publish_seconds, rejected_, deadline_misses_, timing_.states_resent);
-  if (end_message_.empty()) end_message_ = line;
+  std::string summary = line;
+  const TorqueCounts& tc = torque_counts_;
+  if (tc.over_limit > 0) {
+    char torques[200];
+    std::snprintf(torques, sizeof torques,
+                  ", %lld joint-ticks above the URDF effort limit (peak %.2fx at %s), %lld clamped at %.3gx",
+                  tc.over_limit, tc.peak_ratio, tc.peak_joint.c_str(), tc.clamped, checker_.limits().effort_scale);
+    summary += torques;
+  }
+  if (inbox_.dropped() > 0) summary += ", " + std::to_string(inbox_.dropped()) + " malformed messages dropped";
+  if (other_run_messages_ > 0)
+    summary += ", " + std::to_string(other_run_messages_) + " messages of other runs ignored";
+  if (end_message_.empty()) end_message_ = summary;
   const bool ok = end == RunEnd::Finished || end == RunEnd::Stopped;
-  publish_status(ok ? status_t::OK : status_t::FATAL, "end", line);  // prints when not ok
-  if (ok && !options_.quiet) std::fprintf(stderr, "hallux-plant: %s\n", line);
+  publish_status(ok ? status_t::OK : status_t::FATAL, "end", summary);  // prints when not ok
+  if (ok && !options_.quiet) std::fprintf(stderr, "hallux-plant: %s\n", summary.c_str());
   return end;
 }
 

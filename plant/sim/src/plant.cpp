@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "hallux/robot_state_t.hpp"
 
@@ -12,10 +13,48 @@ namespace {
 SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
+const PlantOptions& validated(const PlantOptions& o) {
+  validate(o);
+  return o;
+}
+
 }  // namespace
 
+void validate(const PlantOptions& o) {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("plant option ") + what);
+  };
+  auto finite = [](double v) { return std::isfinite(v); };
+  require(finite(o.tick) && o.tick >= 1e-4 && o.tick <= 0.1, "tick must be 0.1..100 ms");
+  require(o.integrator_step == 0.0 || (finite(o.integrator_step) && o.integrator_step >= kMinIntegratorStep &&
+                                       o.integrator_step <= o.tick),
+          "integrator_step (--integrator-step) must be 0 (automatic) or between 10 us and the tick");
+  require(finite(o.gravity) && o.gravity >= 0.0, "gravity must be finite and >= 0 m/s^2");
+  require(finite(o.toe_stiffness) && o.toe_stiffness >= 0.0,
+          "toe_stiffness (--toe-stiffness) must be finite and >= 0 N m/rad");
+  require(finite(o.toe_damping) && o.toe_damping >= 0.0,
+          "toe_damping (--toe-damping) must be finite and >= 0 N m s/rad");
+  require(finite(o.limit_stiffness) && o.limit_stiffness >= 0.0, "limit_stiffness must be finite and >= 0");
+  require(finite(o.limit_dissipation) && o.limit_dissipation >= 0.0, "limit_dissipation must be finite and >= 0");
+  const ContactOptions& c = o.contact;
+  require(finite(c.stiffness) && c.stiffness > 0.0, "contact stiffness must be finite and > 0 Pa");
+  require(finite(c.dissipation) && c.dissipation >= 0.0,
+          "contact dissipation (--contact-dissipation) must be finite and >= 0 s/m");
+  require(finite(c.static_friction) && c.static_friction >= 0.0, "static friction (--friction) must be finite and >= 0");
+  require(finite(c.dynamic_friction) && c.dynamic_friction >= 0.0,
+          "dynamic friction (--dynamic-friction) must be finite and >= 0");
+  require(finite(c.viscous_friction) && c.viscous_friction >= 0.0, "viscous friction must be finite and >= 0");
+  require(finite(c.transition_velocity) && c.transition_velocity > 0.0,
+          "transition velocity (--transition-velocity) must be finite and > 0 m/s");
+  require(finite(c.tangential_stiffness) && c.tangential_stiffness > 0.0,
+          "tangential stiffness (--tangential-stiffness) must be finite and > 0 N/m");
+  require(finite(c.tangential_damping) && c.tangential_damping >= 0.0,
+          "tangential damping (--tangential-damping) must be finite and >= 0 N s/m");
+  require(finite(c.contact_threshold) && c.contact_threshold >= 0.0, "contact threshold must be finite and >= 0 N");
+}
+
 Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
-    : robot_(model, options), applied_tau_(Eigen::VectorXd::Zero(model.num_joints())) {
+    : robot_(model, validated(options)), applied_tau_(Eigen::VectorXd::Zero(model.num_joints())) {
   default_state_ = robot_.initial_state();
   // Fixed-step semi-explicit Euler (43 us/step and steady with compliant
   // contact at 0.5 ms; error-controlled integrators were 1.5-2.5x slower), a
@@ -306,6 +345,8 @@ double Plant::total_energy() const {
 void Plant::fill_state(robot_state_t& msg) const {
   const SimTK::State& s = state();
   const int n = model().num_joints();
+  msg.run_id = 0;      // the node's to set
+  msg.plan_tick = -1;  // likewise
   msg.tick = tick_;
   msg.utime = static_cast<int64_t>(tick_) * static_cast<int64_t>(options().tick * 1e6 + 0.5);
   msg.model_name = model().name;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace hallux::fit_toe {
 namespace {
@@ -135,7 +136,24 @@ void refine_scan(Evaluator& evaluator, const FitOptions& o, FitResult& result, T
 
 }  // namespace
 
+void validate(const FitOptions& o) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(o.stiffness_min) || !positive(o.stiffness_max) || !(o.stiffness_min < o.stiffness_max))
+    throw std::invalid_argument("--stiffness-min must be below --stiffness-max, both > 0 (N m/rad)");
+  if (!positive(o.damping_min) || !positive(o.damping_max) || !(o.damping_min < o.damping_max))
+    throw std::invalid_argument("--damping-min must be below --damping-max, both > 0 (N m s/rad)");
+  if (!(o.start.stiffness >= o.stiffness_min && o.start.stiffness <= o.stiffness_max))
+    throw std::invalid_argument("--start-stiffness " + std::to_string(o.start.stiffness) + " lies outside [" +
+                                std::to_string(o.stiffness_min) + ", " + std::to_string(o.stiffness_max) + "]");
+  if (o.fit_damping && !(o.start.damping >= o.damping_min && o.start.damping <= o.damping_max))
+    throw std::invalid_argument("--start-damping " + std::to_string(o.start.damping) + " lies outside [" +
+                                std::to_string(o.damping_min) + ", " + std::to_string(o.damping_max) + "]");
+  if (!positive(o.start.damping)) throw std::invalid_argument("--start-damping must be > 0");
+  if (!positive(o.log_step)) throw std::invalid_argument("--log-step must be > 0");
+}
+
 FitResult fit_toe_spring(Evaluator& evaluator, const FitOptions& o, std::ostream* progress) {
+  validate(o);
   const auto t0 = Clock::now();
   FitResult result;
   // The start as Ceres will see it (exp(ln k) may differ from k in the last
@@ -207,6 +225,8 @@ FitResult fit_toe_spring(Evaluator& evaluator, const FitOptions& o, std::ostream
   result.simulations = evaluator.total_simulations();
   result.ceres_summary = summary.BriefReport();
   result.termination = summary.message;
+  result.solver_failed = o.max_iterations > 0 && (summary.termination_type == ceres::FAILURE ||
+                                                  summary.termination_type == ceres::USER_FAILURE);
   result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }

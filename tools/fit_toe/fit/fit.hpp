@@ -53,7 +53,12 @@ struct FitResult {
   double wall_s = 0.0;
   std::string ceres_summary;         // Ceres' one-line report
   std::string termination;           // why Ceres stopped
+  bool solver_failed = false;        // Ceres ended in FAILURE (or its callback aborted): no usable fit
 };
+
+// Throws std::invalid_argument naming the option when the bounds are empty
+// or the start lies outside them (every value already finite and > 0).
+void validate(const FitOptions& options);
 
 // Progress (one line per iteration: parameters, cost, time per simulation)
 // goes to `progress` when not null.

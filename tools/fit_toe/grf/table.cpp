@@ -7,6 +7,7 @@
 #include "grf/table.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -103,6 +104,10 @@ Table read_table(const std::string& path) {
         throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " column '" +
                        t.names[c] + "' holds '" + cells[c] +
                        "', not a number; only numeric rows may follow the column names.");
+      if (!std::isfinite(v))
+        throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " column '" +
+                       t.names[c] + "' holds '" + cells[c] +
+                       "', not a finite number; repair the sample (a gap in the recording?) or drop the row.");
       t.columns[c].push_back(v);
     }
   }

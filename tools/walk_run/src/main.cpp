@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "hallux/cli/number_checks.hpp"
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
 #include "hallux/walk/records_csv.hpp"
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
       "on LCM's memq:// provider in lockstep (the same final state as the three processes under\n"
       "tools/hallux). Prints a progress line every simulated second and how the walk ended.\n"
       "Exit codes: 0 completed, 1 error, 2 a node stopped answering, 3 fell (pelvis below --fall-height,\n"
-      "or a foot in planned support slid more than --slide-limit)."};
+      "or a foot in planned support slid more than --slide-limit). Bad input exits 1 with what was wrong."};
   walk::WalkCli cli;
   cli.options.quiet = false;
   std::string ticks_csv;
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--ticks-csv", ticks_csv, "write the per-tick records (GRF, contacts, support) as CSV");
   app.add_flag("--plan-only", plan_only, "print when the plan ends and the run's duration, run nothing");
   app.add_flag("--quiet", quiet, "no progress lines");
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   try {
     walk::finish_walk_options(cli);
     cli.options.quiet = quiet;

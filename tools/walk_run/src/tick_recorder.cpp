@@ -22,18 +22,17 @@ double since(std::chrono::steady_clock::time_point t) {
 }  // namespace
 
 TickRecorder::TickRecorder(lcm::LCM& lcm, bool keep_records, bool progress, double duration)
-    : lcm_(lcm), keep_(keep_records), progress_(progress), duration_(duration) {
-  state_sub_ = lcm_.subscribe("ROBOT_STATE", &TickRecorder::on_state, this);
-  plan_sub_ = lcm_.subscribe("WALKING_PLAN", &TickRecorder::on_plan, this);
+    : keep_(keep_records),
+      progress_(progress),
+      duration_(duration),
+      inbox_(lcm, [](const std::string& text) { std::fprintf(stderr, "hallux-walk: %s\n", text.c_str()); }) {
+  inbox_.subscribe<robot_state_t>("ROBOT_STATE", [this](const robot_state_t& m) { on_state(m); });
+  inbox_.subscribe<walking_plan_t>("WALKING_PLAN", [this](const walking_plan_t& m) { on_plan(m); });
   if (keep_) records_.reserve(static_cast<size_t>(duration * 1000) + 2);
 }
 
-TickRecorder::~TickRecorder() {
-  lcm_.unsubscribe(state_sub_);
-  lcm_.unsubscribe(plan_sub_);
-}
-
-void TickRecorder::on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
+void TickRecorder::on_state(const robot_state_t& m) {
+  const robot_state_t* msg = &m;
   if (msg->tick <= last_tick_) return;  // sent again in lockstep
   const auto t0 = std::chrono::steady_clock::now();
   last_tick_ = msg->tick;
@@ -56,7 +55,8 @@ void TickRecorder::on_state(const lcm::ReceiveBuffer*, const std::string&, const
   seconds_ += since(t0);
 }
 
-void TickRecorder::on_plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* msg) {
+void TickRecorder::on_plan(const walking_plan_t& m) {
+  const walking_plan_t* msg = &m;
   support_ = msg->support;
   if (keep_ && !records_.empty() && records_.back().tick == msg->tick) records_.back().support = msg->support;
 }

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "hallux/cli/number_checks.hpp"
 #include "hallux/planner/config_file.hpp"
 #include "hallux/plant/plant_cli.hpp"
 #include "hallux/plant/push_spec.hpp"
@@ -9,21 +10,29 @@
 namespace hallux::walk {
 
 void add_walk_options(CLI::App& app, WalkCli& cli) {
+  namespace checks = hallux::cli;
   WalkOptions& o = cli.options;
   app.add_option("--model", o.model, "flat, toe, or a URDF path")->capture_default_str();
-  app.add_option("--toe-stiffness", o.toe_stiffness, "toe spring, N m/rad (plant and controller)")->capture_default_str();
-  app.add_option("--toe-damping", o.toe_damping, "toe damper, N m s/rad (plant and controller)")->capture_default_str();
+  app.add_option("--toe-stiffness", o.toe_stiffness, "toe spring, N m/rad (plant and controller)")->capture_default_str()
+      ->check(checks::NonNegative);
+  app.add_option("--toe-damping", o.toe_damping, "toe damper, N m s/rad (plant and controller)")->capture_default_str()
+      ->check(checks::NonNegative);
   app.add_option("--config", cli.config, "gait parameters, 'key = value' lines as hallux-planner --config takes them");
   app.add_option("--gait", cli.gait, "one gait parameter KEY=VALUE (keys of the config file, e.g. steps=3, "
                                      "start_delay=2); after --config; may be repeated");
-  app.add_option("--duration", o.duration, "simulated s; 0 = the plan's end + --settle-time")->capture_default_str();
-  app.add_option("--settle-time", o.settle_time, "s of standing after the plan's end")->capture_default_str();
-  app.add_option("--fall-height", o.fall_height, "m, pelvis below it: fell")->capture_default_str();
+  app.add_option("--duration", o.duration, "simulated s; 0 = the plan's end + --settle-time")->capture_default_str()
+      ->check(checks::ZeroOrInRange(1e-3, 86400.0));
+  app.add_option("--settle-time", o.settle_time, "s of standing after the plan's end")->capture_default_str()
+      ->check(checks::InRange(0.0, 3600.0));
+  app.add_option("--fall-height", o.fall_height, "m, pelvis below it: fell")->capture_default_str()
+      ->check(checks::InRange(0.0, 1.5));
   app.add_option("--slide-limit", o.slide_limit, "m a foot in planned support may slide: else fell (0 = off)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(checks::NonNegative);
   app.add_option("--push", cli.pushes, "T:FX,FY,FZ:DURATION[:BODY] (s, N, s; default body the pelvis); repeatable");
   plant::add_plant_options(app, o.plant);
-  app.add_option("--peer-timeout", o.peer_timeout, "wall s a node may stay silent")->capture_default_str();
+  app.add_option("--peer-timeout", o.peer_timeout, "wall s a node may stay silent")->capture_default_str()
+      ->check(checks::InRange(0.01, 3600.0));
 }
 
 void finish_walk_options(WalkCli& cli) {

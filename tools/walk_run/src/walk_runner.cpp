@@ -3,6 +3,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -69,6 +70,15 @@ void copy_footholds(const std::vector<planner::Foothold>& from, planner::Foothol
 
 WalkResult run_walk(const WalkOptions& options) {
   options.gait.validate();
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  require(std::isfinite(options.duration) && options.duration >= 0.0, "walk duration must be finite and >= 0 s");
+  require(std::isfinite(options.settle_time) && options.settle_time >= 0.0 && options.settle_time <= 3600.0,
+          "walk settle time must be 0..3600 s");
+  require(std::isfinite(options.toe_stiffness) && options.toe_stiffness >= 0.0 &&
+              std::isfinite(options.toe_damping) && options.toe_damping >= 0.0,
+          "toe stiffness and damping must be finite and >= 0");
   const model::RobotModel robot = model::load_urdf(model::resolve_model(options.model));
   const model::StandingPoseResult standing = model::solve_standing_pose(robot, {});
   const WalkPreview preview = preview_walk(robot, standing.pose, options.gait);
@@ -110,6 +120,9 @@ WalkResult run_walk(const WalkOptions& options) {
   node_options.pushes = options.pushes;
   node_options.peer_timeout = options.peer_timeout;
   node_options.quiet = true;  // the recorder prints the progress lines
+  // memq:// is private to this process, so no other run can be heard; a fixed
+  // id keeps the walk's log the same from one run to the next.
+  node_options.run_id = 1;
   plant::PlantNode plant_node(lcm, plant, standing.pose, node_options);
 
   const auto wall_start = std::chrono::steady_clock::now();

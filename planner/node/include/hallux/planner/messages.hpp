@@ -21,6 +21,16 @@ footstep_plan_t to_message(const std::vector<Footstep>& steps, bool replace, int
 
 // "" when the plan is usable, else what is wrong with it (names the step).
 std::string check_footstep_plan(const footstep_plan_t& msg);
+// How far a step may land from the foothold before it: horizontally the
+// planner's largest step length (GaitParameters::validate), vertically half a
+// leg.  A step beyond it is a typing error or garbage, and the QP would chase
+// it until the robot falls.
+constexpr double kStepReach = 1.5;  // m
+constexpr double kStepRise = 0.5;   // m
+// "" when every step of a checked plan lies within reach of the one before
+// it, the first within reach of the nearest of `before` (the feet as they
+// stand, or the last queued step); else which step and how far.
+std::string check_reach(const footstep_plan_t& msg, const std::vector<Foothold>& before);
 // "" when the state can be planned from, else what is wrong (sizes, NaN,
 // joints the model does not have).
 std::string check_state(const robot_state_t& msg, const model::RobotModel& model);

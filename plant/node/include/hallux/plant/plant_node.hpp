@@ -4,12 +4,16 @@
 // (udpm between processes, memq:// inside one process).
 //
 // With a planner on the bus (wait_for_plan) lockstep also waits for
-// WALKING_PLAN(k) before stepping tick k.  Then state k+1 leaves only after
-// plan k has been delivered, so the controller, which answers state k+1 with
-// the newest plan it has handled, always uses plan k, in one process and across
-// processes alike (a loopback multicast datagram reaches every listener before
-// the sender's next one).  Without it a slow planner could make the
-// controller answer with plan k-1 and the run would depend on timing.
+// WALKING_PLAN(k) before stepping tick k, and state k+1 names plan k as the
+// one to answer it with (robot_state_t.plan_tick): the controller keeps
+// plans by tick and waits for that one, so every tick uses the same plan
+// whatever is lost or late, in one process and across processes alike.  A
+// state that got no answer in resend_after s is sent again; that is also
+// the planner's cue to send its plans again.
+//
+// Every message carries the run id; the plant takes commands and plans of
+// its own run only, and reports another plant's ROBOT_STATE on the bus.
+// Malformed messages are dropped with a STATUS warning (see Inbox).
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -18,12 +22,14 @@
 #include <string>
 #include <vector>
 
+#include "hallux/inbox.hpp"
 #include "hallux/joint_command_t.hpp"
 #include "hallux/plant/command_check.hpp"
 #include "hallux/plant/plant.hpp"
 #include "hallux/plant/slide_watch.hpp"
 #include "hallux/sim_control_t.hpp"
 #include "hallux/walking_plan_t.hpp"
+#include "hallux/warning_limiter.hpp"
 
 namespace hallux::plant {
 
@@ -53,6 +59,8 @@ struct PlantNodeOptions {
   double slide_limit = 0.05;        // m a foot in planned support may slide before the run ends as a fall; <= 0 off
   std::vector<ScheduledPush> pushes;
   bool quiet = false;               // no progress lines on stderr
+  int64_t run_id = 0;               // this run's id in every message; 0: a fresh random one
+  TorqueLimits torque_limits;       // see command_check.hpp
 };
 
 // Wall time spent by the node, for benchmarks and the walk runner.
@@ -70,7 +78,8 @@ const char* to_string(RunEnd end);
 class PlantNode {
  public:
   PlantNode(lcm::LCM& lcm, Plant& plant, const RobotPose& initial, const PlantNodeOptions& options);
-  ~PlantNode();
+  PlantNode(const PlantNode&) = delete;
+  PlantNode& operator=(const PlantNode&) = delete;
 
   RunEnd run();
   // Safe from a signal handler.
@@ -82,14 +91,21 @@ class PlantNode {
   // "foot slid ... m at t=...", "peer silent ...", "finished at t=...".
   const std::string& end_message() const { return end_message_; }
   const PlantNodeTiming& timing() const { return timing_; }
+  int64_t run_id() const { return run_id_; }
+  // Torques against the URDF's effort limits (see TorqueLimits).
+  const TorqueCounts& torque_counts() const { return torque_counts_; }
+  long long messages_dropped() const { return inbox_.dropped(); }
+  // Messages of other runs seen (another plant, or its peers, on this bus).
+  long long other_run_messages() const { return other_run_messages_; }
   double max_slide() const { return slide_.max_slide(); }
   // walking_plan_t.support of the newest plan (-1 before any).
   int plan_support() const { return plan_support_; }
 
  private:
-  void on_command(const lcm::ReceiveBuffer*, const std::string&, const joint_command_t* cmd);
-  void on_control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* msg);
-  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* msg);
+  void on_command(const joint_command_t& cmd);
+  void on_control(const sim_control_t& msg);
+  void on_plan(const walking_plan_t& msg);
+  bool own_run(int64_t run_id, const std::string& channel);
   bool inputs_ready() const;
   void apply_scheduled_pushes();
   void publish_state();
@@ -104,9 +120,7 @@ class PlantNode {
   RobotPose initial_;
   PlantNodeOptions options_;
   CommandChecker checker_;
-  lcm::Subscription* command_sub_ = nullptr;
-  lcm::Subscription* control_sub_ = nullptr;
-  lcm::Subscription* plan_sub_ = nullptr;
+  int64_t run_id_;
   joint_command_t command_;        // latest valid command
   bool have_command_ = false;      // a valid command for the current tick (lockstep) / ever (realtime)
   long long rejected_ = 0;
@@ -121,7 +135,11 @@ class PlantNode {
   int64_t plan_tick_ = -1;         // tick of the newest WALKING_PLAN
   int plan_support_ = -1;
   PlantNodeTiming timing_;
+  TorqueCounts torque_counts_;
+  long long other_run_messages_ = 0;
+  WarningLimiter warnings_;
   std::atomic<bool> stop_requested_{false};
+  Inbox inbox_;  // last: its handlers use everything above
 };
 
 }  // namespace hallux::plant

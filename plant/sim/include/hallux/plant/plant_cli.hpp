@@ -8,15 +8,19 @@
 #include <map>
 #include <string>
 
+#include "hallux/cli/number_checks.hpp"
 #include "hallux/plant/plant_options.hpp"
 
 namespace hallux::plant {
 
 inline void add_plant_options(CLI::App& app, PlantOptions& p) {
+  namespace cli = hallux::cli;
   ContactOptions& c = p.contact;
   app.add_option("--integrator-step", p.integrator_step,
-                 "plant step, s; 0 = automatic (a third of the tick; 0.25 ms with --explicit-toe or stribeck)")
-      ->capture_default_str();
+                 "plant step, s; 0 = automatic (a third of the tick; 0.25 ms with --explicit-toe or stribeck); "
+                 "at most the 1 ms tick, at least 10 us")
+      ->capture_default_str()
+      ->check(cli::ZeroOrInRange(kMinIntegratorStep, 1e-3));
   app.add_flag("!--explicit-toe", p.implicit_toe,
                "step the toe joints' damper and toe-contact damping explicitly like the rest (the default steps "
                "them linearly implicitly: explicitly the 0.3 kg toe link chattered on its loaded contact)");
@@ -29,17 +33,23 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
                  "stiction (elastic stiction, holds a loaded foot) or stribeck (Simbody's velocity-regularised "
                  "friction, creeps under load)")
       ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
-  app.add_option("--friction", c.static_friction, "static friction coefficient")->capture_default_str();
+  app.add_option("--friction", c.static_friction, "static friction coefficient")->capture_default_str()
+      ->check(cli::InRange(0.0, 10.0));
   app.add_option("--dynamic-friction", c.dynamic_friction,
                  "sliding friction coefficient (at most --friction: a larger value is lowered to it)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(cli::InRange(0.0, 10.0));
   app.add_option("--tangential-stiffness", c.tangential_stiffness, "stiction spring per sphere, N/m")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(cli::Positive);
   app.add_option("--tangential-damping", c.tangential_damping, "stiction damper per sphere, N s/m")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(cli::NonNegative);
   app.add_option("--transition-velocity", c.transition_velocity, "stribeck: regularisation, m/s")
-      ->capture_default_str();
-  app.add_option("--contact-dissipation", c.dissipation, "Hunt-Crossley dissipation, s/m")->capture_default_str();
+      ->capture_default_str()
+      ->check(cli::Positive);
+  app.add_option("--contact-dissipation", c.dissipation, "Hunt-Crossley dissipation, s/m")->capture_default_str()
+      ->check(cli::NonNegative);
 }
 
 }  // namespace hallux::plant

@@ -72,4 +72,13 @@ struct PlantOptions {
   ContactOptions contact;
 };
 
+// The shortest integrator step taken: below it a tick costs more than a
+// hundred substeps (1e-9 s made a run that never ends).
+constexpr double kMinIntegratorStep = 1e-5;  // s
+
+// Throws std::invalid_argument naming the first option out of its range
+// (non-finite, negative, or zero where zero means nothing); the Plant
+// constructor calls it.
+void validate(const PlantOptions& options);
+
 }  // namespace hallux::plant

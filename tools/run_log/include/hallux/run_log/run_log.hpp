@@ -30,9 +30,16 @@ struct RunLog {
   std::vector<robot_state_t> states;
   std::vector<joint_command_t> commands;
   std::vector<walking_plan_t> plans;
-  std::vector<status_t> statuses;  // every one, in log order
+  std::vector<status_t> statuses;  // every one of the run, in log order
   long long events = 0;            // LCM events in the file, all channels
   long long undecodable = 0;       // events on a known channel that did not decode
+  // The run of the first ROBOT_STATE; messages of other runs (two runs
+  // recorded from one bus) are left out and counted.
+  int64_t run_id = 0;
+  long long other_runs = 0;
+  // What did not read cleanly, one line each (corrupt or cut-short events,
+  // the first undecodable message per channel, other runs); empty for a clean log.
+  std::vector<std::string> problems;
 };
 
 // Thrown when the file cannot be opened; the message names the file.
@@ -40,6 +47,8 @@ struct LogError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Reads with bounded reads and checked decoding (hallux_lcm_log,
+// safe_decode.hpp): a corrupt log gives problems, never a crash.
 RunLog read_run_log(const std::string& path, unsigned content = kAll, const Channels& channels = {});
 
 }  // namespace hallux::run_log

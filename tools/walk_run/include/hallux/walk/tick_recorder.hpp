@@ -8,6 +8,7 @@
 #include <chrono>
 #include <vector>
 
+#include "hallux/inbox.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/walk/walk_result.hpp"
 #include "hallux/walking_plan_t.hpp"
@@ -17,7 +18,6 @@ namespace hallux::walk {
 class TickRecorder {
  public:
   TickRecorder(lcm::LCM& lcm, bool keep_records, bool progress, double duration);
-  ~TickRecorder();
   TickRecorder(const TickRecorder&) = delete;
   TickRecorder& operator=(const TickRecorder&) = delete;
 
@@ -25,20 +25,18 @@ class TickRecorder {
   double seconds() const { return seconds_; }  // wall time spent here
 
  private:
-  void on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg);
-  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const walking_plan_t* msg);
+  void on_state(const robot_state_t& msg);
+  void on_plan(const walking_plan_t& msg);
   void progress(const robot_state_t& msg);
 
-  lcm::LCM& lcm_;
   bool keep_, progress_;
   double duration_;
-  lcm::Subscription* state_sub_ = nullptr;
-  lcm::Subscription* plan_sub_ = nullptr;
   std::vector<TickRecord> records_;
   long long last_tick_ = -1;
   int support_ = -1;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double seconds_ = 0.0;
+  Inbox inbox_;  // last: its handlers use everything above
 };
 
 }  // namespace hallux::walk

@@ -19,7 +19,7 @@ struct WalkOptions {
   double toe_stiffness = 300.0;    // N m/rad
   double toe_damping = 0.5;        // N m s/rad
   planner::GaitParameters gait;    // the paper's by default (planner/README.md)
-  double duration = 0.0;           // s of simulated time; <= 0: the plan's end + settle_time
+  double duration = 0.0;           // s of simulated time; 0: the plan's end + settle_time
   double settle_time = 1.5;        // s of standing after the plan's end
   // Fall detection (the plant's): pelvis below fall_height, or a foot the plan
   // has in support sliding more than slide_limit.
