@@ -18,6 +18,7 @@ packages=(
   libassimp-dev    # Atlas meshes in the renderer
   # running: private network namespaces, lcm-spy's jar, plots, video, meshes
   iproute2 util-linux liblcm-java default-jdk-headless gnuplot-nox ffmpeg dart-doc
+  nftables         # the tests' packet loss at one receiver (two namespaces)
 )
 
 if [[ $(id -u) -ne 0 ]]; then

@@ -31,7 +31,7 @@ PeerEnd serve_until_plant_ends(lcm::LCM& lcm, const RunFollower& run, const std:
     }
     if (!run.heard_plant() && !hinted && silent > o.silence_timeout) {
       std::fprintf(stderr,
-                   "%s: no ROBOT_STATE heard in %.0f s on %s: is hallux-plant running on the same --lcm-url? "
+                   "%s: no ROBOT_STATE heard in %.1f s on %s: is hallux-plant running on the same --lcm-url? "
                    "A plant on another host needs ttl=1 in the URL (e.g. udpm://239.255.76.67:7667?ttl=1) and a "
                    "multicast route on both hosts (ip route get 239.255.76.67; README, 'Multicast "
                    "troubleshooting'). Still waiting\n",

@@ -11,6 +11,22 @@ std::string WarningLimiter::kind(const std::string& text) {
   return k;
 }
 
+std::string WarningLimiter::printable(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) {
+      out += c;
+    } else {
+      static const char* digits = "0123456789abcdef";
+      out += "\\x";
+      out += digits[u >> 4];
+      out += digits[u & 15];
+    }
+  }
+  return out;
+}
+
 std::string WarningLimiter::note(const std::string& key, const std::string& text) {
   ++total_;
   const Clock::time_point now = Clock::now();
@@ -21,8 +37,8 @@ std::string WarningLimiter::note(const std::string& key, const std::string& text
   }
   const long long held_back = it == keys_.end() ? 0 : it->second.held_back;
   keys_[key] = Key{now, 0};
-  if (held_back == 0) return text;
-  return text + " (and " + std::to_string(held_back) + " more like it since the last report)";
+  if (held_back == 0) return printable(text);
+  return printable(text) + " (and " + std::to_string(held_back) + " more like it since the last report)";
 }
 
 }  // namespace hallux

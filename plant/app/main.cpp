@@ -29,10 +29,11 @@ int main(int argc, char** argv) {
       "hallux-plant: Simbody simulation of Atlas v3 on an LCM bus.\n"
       "Publishes ROBOT_STATE every 1 ms tick and integrates tick k once JOINT_COMMAND for tick k\n"
       "arrives (lockstep), or against the wall clock with the newest command held (realtime).\n"
-      "Exit codes: 0 finished or stopped, 1 error, 2 no command (or, with --wait-for-plan, no plan) from a\n"
-      "peer, 3 the robot fell (pelvis below --fall-height, or a foot in planned support slid more than\n"
-      "--slide-limit), 4 stopped (SIGINT/SIGTERM or a SIM_CONTROL stop).\n"
-      "Bad numbers on the command line exit 1 with the option named."};
+      "Exit codes: 0 finished, 1 error (a bad command line or model, or the integrator failed: the state\n"
+      "before the failed step is kept), 2 no command (or, with --wait-for-plan, no plan) from a peer,\n"
+      "3 the robot fell (pelvis below --fall-height, a foot in planned support slid more than\n"
+      "--slide-limit, or no foot on the ground for 0.5 s), 4 stopped (SIGINT/SIGTERM or SIM_CONTROL stop).\n"
+      "--final-state is written however the run ends."};
   std::string model_name = "toe", lcm_url, mode = "lockstep", final_state;
   std::vector<std::string> pushes;
   long long run_id = 0;

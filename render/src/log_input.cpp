@@ -28,7 +28,7 @@ void run_log(const std::string& path, const Channels& channels, Session& session
   try {
     file = std::make_unique<lcm_log::LogReader>(path);
   } catch (const lcm_log::LogOpenError& e) {
-    throw RenderError(std::string(e.what()) + " (--log)");
+    throw RenderError("cannot read log '" + path + "': " + e.reason + "; check the --log path");
   }
 
   std::map<std::string, long> counts, bad;

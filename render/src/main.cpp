@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     options = parse_args(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const RenderError& e) {
     std::cerr << "hallux-render: " << e.what() << "\n";
-    return 2;
+    return 1;  // bad input, like every other (the message names the flag)
   }
   if (options.help) {
     std::cout << help_text();

@@ -70,7 +70,7 @@ std::string help_text() {
        "Colour legend (the pictures carry no text):\n"
     << legend_text()
     << "\n"
-       "Exit status: 0 done; 1 an error (one line names it and the fix); 2 bad flags.\n";
+       "Exit status: 0 done; 1 an error or a bad flag (one line names it and the fix).\n";
   return h.str();
 }
 
@@ -83,6 +83,12 @@ double number(const std::string& flag, const std::string& v) {
   } catch (const std::logic_error&) {
   }
   throw RenderError(flag + " takes a number, not '" + v + "'");
+}
+
+double at_least(const std::string& flag, const std::string& v, double lo) {
+  const double x = number(flag, v);
+  if (x < lo) throw RenderError(flag + " takes a number >= " + std::to_string(lo).substr(0, 3) + ", not '" + v + "'");
+  return x;
 }
 
 int integer(const std::string& flag, const std::string& v, int lo, int hi) {
@@ -118,13 +124,13 @@ AppOptions parse_args(const std::vector<std::string>& args) {
     if (flag == "--help" || flag == "-h") { no_value(); a.help = true; }
     else if (flag == "--log") a.log_file = val();
     else if (flag == "--lcm-url") a.live.url = val();
-    else if (flag == "--start") s.start = number(flag, val());
-    else if (flag == "--end") s.end = number(flag, val());
+    else if (flag == "--start") s.start = at_least(flag, val(), 0.0);
+    else if (flag == "--end") s.end = at_least(flag, val(), 0.0);
     else if (flag == "--duration") {
       a.live.duration = number(flag, val());
       if (*a.live.duration <= 0) throw RenderError("--duration must be > 0 seconds");
     }
-    else if (flag == "--idle-timeout") a.live.idle_timeout = number(flag, val());
+    else if (flag == "--idle-timeout") a.live.idle_timeout = at_least(flag, val(), 0.0);
     else if (flag == "--state-channel") a.channels.state = val();
     else if (flag == "--plan-channel") a.channels.plan = val();
     else if (flag == "--footstep-channel") a.channels.footsteps = val();
@@ -166,13 +172,16 @@ AppOptions parse_args(const std::vector<std::string>& args) {
       r.camera.fov_deg = number(flag, val());
       if (r.camera.fov_deg <= 1 || r.camera.fov_deg >= 170) throw RenderError("--fov takes 1 < DEG < 170");
     }
-    else if (flag == "--target-height") r.camera.target_height = number(flag, val());
+    else if (flag == "--target-height") {
+      r.camera.target_height = number(flag, val());
+      if (std::abs(r.camera.target_height) > 10) throw RenderError("--target-height takes -10..10 m");
+    }
     else if (flag == "--no-overlays") { no_value(); r.overlays = false; }
     else if (flag == "--no-markers") { no_value(); r.overlay.markers = false; }
     else if (flag == "--no-grf") { no_value(); r.overlay.grf = false; }
     else if (flag == "--no-footsteps") { no_value(); r.overlay.footsteps = false; }
     else if (flag == "--no-shadow") { no_value(); r.shadow = false; }
-    else if (flag == "--grf-scale") r.overlay.grf_scale = number(flag, val());
+    else if (flag == "--grf-scale") r.overlay.grf_scale = at_least(flag, val(), 0.0);
     else if (flag == "--joint-axes") { no_value(); r.joint_axes = true; }
     else throw RenderError("unknown option '" + args[i] + "'; see hallux-render --help");
   }

@@ -11,3 +11,6 @@ hallux_gtest(controller_push_tests SOURCES push_test.cpp
              LIBS hallux_controller_node hallux_plant_node LABELS controller)
 # Knee state machine and foot modes on a synthetic gait.
 hallux_gtest(controller_walking_state_tests SOURCES walking_state_test.cpp LIBS hallux_controller LABELS controller)
+# ControllerNode's plans by tick and run filter, over memq://.
+hallux_gtest(controller_node_tests SOURCES plan_by_tick_test.cpp
+             LIBS hallux_controller_node hallux_plant LABELS controller)

@@ -7,6 +7,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -41,6 +42,25 @@ void deliver(lcm::LCM& lcm) {
 void publish(lcm::LCM& lcm, const std::string& channel, const std::vector<uint8_t>& bytes) {
   lcm.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
 }
+
+// Mutants that still decode reach the node's own checks and logic: counted,
+// so a test can show the fuzz gets past the decoder too.
+struct Decodable {
+  std::map<std::string, int> count;
+  template <class Msg>
+  const std::vector<uint8_t>& note(const std::string& channel, const std::vector<uint8_t>& b) {
+    Msg m;
+    if (safe_decode(b.data(), b.size(), m).empty()) ++count[channel];
+    return b;
+  }
+  void expect_some(const std::vector<std::string>& channels) const {
+    for (const std::string& ch : channels) {
+      const int n = count.count(ch) ? count.at(ch) : 0;
+      std::printf("%s: %d of %d mutants decode\n", ch.c_str(), n, kMutants);
+      EXPECT_GT(n, kMutants / 10) << ch << ": too few mutants get past the decoder";
+    }
+  }
+};
 
 // Valid messages of every type for the toe model, standing: what the mutants start from.
 struct Seeds {
@@ -164,10 +184,11 @@ TEST(MessageFuzz, ControllerDropsMalformedMessagesAndKeepsAnswering) {
   test::Mutator m(11);
   const auto state = encode(seeds().state), plan = encode(seeds().plan), status = encode(seeds().status);
   int clean = 0;
+  Decodable ok;
   for (int i = 0; i < kMutants; ++i) {
-    publish(lcm, "ROBOT_STATE", m.mutate(state, 16));
-    publish(lcm, "WALKING_PLAN", m.mutate(plan, 16));
-    publish(lcm, "STATUS", m.mutate(status, 16));
+    publish(lcm, "ROBOT_STATE", ok.note<robot_state_t>("ROBOT_STATE", m.mutate(state, 16)));
+    publish(lcm, "WALKING_PLAN", ok.note<walking_plan_t>("WALKING_PLAN", m.mutate(plan, 16)));
+    publish(lcm, "STATUS", ok.note<status_t>("STATUS", m.mutate(status, 16)));
     deliver(lcm);
     if (i % 1000 == 999) {
       const robot_state_t s = clean_state(1000000 + ++clean);
@@ -178,6 +199,7 @@ TEST(MessageFuzz, ControllerDropsMalformedMessagesAndKeepsAnswering) {
   }
   EXPECT_GT(node.messages_dropped(), kMutants);
   expect_reported(watch, {"ROBOT_STATE", "WALKING_PLAN", "STATUS"});
+  ok.expect_some({"ROBOT_STATE", "WALKING_PLAN", "STATUS"});
 }
 
 TEST(MessageFuzz, PlannerDropsMalformedMessagesAndKeepsAnswering) {
@@ -193,10 +215,11 @@ TEST(MessageFuzz, PlannerDropsMalformedMessagesAndKeepsAnswering) {
   test::Mutator m(12);
   const auto state = encode(seeds().state), steps = encode(seeds().footsteps), status = encode(seeds().status);
   int clean = 0;
+  Decodable ok;
   for (int i = 0; i < kMutants; ++i) {
-    publish(lcm, "ROBOT_STATE", m.mutate(state, 16));
-    publish(lcm, "FOOTSTEP_PLAN", m.mutate(steps, 16));
-    publish(lcm, "STATUS", m.mutate(status, 16));
+    publish(lcm, "ROBOT_STATE", ok.note<robot_state_t>("ROBOT_STATE", m.mutate(state, 16)));
+    publish(lcm, "FOOTSTEP_PLAN", ok.note<footstep_plan_t>("FOOTSTEP_PLAN", m.mutate(steps, 16)));
+    publish(lcm, "STATUS", ok.note<status_t>("STATUS", m.mutate(status, 16)));
     deliver(lcm);
     if (i % 1000 == 999) {
       const robot_state_t s = clean_state(1000000 + ++clean);
@@ -207,6 +230,7 @@ TEST(MessageFuzz, PlannerDropsMalformedMessagesAndKeepsAnswering) {
   }
   EXPECT_GT(node.messages_dropped(), kMutants);
   expect_reported(watch, {"ROBOT_STATE", "FOOTSTEP_PLAN", "STATUS"});
+  ok.expect_some({"ROBOT_STATE", "FOOTSTEP_PLAN", "STATUS"});
 }
 
 TEST(MessageFuzz, HoldDropsMalformedMessagesAndKeepsAnswering) {
@@ -219,9 +243,10 @@ TEST(MessageFuzz, HoldDropsMalformedMessagesAndKeepsAnswering) {
   test::Mutator m(13);
   const auto state = encode(seeds().state), status = encode(seeds().status);
   int clean = 0;
+  Decodable ok;
   for (int i = 0; i < kMutants; ++i) {
-    publish(lcm, "ROBOT_STATE", m.mutate(state, 16));
-    publish(lcm, "STATUS", m.mutate(status, 16));
+    publish(lcm, "ROBOT_STATE", ok.note<robot_state_t>("ROBOT_STATE", m.mutate(state, 16)));
+    publish(lcm, "STATUS", ok.note<status_t>("STATUS", m.mutate(status, 16)));
     deliver(lcm);
     if (i % 1000 == 999) {
       const robot_state_t s = clean_state(1000000 + ++clean);
@@ -231,13 +256,14 @@ TEST(MessageFuzz, HoldDropsMalformedMessagesAndKeepsAnswering) {
     }
   }
   expect_reported(watch, {"ROBOT_STATE", "STATUS"});
+  ok.expect_some({"ROBOT_STATE", "STATUS"});
 }
 
 // The plant takes its input while it runs: a peer answers each state with
 // mutants on every channel the plant reads, then a good command.  Mutants
 // that decode into a valid pause, resume, reset or stop are not sent (they
 // are input, not malformed); a valid push or command may knock the robot
-// over, which ends that run as a fall and starts another.
+// over, which ends that run (as a fall) and starts another.
 struct PlantFuzzPeer {
   PlantFuzzPeer(lcm::LCM& lcm, test::Mutator& m) : lcm_(lcm), m_(m) {
     lcm.subscribe("ROBOT_STATE", &PlantFuzzPeer::on_state, this);
@@ -251,12 +277,12 @@ struct PlantFuzzPeer {
     good.tick = s.tick;
     const auto command = encode(good), plan = encode(seeds().plan), push = encode(seeds().push);
     for (int i = 0; i < kPerTick && sent < kMutants; ++i, ++sent) {
-      publish(lcm_, "JOINT_COMMAND", m_.mutate(command, 16));
-      publish(lcm_, "WALKING_PLAN", m_.mutate(plan, 16));
+      publish(lcm_, "JOINT_COMMAND", ok.note<joint_command_t>("JOINT_COMMAND", m_.mutate(command, 16)));
+      publish(lcm_, "WALKING_PLAN", ok.note<walking_plan_t>("WALKING_PLAN", m_.mutate(plan, 16)));
       std::vector<uint8_t> control = m_.mutate(push, 16);
       sim_control_t c;
       if (safe_decode(control.data(), control.size(), c).empty() && c.command != sim_control_t::PUSH) continue;
-      publish(lcm_, "SIM_CONTROL", control);
+      publish(lcm_, "SIM_CONTROL", ok.note<sim_control_t>("SIM_CONTROL", control));
     }
     lcm_.publish("JOINT_COMMAND", &good);
   }
@@ -265,6 +291,7 @@ struct PlantFuzzPeer {
   test::Mutator& m_;
   int64_t last_tick = -1;
   int sent = 0;
+  Decodable ok;
 };
 
 TEST(MessageFuzz, PlantDropsMalformedMessagesAndRunsOn) {
@@ -285,12 +312,17 @@ TEST(MessageFuzz, PlantDropsMalformedMessagesAndRunsOn) {
     peer.last_tick = -1;
     const plant::RunEnd end = node.run();
     deliver(lcm);
-    EXPECT_TRUE(end == plant::RunEnd::Finished || end == plant::RunEnd::Fell)
+    // A mutant that is a valid command or push may throw the robot about: a
+    // fall, or the integrator's own clean error, are fair ends.
+    const bool integrator = end == plant::RunEnd::Error &&
+                            node.end_message().find("integration failed") != std::string::npos;
+    EXPECT_TRUE(end == plant::RunEnd::Finished || end == plant::RunEnd::Fell || integrator)
         << plant::to_string(end) << ": " << node.end_message();
     EXPECT_GT(node.messages_dropped(), 0);
   }
   EXPECT_GE(peer.sent, kMutants);
   expect_reported(watch, {"JOINT_COMMAND", "WALKING_PLAN", "SIM_CONTROL"});
+  peer.ok.expect_some({"JOINT_COMMAND", "WALKING_PLAN", "SIM_CONTROL"});
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ namespace hallux {
 namespace {
 
 namespace fs = std::filesystem;
+constexpr long long kRunId = 31337;
 
 struct LogContents {
   std::map<int64_t, std::vector<uint8_t>> states;  // first copy per tick
@@ -64,6 +65,7 @@ std::map<int64_t, std::vector<uint8_t>> in_process_states(double seconds) {
   plant::PlantNodeOptions options;
   options.duration = seconds;
   options.quiet = true;
+  options.run_id = kRunId;  // the processes' too: every state carries it
   plant::PlantNode node(lcm, plant, model::solve_standing_pose(model, {}).pose, options);
   EXPECT_EQ(node.run(), plant::RunEnd::Finished);
   return states;
@@ -73,8 +75,8 @@ TEST(Processes, LockstepRoundTripOverUdpMulticastMatchesInProcessRun) {
   const fs::path dir = fs::temp_directory_path() / ("hallux-roundtrip-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string cmd = std::string(HALLUX_SOURCE_DIR) + "/tools/hallux --bin " + HALLUX_BINARY_DIR +
-                          "/bin --model toe --duration 1 --log-dir " + dir.string() +
-                          " --log-name run.lcmlog --plant-args --quiet plant hold";
+                          "/bin --model toe --duration 1 --run-id " + std::to_string(kRunId) + " --log-dir " +
+                          dir.string() + " --log-name run.lcmlog --plant-args --quiet plant hold";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc)) << cmd;
   ASSERT_EQ(WEXITSTATUS(rc), 0) << cmd;

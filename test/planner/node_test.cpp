@@ -31,6 +31,8 @@ struct Recorder {
 // A standing robot's state at `tick` (what hallux-plant sends, without dynamics).
 robot_state_t standing_state(const test::Standing& s, int64_t tick) {
   robot_state_t m;
+  m.run_id = 3;
+  m.plan_tick = -1;
   m.tick = tick;
   m.utime = tick * 1000;
   m.model_name = s.model.name;
@@ -188,6 +190,65 @@ TEST(PlannerNode, ReplansFromAMeasuredTouchdown) {
     const double ry = b.icp_des[1] - a.icp_des[1] - 0.5e-3 * (a.icp_vel_des[1] + b.icp_vel_des[1]);
     EXPECT_LT(std::hypot(rx, ry), 1e-5) << "tick " << k;
   }
+}
+
+TEST(PlannerNode, AStepOutOfReachIsRefused) {
+  lcm::LCM lcm("memq://");
+  const test::Standing& s = test::standing("flat");
+  PlannerNodeOptions options;
+  options.quiet = true;
+  PlannerNode node(lcm, s.model, options);
+  Recorder rec(lcm);
+  const robot_state_t st = standing_state(s, 0);
+  lcm.publish("ROBOT_STATE", &st);
+  deliver(lcm);
+  ASSERT_NE(node.plan(), nullptr);
+  const size_t steps = node.plan()->steps().size();
+  Footstep far;
+  far.foothold.side = kRight;
+  far.foothold.position = Eigen::Vector3d(1e300, 0.0, 0.0);
+  const footstep_plan_t far_plan = to_message({far}, true, 0);
+  lcm.publish("FOOTSTEP_PLAN", &far_plan);
+  Footstep near = far, jump = far;
+  near.foothold.position = s.feet[kRight].position + Eigen::Vector3d(0.4, 0, 0);
+  jump.foothold.side = kLeft;
+  jump.foothold.position = near.foothold.position + Eigen::Vector3d(2.0, 0.2, 0);
+  const footstep_plan_t jump_plan = to_message({near, jump}, true, 0);
+  lcm.publish("FOOTSTEP_PLAN", &jump_plan);
+  deliver(lcm);
+  EXPECT_TRUE(rec.has_status("bad_footsteps", "step 0 at (1e+300, 0, 0) is 1e+300 m across"));
+  EXPECT_TRUE(rec.has_status("bad_footsteps", "step 1 at"));
+  EXPECT_TRUE(rec.has_status("bad_footsteps", "within 1.5 m across and 0.5 m up or down"));
+  EXPECT_EQ(node.plan()->steps().size(), steps) << "a refused plan changed the steps";
+  EXPECT_EQ(node.rejected(), 2);
+}
+
+// The plant sends a state again when a plan or a command is missing; the
+// planner then sends the plan that state names (the controller's) and its own.
+TEST(PlannerNode, ASentAgainStateGetsThePlansItNamesAgain) {
+  lcm::LCM lcm("memq://");
+  const test::Standing& s = test::standing("toe");
+  PlannerNodeOptions options;
+  options.quiet = true;
+  PlannerNode node(lcm, s.model, options);
+  Recorder rec(lcm);
+  for (int64_t k = 0; k < 1500; ++k) {
+    robot_state_t st = standing_state(s, k);
+    st.plan_tick = k - 1;
+    lcm.publish("ROBOT_STATE", &st);
+    deliver(lcm);
+  }
+  ASSERT_EQ(rec.plans.size(), 1500u);
+  robot_state_t again = standing_state(s, 1499);
+  again.plan_tick = 1498;
+  lcm.publish("ROBOT_STATE", &again);
+  deliver(lcm);
+  ASSERT_EQ(rec.plans.size(), 1502u);
+  EXPECT_EQ(rec.plans[1500].tick, 1498);
+  EXPECT_EQ(rec.plans[1501].tick, 1499);
+  EXPECT_EQ(rec.plans[1500].icp_des[0], rec.plans[1498].icp_des[0]);
+  EXPECT_NE(rec.plans[1498].icp_des[0], rec.plans[1499].icp_des[0]) << "the plan moves at 1.5 s";
+  EXPECT_EQ(node.plans_resent(), 2);
 }
 
 TEST(PlannerNode, BadGaitOptionsThrowAtConstruction) {

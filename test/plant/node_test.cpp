@@ -44,6 +44,7 @@ std::vector<uint8_t> lockstep_stream(const std::string& file, double seconds, lo
   plant::PlantNodeOptions options;
   options.duration = seconds;
   options.quiet = true;
+  options.run_id = 5;  // the same in both runs: it is in every state
   plant::PlantNode node(lcm, plant, standing.pose, options);
   EXPECT_EQ(node.run(), plant::RunEnd::Finished);
   *last_tick = plant.tick();
@@ -73,13 +74,16 @@ struct BadController {
   }
   void on(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* s) {
     joint_command_t cmd;
+    cmd.run_id = s->run_id;
     cmd.tick = s->tick;
+    cmd.utime = s->utime;
     cmd.source = "bad-controller";
     for (int j : model_.actuated_joints()) {
       cmd.joint_name.push_back(model_.joints[j].name);
       for (auto* v : {&cmd.tau, &cmd.q_des, &cmd.qd_des, &cmd.kp, &cmd.kd}) v->push_back(0.0);
     }
     cmd.num_joints = static_cast<int32_t>(cmd.joint_name.size());
+    cmd.knee_state[0] = cmd.knee_state[1] = -1;
     spoil_(cmd);
     lcm_.publish("JOINT_COMMAND", &cmd);
   }

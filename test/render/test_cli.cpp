@@ -183,13 +183,13 @@ TEST(RenderCli, LogWithoutStatesIsAClearErrorAndNonZeroExit) {
 
 TEST(RenderCli, BadInputsNameTheFlagOrFile) {
   std::string out;
-  EXPECT_EQ(run_exe("--view top", &out), 2);
+  EXPECT_EQ(run_exe("--view top", &out), 1);
   EXPECT_NE(out.find("unknown view 'top'"), std::string::npos) << out;
-  EXPECT_EQ(run_exe("--fps abc", &out), 2);
+  EXPECT_EQ(run_exe("--fps abc", &out), 1);
   EXPECT_NE(out.find("--fps takes a number"), std::string::npos) << out;
-  EXPECT_EQ(run_exe("--frobnicate", &out), 2);
+  EXPECT_EQ(run_exe("--frobnicate", &out), 1);
   EXPECT_NE(out.find("unknown option '--frobnicate'"), std::string::npos) << out;
-  EXPECT_EQ(run_exe("--filmstrip 1:0:3", &out), 2);
+  EXPECT_EQ(run_exe("--filmstrip 1:0:3", &out), 1);
   EXPECT_NE(out.find("T0:T1:N"), std::string::npos) << out;
   EXPECT_EQ(run_exe("--log /nonexistent/run.lcmlog --out " + scratch("bad").string(), &out), 1);
   EXPECT_NE(out.find("cannot read log '/nonexistent/run.lcmlog'"), std::string::npos) << out;

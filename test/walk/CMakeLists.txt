@@ -1,8 +1,12 @@
 # The walk's plumbing: the in-process runner, its match with the three
 # processes, falls.  They start real processes (tools/hallux, private network namespace).
 hallux_gtest(walk_run_tests SOURCES runner_test.cpp lockstep_match_test.cpp fall_test.cpp slide_watch_test.cpp realtime_test.cpp
-             LIBS hallux_walk_run LABELS "walk_run;integration")
+             lifecycle_test.cpp LIBS hallux_walk_run LABELS "walk_run;integration")
 add_dependencies(walk_run_tests hallux-plant hallux-planner hallux-controller hallux-log-summary hallux-logger)
 # The paper's full walk, both models (about 35 s).
 hallux_gtest(walk_full_tests SOURCES full_walk_test.cpp repeatable_walk_test.cpp LIBS hallux_walk_run LABELS walk)
 add_dependencies(walk_full_tests hallux-plant hallux-planner hallux-controller hallux-logger)
+# Two hosts (network namespaces joined by a veth pair), and loss at one
+# receiver (nftables in the other namespace): about 45 s.
+hallux_gtest(walk_network_tests SOURCES network_test.cpp LIBS hallux_walk_run LABELS "walk_run;integration")
+add_dependencies(walk_network_tests hallux-plant hallux-planner hallux-controller)

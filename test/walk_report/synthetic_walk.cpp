@@ -62,6 +62,7 @@ void write(lcm::LogFile& log, const std::string& channel, const Msg& m, int64_t 
 
 status_t status(const std::string& code, int8_t level, int64_t tick, const std::string& text) {
   status_t s;
+  s.run_id = 1;
   s.utime = tick * 1000;
   s.tick = tick;
   s.process = "hallux-plant";
@@ -134,6 +135,8 @@ std::string write_synthetic_log(const std::string& path, const SyntheticWalk& w)
     }
     if (w.states) {
       robot_state_t s{};
+      s.run_id = 1;
+      s.plan_tick = k - 1;
       s.tick = k;
       s.utime = utime;
       s.model_name = w.toes ? "synthetic_toe" : "synthetic_flat";
@@ -186,6 +189,7 @@ std::string write_synthetic_log(const std::string& path, const SyntheticWalk& w)
       }
     }
     walking_plan_t p{};
+    p.run_id = 1;
     p.tick = k;
     p.utime = utime;
     p.support = static_cast<int8_t>(support(t));
@@ -196,6 +200,7 @@ std::string write_synthetic_log(const std::string& path, const SyntheticWalk& w)
     write(log, "WALKING_PLAN", p, utime, eventnum);
 
     joint_command_t c{};
+    c.run_id = 1;
     c.tick = k;
     c.utime = utime;
     c.source = "synthetic";

@@ -7,6 +7,8 @@
 // (the planner's and the logger's share of the fan-out), in a private network
 // namespace. Prints figures; asserts nothing.
 #include <CLI/CLI.hpp>
+
+#include "hallux/cli/number_checks.hpp"
 #include <lcm/lcm-cpp.hpp>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -249,7 +251,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"echo", "listen"}))
       ->group("");
   app.add_option("--tag", o.tag, "internal: the bench's channel tag")->group("");
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   if (!o.role.empty()) return run_helper(o);
 
   if (!o.host_bus && std::getenv("HALLUX_IN_NETNS") == nullptr) {

@@ -2,6 +2,8 @@
 // minutes on the 2-core machine).  Prints figures; asserts nothing.
 #include <CLI/CLI.hpp>
 
+#include "hallux/cli/number_checks.hpp"
+
 #include <cstdio>
 #include <iostream>
 #include <thread>
@@ -21,12 +23,14 @@ int main(int argc, char** argv) {
   fo.scan = 4;
   fo.max_iterations = 8;
   app.add_option("files", files, "human GRF files (.mot/.csv)");
-  app.add_option("--steps", steps, "forward steps of the walk")->capture_default_str();
-  app.add_option("--start-stiffness", fo.start.stiffness, "N m/rad")->capture_default_str();
-  app.add_option("--scan", fo.scan, "bracket points")->capture_default_str();
-  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")->capture_default_str();
-  app.add_option("--jobs", jobs, "walks at once (0 = cores)")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  namespace cli = hallux::cli;
+  app.add_option("--steps", steps, "forward steps of the walk")->capture_default_str()->check(cli::WholeInRange(3, 20));
+  app.add_option("--start-stiffness", fo.start.stiffness, "N m/rad")->capture_default_str()->check(cli::Positive);
+  app.add_option("--scan", fo.scan, "bracket points")->capture_default_str()->check(cli::WholeInRange(0, 1000));
+  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")->capture_default_str()
+      ->check(cli::WholeInRange(0, 1000));
+  app.add_option("--jobs", jobs, "walks at once (0 = cores)")->capture_default_str()->check(cli::WholeInRange(0, 256));
+  HALLUX_CLI_PARSE(app, argc, argv);
   try {
     const ft::HumanReference human = ft::load_human_reference(files, {});
     hallux::walk::WalkOptions w;

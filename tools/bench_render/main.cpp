@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -36,16 +37,27 @@ int main(int argc, char** argv) {
     auto next = [&]() -> std::string {
       if (i + 1 >= argc) {
         std::cerr << a << " needs a value\n";
-        std::exit(2);
+        std::exit(1);
       }
       return argv[++i];
     };
+    // A whole number lo..hi, or exit 1 naming the option.
+    auto whole = [&](int lo, int hi) {
+      const std::string v = next();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < lo || n > hi) {
+        std::cerr << a << " takes a whole number from " << lo << " to " << hi << ", not '" << v << "'\n";
+        std::exit(1);
+      }
+      return static_cast<int>(n);
+    };
     if (a == "--help" || a == "-h") { usage(); return 0; }
     else if (a == "--model") urdf = next();
-    else if (a == "--frames") frames = std::stoi(next());
-    else if (a == "--png-level") level = std::stoi(next());
+    else if (a == "--frames") frames = whole(1, 1000000);
+    else if (a == "--png-level") level = whole(0, 9);
     else if (a == "--out") { out = next(); own_out = false; }
-    else { std::cerr << "unknown option " << a << "; see --help\n"; return 2; }
+    else { std::cerr << "unknown option " << a << "; see --help\n"; return 1; }
   }
   std::filesystem::create_directories(out);
   try {

@@ -4,6 +4,8 @@
 // namespace): real-time factor, ticks per second, and where the time goes.
 // Prints figures; asserts nothing.
 #include <CLI/CLI.hpp>
+
+#include "hallux/cli/number_checks.hpp"
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -147,7 +149,7 @@ int main(int argc, char** argv) {
   app.add_flag("--three-processes", only_three, "only the three-process run");
   app.add_flag("--no-log", no_log, "three processes without lcm-logger");
   app.add_option("--plant-args", plant_args, "more hallux-plant options for the three-process run");
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   try {
     walk::finish_walk_options(cli);
     const walk::WalkOptions& o = cli.options;

@@ -4,6 +4,8 @@
 // which lcm-logger keeps, so a logger descheduled for ~10 ms on a busy machine
 // loses states at 1 kHz (seen: 111 of 2000).  Here the queue is unbounded.
 #include <CLI/CLI.hpp>
+
+#include "hallux/cli/number_checks.hpp"
 #include <lcm/lcm-cpp.hpp>
 
 #include <atomic>
@@ -51,7 +53,7 @@ int main(int argc, char** argv) {
   app.add_option("--channel,-c", channel, "channel regular expression")->capture_default_str();
   app.add_flag("--force,-f", force, "overwrite an existing file");
   app.add_flag("--quiet,-q", quiet, "no summary line at the end");
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   if (!force && std::filesystem::exists(path)) {
     std::fprintf(stderr, "hallux-logger: '%s' exists: pass --force to overwrite it\n", path.c_str());
     return 1;

@@ -15,5 +15,5 @@ target_link_libraries(hallux_walk_report PUBLIC hallux_run_log)
 hallux_warnings(hallux_walk_report)
 
 add_executable(hallux-walk-report src/main.cpp)
-target_link_libraries(hallux-walk-report PRIVATE hallux_walk_report CLI11::CLI11)
+target_link_libraries(hallux-walk-report PRIVATE hallux_walk_report hallux_cli)
 hallux_warnings(hallux-walk-report)

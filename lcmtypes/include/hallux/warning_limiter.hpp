@@ -20,6 +20,9 @@ class WarningLimiter {
   // (so "tick 5: NaN" and "tick 6: NaN" are one kind, a missing joint another).
   std::string note_kind(const std::string& code, const std::string& text) { return note(code + ":" + kind(text), text); }
   static std::string kind(const std::string& text);
+  // `text` with bytes that are not printable ASCII written as \xNN: a report
+  // quotes names out of malformed messages, and those reach terminals.
+  static std::string printable(const std::string& text);
   long long total() const { return total_; }
 
  private:

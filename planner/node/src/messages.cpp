@@ -94,7 +94,9 @@ std::string check_reach(const footstep_plan_t& m, const std::vector<Foothold>& b
           previous = &f.position;
     }
     if (!previous) continue;
-    const double across = (p.head<2>() - previous->head<2>()).norm(), rise = std::abs(p.z() - previous->z());
+    // hypot: a squared norm overflows for a step at 1e300.
+    const double across = std::hypot(p.x() - previous->x(), p.y() - previous->y());
+    const double rise = std::abs(p.z() - previous->z());
     if (!(across <= kStepReach && rise <= kStepRise)) {
       char buf[160];
       std::snprintf(buf, sizeof buf, " is %.3g m across and %.3g m up or down from ", across, rise);

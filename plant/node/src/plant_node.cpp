@@ -54,6 +54,7 @@ void validate(const PlantNodeOptions& o) {
   require(std::isfinite(o.fall_height) && o.fall_height >= 0.0 && o.fall_height < 2.0,
           "fall_height must be 0..2 m");
   require(std::isfinite(o.slide_limit), "slide_limit must be finite (<= 0: off)");
+  require(std::isfinite(o.airborne_limit) && o.airborne_limit > 0.0, "airborne_limit must be finite and > 0 s");
   require(o.state_every >= 1, "state_every must be >= 1");
 }
 
@@ -130,7 +131,8 @@ void PlantNode::apply_scheduled_pushes() {
   }
 }
 
-void PlantNode::publish_status(int8_t level, const std::string& code, const std::string& message) {
+void PlantNode::publish_status(int8_t level, const std::string& code, const std::string& text) {
+  const std::string message = WarningLimiter::printable(text);  // it may quote a malformed message
   const status_t s = make_status(run_id_, plant_.tick(), static_cast<int64_t>(plant_.time() * 1e6 + 0.5),
                                  "hallux-plant", level, code, message, 0.0, static_cast<int32_t>(deadline_misses_));
   lcm_.publish(options_.status_channel, &s);
@@ -162,6 +164,7 @@ void PlantNode::on_control(const sim_control_t& m) {
       plant_.reset(initial_);
       have_command_ = false;
       plan_tick_ = -1;  // tick 0 again: wait for its plan
+      last_contact_time_ = 0.0;
       slide_.reset();
       break;
     case sim_control_t::PAUSE: paused_ = true; break;
@@ -198,6 +201,8 @@ void PlantNode::publish_state() {
   // Lockstep with a planner stepped tick k-1 after plan k-1 arrived: that is
   // the plan this state's answer must use.
   msg.plan_tick = !options_.realtime && options_.wait_for_plan ? plant_.tick() - 1 : -1;
+  if (msg.foot_contact[0] || msg.foot_contact[1] || msg.toe_contact[0] || msg.toe_contact[1])
+    last_contact_time_ = plant_.time();
   const auto t1 = Clock::now();
   timing_.state_seconds += std::chrono::duration<double>(t1 - t0).count();
   lcm_.publish(options_.state_channel, &msg);
@@ -225,7 +230,8 @@ bool PlantNode::step_with_command() {
 
 RunEnd PlantNode::check_end() const {
   if (stop_requested_ || stop_from_bus_) return RunEnd::Stopped;
-  if (plant_.link_pose(0).translation().z() < options_.fall_height || !slide_message_.empty()) return RunEnd::Fell;
+  if (plant_.link_pose(0).translation().z() < options_.fall_height || !slide_message_.empty() || airborne())
+    return RunEnd::Fell;
   if (options_.duration > 0 && plant_.time() >= options_.duration - 1e-9) return RunEnd::Finished;
   return RunEnd::Error;  // "not ended"
 }
@@ -240,6 +246,9 @@ RunEnd PlantNode::run() {
     if (z < options_.fall_height)
       std::snprintf(line, sizeof line, "fell at t=%.3f s (pelvis z %.3f m, below %.2f m)", plant_.time(), z,
                     options_.fall_height);
+    else if (airborne())
+      std::snprintf(line, sizeof line, "fell at t=%.3f s: no foot on the ground for %.2f s (thrown; pelvis z %.3f m)",
+                    plant_.time(), options_.airborne_limit, z);
     else
       std::snprintf(line, sizeof line, "fell at t=%.3f s: %s", plant_.time(), slide_message_.c_str());
     end_message_ = line;
@@ -257,7 +266,7 @@ RunEnd PlantNode::run() {
   if (tc.over_limit > 0) {
     char torques[200];
     std::snprintf(torques, sizeof torques,
-                  ", %lld joint-ticks above the URDF effort limit (peak %.2fx at %s), %lld clamped at %.3gx",
+                  ", %lld joint-ticks above the URDF effort limit (peak %.3gx at %s), %lld clamped at %.3gx",
                   tc.over_limit, tc.peak_ratio, tc.peak_joint.c_str(), tc.clamped, checker_.limits().effort_scale);
     summary += torques;
   }

@@ -2,6 +2,8 @@
 // standing under the joint hold (the target: >= 10x real time).
 #include <CLI/CLI.hpp>
 
+#include "hallux/cli/number_checks.hpp"
+
 #include <cstdio>
 
 #include "bench.hpp"
@@ -32,16 +34,21 @@ int main(int argc, char** argv) {
   bench::BenchOptions o;
   bool node = false, node_only = false, check = false;
   app.add_option("--model", model, "flat, toe, both, or a URDF path")->capture_default_str();
-  app.add_option("--seconds", o.seconds, "simulated seconds timed")->capture_default_str();
-  app.add_option("--settle", o.settle, "simulated seconds run before timing")->capture_default_str();
+  app.add_option("--seconds", o.seconds, "simulated seconds timed")->capture_default_str()
+      ->check(hallux::cli::InRange(1e-3, 3600));
+  app.add_option("--settle", o.settle, "simulated seconds run before timing")->capture_default_str()
+      ->check(hallux::cli::InRange(0, 3600));
   plant::add_plant_options(app, o.plant);
-  app.add_option("--toe-damping", o.plant.toe_damping, "N m s/rad")->capture_default_str();
-  app.add_option("--toe-stiffness", o.plant.toe_stiffness, "N m/rad")->capture_default_str();
-  app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")->capture_default_str();
+  app.add_option("--toe-damping", o.plant.toe_damping, "N m s/rad")->capture_default_str()
+      ->check(hallux::cli::NonNegative);
+  app.add_option("--toe-stiffness", o.plant.toe_stiffness, "N m/rad")->capture_default_str()
+      ->check(hallux::cli::NonNegative);
+  app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")->capture_default_str()
+      ->check(hallux::cli::Positive);
   app.add_flag("--check", check, "also check that changed torques are applied, never stale (exit 2 if not)");
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");
   app.add_flag("--node-only", node_only, "run only the memq loop");
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   if (!(o.seconds > 0.0)) {
     std::fprintf(stderr, "hallux-bench-plant: --seconds must be > 0\n");
     return 1;

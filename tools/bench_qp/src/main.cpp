@@ -60,11 +60,12 @@ void usage(const char* argv0) {
 bool parse(int argc, char** argv, Args& a) {
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
+    // A finite number within +-1e9 (the int casts below need it).
     auto next = [&](double& out) {
       if (i + 1 >= argc) return false;
       char* end = nullptr;
       out = std::strtod(argv[++i], &end);
-      return end && *end == '\0';
+      return end && *end == '\0' && std::isfinite(out) && std::abs(out) <= 1e9;
     };
     double v = 0;
     if (s == "--help" || s == "-h") {
@@ -257,7 +258,7 @@ Row run_alglib(const char* name, AlglibAlgo algo, const std::vector<QpProblem>& 
 
 int main(int argc, char** argv) {
   Args args;
-  if (!parse(argc, argv, args)) return 2;
+  if (!parse(argc, argv, args)) return 1;
 
   synthetic::ControllerProblems gen(args.spec);
   std::vector<QpProblem> problems(args.ticks);

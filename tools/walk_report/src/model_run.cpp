@@ -12,6 +12,7 @@ ModelRun analyse_log(const std::string& label, const std::string& path, const Me
   }
   ModelRun run;
   run.label = label;
+  run.log_problems = log.problems;
   run.series = make_series(log);
   run.metrics = compute_metrics(run.series, options);
   return run;

@@ -71,6 +71,7 @@ ReportResult make_walk_report(const ReportOptions& options, std::ostream& progre
     progress << "reading " << in.label << " log " << in.path << " ...\n" << std::flush;
     result.runs.push_back(analyse_log(in.label, in.path, options.metrics, in.option));
     const ModelRun& run = result.runs.back();
+    for (const std::string& p : run.log_problems) progress << "  warning: " << p << '\n';
     progress << "  " << summary(run) << '\n';
     // Swapped logs give a report that looks plausible: say so.
     if ((in.label == "toe" || in.label == "flat") && run.series.has_toes != (in.label == "toe"))

@@ -48,7 +48,11 @@ struct PlantNodeOptions {
   double duration = 10.0;           // s of simulated time; <= 0 runs until stopped
   double resend_after = 0.05;       // s of wall time before ROBOT_STATE is re-published
   double peer_timeout = 5.0;        // s of wall time without a command before giving up
-  double fall_height = 0.3;         // m, root below this ends the run ("fell")
+  // m, root below this ends the run ("fell").  Standing, the pelvis is at
+  // 0.88 m and walking above 0.84; a robot gone limp passes 0.5 m 20 ms
+  // before its collapse (only the feet touch the ground) breaks the
+  // integrator, which it did at 0.45 m.
+  double fall_height = 0.5;
   int state_every = 1;              // publish every n-th tick in realtime mode
   std::string state_channel = "ROBOT_STATE";
   std::string command_channel = "JOINT_COMMAND";
@@ -57,6 +61,7 @@ struct PlantNodeOptions {
   std::string plan_channel = "WALKING_PLAN";
   bool wait_for_plan = false;       // lockstep: step tick k only after WALKING_PLAN(k) too (see above)
   double slide_limit = 0.05;        // m a foot in planned support may slide before the run ends as a fall; <= 0 off
+  double airborne_limit = 0.5;      // s with no foot on the ground (thrown) before the run ends as a fall
   std::vector<ScheduledPush> pushes;
   bool quiet = false;               // no progress lines on stderr
   int64_t run_id = 0;               // this run's id in every message; 0: a fresh random one
@@ -112,6 +117,7 @@ class PlantNode {
   void publish_status(int8_t level, const std::string& code, const std::string& message);
   bool step_with_command();
   RunEnd check_end() const;
+  bool airborne() const { return plant_.time() - last_contact_time_ > options_.airborne_limit; }
   RunEnd run_lockstep();
   RunEnd run_realtime();
 
@@ -133,6 +139,7 @@ class PlantNode {
   std::vector<int> push_links_;    // per scheduled push
   SlideWatch slide_;
   int64_t plan_tick_ = -1;         // tick of the newest WALKING_PLAN
+  double last_contact_time_ = 0.0; // s, when a foot last touched the ground (from the states published)
   int plan_support_ = -1;
   PlantNodeTiming timing_;
   TorqueCounts torque_counts_;

@@ -30,7 +30,9 @@ struct LogEvent {
 
 // Thrown when the file cannot be opened; the message names the file.
 struct LogOpenError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  LogOpenError(const std::string& path, const std::string& why)
+      : std::runtime_error("cannot read '" + path + "': " + why + "; check the path"), reason(why) {}
+  std::string reason;  // e.g. "No such file or directory"
 };
 
 class LogReader {

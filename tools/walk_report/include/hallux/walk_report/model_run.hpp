@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "hallux/walk_report/walk_metrics.hpp"
 #include "hallux/walk_report/walk_series.hpp"
@@ -12,6 +13,7 @@ struct ModelRun {
   std::string label;  // "toe", "flat" or an --extra label: names the files and the table column
   WalkSeries series;
   WalkMetrics metrics;
+  std::vector<std::string> log_problems;  // what did not read cleanly (run_log::RunLog::problems)
 };
 
 // Reads and analyses one log; throws InputError (missing file, no
