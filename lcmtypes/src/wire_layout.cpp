@@ -13,6 +13,7 @@ constexpr size_t kFootstepBytes = kInt8 + 10 * kDouble;
 
 void walk_layout(WireCursor& c, const robot_state_t&) {
   c.fixed(4, kInt64, "run_id, tick, utime, plan_tick");
+  c.fixed(1, kDouble, "tick_period");
   c.string("model_name");
   const int32_t n = c.count("num_joints");
   c.strings(n, "joint_name");
@@ -21,6 +22,7 @@ void walk_layout(WireCursor& c, const robot_state_t&) {
   c.fixed(3 + 3, kDouble, "com, com_velocity");
   c.fixed(2 * 6 + 2 * 6, kDouble, "foot_wrench, toe_wrench");
   c.fixed(2 + 2, kBoolean, "foot_contact, toe_contact");
+  c.fixed(2, kDouble, "toe_stiffness, toe_damping");
 }
 
 void walk_layout(WireCursor& c, const joint_command_t&) {

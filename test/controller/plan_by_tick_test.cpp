@@ -81,7 +81,7 @@ void deliver(lcm::LCM& lcm) {
 template <class Feed>
 std::map<int64_t, std::vector<uint8_t>> run(Feed feed, long long* waited = nullptr) {
   lcm::LCM lcm("memq://");
-  controller::WholeBodyController wbc(fixture().model, {});
+  controller::WalkingController wbc(fixture().model, controller::ControllerParameters{});
   controller::ControllerNodeOptions o;
   o.quiet = true;
   controller::ControllerNode node(lcm, wbc, o);

@@ -174,7 +174,7 @@ robot_state_t clean_state(int64_t tick) {
 
 TEST(MessageFuzz, ControllerDropsMalformedMessagesAndKeepsAnswering) {
   lcm::LCM lcm("memq://");
-  controller::WholeBodyController wbc(seeds().model, {});
+  controller::WalkingController wbc(seeds().model, controller::ControllerParameters{});
   controller::ControllerNodeOptions o;
   o.run_id = kRun;
   o.quiet = true;

@@ -56,8 +56,9 @@ footstep_t step(double x) {
   return s;
 }
 
-// Offset of robot_state_t.num_joints: fingerprint, 4 int64, model_name (4 + 9).
-constexpr size_t kNumJoints = 8 + 32 + 4 + 9;
+// Offsets in robot_state_t: fingerprint, 4 int64, tick_period, model_name (4 + 9), num_joints.
+constexpr size_t kModelName = 8 + 32 + 8;
+constexpr size_t kNumJoints = kModelName + 4 + 9;
 
 TEST(SafeDecode, EveryTypeRoundTrips) {
   {
@@ -137,10 +138,10 @@ TEST(SafeDecode, RefusesAHugeCountBeforeAllocating) {
 
 TEST(SafeDecode, RefusesAZeroLengthString) {
   auto b = encode(state());
-  put_be32(b, 8 + 32, 0);  // model_name's length
+  put_be32(b, kModelName, 0);
   robot_state_t out;
   EXPECT_NE(safe_decode(b.data(), b.size(), out).find("model_name: string length 0"), std::string::npos);
-  put_be32(b, 8 + 32, -5);
+  put_be32(b, kModelName, -5);
   EXPECT_NE(safe_decode(b.data(), b.size(), out).find("model_name: string length -5"), std::string::npos);
 }
 

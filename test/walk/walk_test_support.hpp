@@ -44,9 +44,9 @@ inline std::pair<int, std::string> run_command(const std::string& cmd) {
 }
 
 // tools/hallux with the built programs, a private namespace and quiet processes.
-// States are re-sent only after 1 s without an answer (loopback drops nothing):
-// hallux-controller computes a re-sent state again, which would make the run
-// depend on a stall of more than the default 50 ms on a busy machine.
+// States are re-sent only after 1 s without an answer: loopback drops
+// nothing, and a re-sent state changes nothing (network_test.cpp shows it
+// under loss) but adds traffic on a busy machine.
 inline std::string launcher(const std::string& model, double duration, const fs::path& dir,
                             const std::string& plant_args, const std::string& extra = "") {
   return std::string(HALLUX_SOURCE_DIR) + "/tools/hallux --bin " + HALLUX_BINARY_DIR + "/bin --model " + model +

@@ -46,20 +46,11 @@ double walk_duration(const WalkOptions& options, const WalkPreview& preview) {
 
 namespace {
 
-// Plant and controller options as hallux-plant and hallux-controller make them.
+// Plant options as hallux-plant makes them.
 plant::PlantOptions plant_options(const WalkOptions& o, const std::string& path) {
   plant::PlantOptions p = o.plant;
   p.model_path = path;
-  p.toe_stiffness = o.toe_stiffness;
-  p.toe_damping = o.toe_damping;
   return p;
-}
-
-controller::ControllerOptions controller_options(const WalkOptions& o) {
-  controller::ControllerOptions c = o.controller;
-  c.toe_stiffness = o.toe_stiffness;
-  c.toe_damping = o.toe_damping;
-  return c;
 }
 
 void copy_footholds(const std::vector<planner::Foothold>& from, planner::Foothold to[2]) {
@@ -76,9 +67,6 @@ WalkResult run_walk(const WalkOptions& options) {
   require(std::isfinite(options.duration) && options.duration >= 0.0, "walk duration must be finite and >= 0 s");
   require(std::isfinite(options.settle_time) && options.settle_time >= 0.0 && options.settle_time <= 3600.0,
           "walk settle time must be 0..3600 s");
-  require(std::isfinite(options.toe_stiffness) && options.toe_stiffness >= 0.0 &&
-              std::isfinite(options.toe_damping) && options.toe_damping >= 0.0,
-          "toe stiffness and damping must be finite and >= 0");
   const model::RobotModel robot = model::load_urdf(model::resolve_model(options.model));
   const model::StandingPoseResult standing = model::solve_standing_pose(robot, {});
   const WalkPreview preview = preview_walk(robot, standing.pose, options.gait);
@@ -107,8 +95,13 @@ WalkResult run_walk(const WalkOptions& options) {
   planner::PlannerNode planner_node(lcm, robot, planner_options);
   HandlerMark before_controller(lcm, "ROBOT_STATE");
   HandlerClock planner_clock(lcm, "ROBOT_STATE", before_planner);
-  controller::WholeBodyController wbc(robot, controller_options(options));
-  controller::ControllerNode controller_node(lcm, wbc);
+  controller::WalkingController controller(robot, options.controller);
+  controller::ControllerNode controller_node(lcm, controller);
+  if (!options.observers.empty())
+    controller_node.set_observer([&](const controller::RobotStateInput& state) {
+      const TickView view{plant, state, controller};
+      for (const TickObserver& observe : options.observers) observe(view);
+    });
   HandlerClock controller_clock(lcm, "ROBOT_STATE", before_controller);
   TickRecorder recorder(lcm, options.record_ticks, !options.quiet, result.duration);
 

@@ -15,11 +15,13 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 
-#include "hallux/controller/whole_body_controller.hpp"
+#include "hallux/controller/walking_controller.hpp"
 #include "hallux/inbox.hpp"
 #include "hallux/joint_command_t.hpp"
 #include "hallux/robot_state_t.hpp"
@@ -42,7 +44,7 @@ struct ControllerNodeOptions {
 
 class ControllerNode {
  public:
-  ControllerNode(lcm::LCM& lcm, WholeBodyController& controller, const ControllerNodeOptions& options = {});
+  ControllerNode(lcm::LCM& lcm, WalkingController& controller, const ControllerNodeOptions& options = {});
 
   long long commands_sent() const { return sent_; }
   long long fallbacks() const { return fallbacks_; }
@@ -51,8 +53,11 @@ class ControllerNode {
   long long messages_dropped() const { return inbox_.dropped(); }
   bool plant_ended() const { return run_.plant_ended(); }
   const RunFollower& run() const { return run_; }
-  const WholeBodyController& controller() const { return controller_; }
+  const WalkingController& controller() const { return controller_; }
   const RobotStateInput& last_state() const { return state_; }
+  // Called after each freshly computed command has been published (not for
+  // the repeats that answer a re-sent state).
+  void set_observer(std::function<void(const RobotStateInput&)> observer) { observer_ = std::move(observer); }
 
  private:
   void on_state(const robot_state_t& msg);
@@ -63,7 +68,7 @@ class ControllerNode {
   void warn(int64_t tick, int64_t utime, const std::string& code, const std::string& message);
 
   lcm::LCM& lcm_;
-  WholeBodyController& controller_;
+  WalkingController& controller_;
   ControllerNodeOptions options_;
   StateDecoder decoder_;
   WalkingPlanDecoder plan_decoder_;
@@ -80,6 +85,7 @@ class ControllerNode {
   long long sent_ = 0, fallbacks_ = 0, waited_ = 0;
   bool last_ok_ = true;
   WarningLimiter warnings_;
+  std::function<void(const RobotStateInput&)> observer_;
   RunFollower run_;
   Inbox inbox_;  // last: its handlers use everything above
 };
