@@ -88,7 +88,7 @@ TEST(BadNumbers, PeersRefuseThemOnTheirCommandLines) {
       {bin("hallux-planner") + url + "--step-length inf", "--step-length: 'inf' is not a finite number"},
       {bin("hallux-planner") + url + "--swing-time -1", "swing_time = -1.000000: must be 0.05..20 s"},
       {bin("hallux-controller") + url + "--toe-stiffness -1", "--toe-stiffness"},
-      {bin("hallux-controller") + url + "--k-icp nan", "--k-icp: 'nan' is not a finite number"},
+      {bin("hallux-controller") + url + "--controller-param walking.k_icp=nan", "walking.k_icp = 'nan': not a finite number"},
       {bin("hallux-controller") + url + "--idle-timeout 0", "--idle-timeout"},
       {bin("hallux-hold") + url + "--kp-leg 1e12", "--kp-leg: '1e12' is not a number in [0, 100000]"},
       {bin("hallux-send-footsteps") + "--swing-time nan /dev/null", "--swing-time"},

@@ -116,6 +116,9 @@ WalkResult run_walk(const WalkOptions& options) {
   // memq:// is private to this process, so no other run can be heard; a fixed
   // id keeps the walk's log the same from one run to the next.
   node_options.run_id = 1;
+  // memq:// loses nothing: a state sent again would only be a copy in the
+  // log, after a stall of the process (a loaded machine) of over 50 ms.
+  node_options.resend_after = 60.0;
   plant::PlantNode plant_node(lcm, plant, standing.pose, node_options);
 
   const auto wall_start = std::chrono::steady_clock::now();
