@@ -66,11 +66,12 @@ int write_plan(const model::RobotModel& robot, const planner::GaitParameters& ga
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"hallux-planner: ICP walking planner. Answers each ROBOT_STATE with a WALKING_PLAN for the same\n"
-               "tick; walks the default footsteps (or the latest FOOTSTEP_PLAN) after --start-delay s of standing.\n"
-               "Gait values: defaults < --config FILE < command-line options.\n"
-               "Ends when the plant ends its run (exit 0), on SIGINT/SIGTERM (0), or when the plant has been silent\n"
-               "for --idle-timeout s (exit 2). Bad input exits 1 with what was wrong."};
+  CLI::App app{
+      "hallux-planner: ICP walking planner. Answers each ROBOT_STATE with a WALKING_PLAN for the same\n"
+      "tick; walks the default footsteps (or the latest FOOTSTEP_PLAN) after --start-delay s of standing.\n"
+      "Gait values: defaults < --config FILE < command-line options.\n"
+      "Ends when the plant ends its run (exit 0), on SIGINT/SIGTERM (0), or when the plant has been silent\n"
+      "for --idle-timeout s (exit 2). Bad input exits 1 with what was wrong."};
   std::string model_name = "toe", lcm_url, config, write_dir, first_foot;
   double idle_timeout = 10.0;
   long long run_id = 0;

@@ -21,11 +21,14 @@ int main(int argc, char** argv) {
   app.add_option("FILE", file, "footstep file")->required();
   app.add_option("--lcm-url", lcm_url, "LCM provider URL");
   app.add_option("--channel", channel, "channel")->capture_default_str();
-  app.add_option("--swing-height", defaults.swing_height, "m, for steps that do not give it")->capture_default_str()
+  app.add_option("--swing-height", defaults.swing_height, "m, for steps that do not give it")
+      ->capture_default_str()
       ->check(cli::InRange(0.0, 0.5));
-  app.add_option("--swing-time", defaults.swing_time, "s, for steps that do not give it")->capture_default_str()
+  app.add_option("--swing-time", defaults.swing_time, "s, for steps that do not give it")
+      ->capture_default_str()
       ->check(cli::InRange(0.05, 20.0));
-  app.add_option("--transfer-time", defaults.transfer_time, "s, for steps that do not give it")->capture_default_str()
+  app.add_option("--transfer-time", defaults.transfer_time, "s, for steps that do not give it")
+      ->capture_default_str()
       ->check(cli::InRange(0.05, 20.0));
   app.add_option("--run-id", run_id, "for the planner of this run only (hallux-plant prints it); 0 = every planner")
       ->check(cli::WholeInRange(0, 9007199254740991LL));

@@ -10,8 +10,8 @@
 #include "hallux/cli/number_checks.hpp"
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
-#include "hallux/plant/plant_cli.hpp"
 #include "hallux/plant/final_state.hpp"
+#include "hallux/plant/plant_cli.hpp"
 #include "hallux/plant/plant_node.hpp"
 #include "hallux/plant/push_spec.hpp"
 
@@ -44,13 +44,15 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", lcm_url, "LCM provider URL (default: $LCM_DEFAULT_URL or LCM's default)");
   app.add_option("--mode", mode, "lockstep (deterministic) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}))->capture_default_str();
-  app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")->capture_default_str()
+  app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")
+      ->capture_default_str()
       ->check(cli::NonNegative);
   plant::add_plant_options(app, popt);
   app.add_option("--stance-width", pose_opt.stance_width, "initial stance, m between sole centres")
       ->capture_default_str()
       ->check(cli::InRange(0.05, 0.6));
-  app.add_option("--pelvis-height", pose_opt.root_height, "initial pelvis height, m")->capture_default_str()
+  app.add_option("--pelvis-height", pose_opt.root_height, "initial pelvis height, m")
+      ->capture_default_str()
       ->check(cli::InRange(0.5, 1.0));
   app.add_option("--peer-timeout", nopt.peer_timeout, "wall s without a command before ending the run")
       ->capture_default_str()
@@ -76,10 +78,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(cli::InRange(0.001, 60.0));
   app.add_option("--final-state", final_state, "write the final state as text (17 digits) to FILE");
-  app.add_option("--state-every", nopt.state_every, "realtime: publish state every n ticks")->capture_default_str()
+  app.add_option("--state-every", nopt.state_every, "realtime: publish state every n ticks")
+      ->capture_default_str()
       ->check(cli::WholeInRange(1, 1000000));
-  app.add_option("--run-id", run_id, "this run's id in every message (peers answer only it; tools/hallux gives "
-                                     "one to every process); 0 = a random one")
+  app.add_option("--run-id", run_id,
+                 "this run's id in every message (peers answer only it; tools/hallux gives "
+                 "one to every process); 0 = a random one")
       ->check(cli::WholeInRange(0, 9007199254740991LL));
   app.add_flag("--quiet", nopt.quiet, "no progress lines");
   HALLUX_CLI_PARSE(app, argc, argv);

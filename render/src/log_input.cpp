@@ -16,8 +16,8 @@ bool decode(const lcm_log::LogEvent& ev, Msg& msg, std::map<std::string, long>& 
   const std::string error = safe_decode(ev.data.data(), ev.data.size(), msg);
   if (error.empty()) return true;
   if (bad[ev.channel]++ == 0)
-    log << "hallux-render: " << ev.channel << " event " << ev.eventnum << ": " << Msg::getTypeName() << " "
-        << error << "; such events are skipped\n";
+    log << "hallux-render: " << ev.channel << " event " << ev.eventnum << ": " << Msg::getTypeName() << " " << error
+        << "; such events are skipped\n";
   return false;
 }
 }  // namespace

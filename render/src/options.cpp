@@ -124,13 +124,15 @@ AppOptions parse_args(const std::vector<std::string>& args) {
     if (flag == "--help" || flag == "-h") { no_value(); a.help = true; }
     else if (flag == "--log") a.log_file = val();
     else if (flag == "--lcm-url") a.live.url = val();
-    else if (flag == "--start") s.start = at_least(flag, val(), 0.0);
-    else if (flag == "--end") s.end = at_least(flag, val(), 0.0);
+    else if (flag == "--start")
+      s.start = at_least(flag, val(), 0.0);
+    else if (flag == "--end")
+      s.end = at_least(flag, val(), 0.0);
     else if (flag == "--duration") {
       a.live.duration = number(flag, val());
       if (*a.live.duration <= 0) throw RenderError("--duration must be > 0 seconds");
-    }
-    else if (flag == "--idle-timeout") a.live.idle_timeout = at_least(flag, val(), 0.0);
+    } else if (flag == "--idle-timeout")
+      a.live.idle_timeout = at_least(flag, val(), 0.0);
     else if (flag == "--state-channel") a.channels.state = val();
     else if (flag == "--plan-channel") a.channels.plan = val();
     else if (flag == "--footstep-channel") a.channels.footsteps = val();
@@ -171,17 +173,26 @@ AppOptions parse_args(const std::vector<std::string>& args) {
     else if (flag == "--fov") {
       r.camera.fov_deg = number(flag, val());
       if (r.camera.fov_deg <= 1 || r.camera.fov_deg >= 170) throw RenderError("--fov takes 1 < DEG < 170");
-    }
-    else if (flag == "--target-height") {
+    } else if (flag == "--target-height") {
       r.camera.target_height = number(flag, val());
       if (std::abs(r.camera.target_height) > 10) throw RenderError("--target-height takes -10..10 m");
-    }
-    else if (flag == "--no-overlays") { no_value(); r.overlays = false; }
-    else if (flag == "--no-markers") { no_value(); r.overlay.markers = false; }
-    else if (flag == "--no-grf") { no_value(); r.overlay.grf = false; }
-    else if (flag == "--no-footsteps") { no_value(); r.overlay.footsteps = false; }
-    else if (flag == "--no-shadow") { no_value(); r.shadow = false; }
-    else if (flag == "--grf-scale") r.overlay.grf_scale = at_least(flag, val(), 0.0);
+    } else if (flag == "--no-overlays") {
+      no_value();
+      r.overlays = false;
+    } else if (flag == "--no-markers") {
+      no_value();
+      r.overlay.markers = false;
+    } else if (flag == "--no-grf") {
+      no_value();
+      r.overlay.grf = false;
+    } else if (flag == "--no-footsteps") {
+      no_value();
+      r.overlay.footsteps = false;
+    } else if (flag == "--no-shadow") {
+      no_value();
+      r.shadow = false;
+    } else if (flag == "--grf-scale")
+      r.overlay.grf_scale = at_least(flag, val(), 0.0);
     else if (flag == "--joint-axes") { no_value(); r.joint_axes = true; }
     else throw RenderError("unknown option '" + args[i] + "'; see hallux-render --help");
   }

@@ -8,10 +8,10 @@
 
 #include <map>
 
+#include "controller_test_support.hpp"
 #include "hallux/controller/controller_node.hpp"
 #include "hallux/model/standing_pose.hpp"
 #include "hallux/plant/plant.hpp"
-#include "controller_test_support.hpp"
 
 namespace hallux {
 namespace {
@@ -64,8 +64,8 @@ struct Commands {
   void on(const lcm::ReceiveBuffer* r, const std::string&) {
     joint_command_t c;
     c.decode(r->data, 0, r->data_size);
-    bytes[c.tick] = std::vector<uint8_t>(static_cast<const uint8_t*>(r->data),
-                                         static_cast<const uint8_t*>(r->data) + r->data_size);
+    bytes[c.tick] =
+        std::vector<uint8_t>(static_cast<const uint8_t*>(r->data), static_cast<const uint8_t*>(r->data) + r->data_size);
     ++count;
   }
   std::map<int64_t, std::vector<uint8_t>> bytes;

@@ -50,7 +50,8 @@ struct Seed {
     walk::run_walk(o);
     bytes = read_bytes(o.log_path);
     for (size_t at = 0; at + 4 <= bytes.size(); ++at)
-      if (bytes[at] == 0xED && bytes[at + 1] == 0xA1 && bytes[at + 2] == 0xDA && bytes[at + 3] == 0x01) events.push_back(at);
+      if (bytes[at] == 0xED && bytes[at + 1] == 0xA1 && bytes[at + 2] == 0xDA && bytes[at + 3] == 0x01)
+        events.push_back(at);
   }
   ~Seed() { fs::remove_all(dir); }
 };
@@ -138,7 +139,8 @@ TEST(LogFuzz, LogSummaryExitsCleanlyOnCorruptLogs) {
     std::vector<uint8_t> b = seed.bytes;
     put_be32(b, seed.events[m.below(seed.events.size())] + 24, i % 2 ? 0x7fffffffu : 0xffffffffu);
     write_bytes(path, b);
-    const std::string cmd = std::string(HALLUX_BINARY_DIR) + "/bin/hallux-log-summary " + path.string() + " >/dev/null 2>&1";
+    const std::string cmd =
+        std::string(HALLUX_BINARY_DIR) + "/bin/hallux-log-summary " + path.string() + " >/dev/null 2>&1";
     const int rc = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(rc)) << "hallux-log-summary died by a signal on log " << i;
     EXPECT_TRUE(WEXITSTATUS(rc) == 0 || WEXITSTATUS(rc) == 1) << WEXITSTATUS(rc);

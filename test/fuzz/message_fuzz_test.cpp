@@ -314,8 +314,8 @@ TEST(MessageFuzz, PlantDropsMalformedMessagesAndRunsOn) {
     deliver(lcm);
     // A mutant that is a valid command or push may throw the robot about: a
     // fall, or the integrator's own clean error, are fair ends.
-    const bool integrator = end == plant::RunEnd::Error &&
-                            node.end_message().find("integration failed") != std::string::npos;
+    const bool integrator =
+        end == plant::RunEnd::Error && node.end_message().find("integration failed") != std::string::npos;
     EXPECT_TRUE(end == plant::RunEnd::Finished || end == plant::RunEnd::Fell || integrator)
         << plant::to_string(end) << ": " << node.end_message();
     EXPECT_GT(node.messages_dropped(), 0);

@@ -68,11 +68,12 @@ TEST(MotFuzz, ReaderRefusesBadSamplesByLineAndNeverCrashes) {
         break;
       }
       case 1:  // a line lost or repeated
-        if (m.chance(0.5)) lines.erase(lines.begin() + static_cast<long>(first_row + m.below(lines.size() - first_row)));
-        else lines.insert(lines.begin() + static_cast<long>(first_row + 1), lines[first_row + 1]);
+        if (m.chance(0.5))
+          lines.erase(lines.begin() + static_cast<long>(first_row + m.below(lines.size() - first_row)));
+        else
+          lines.insert(lines.begin() + static_cast<long>(first_row + 1), lines[first_row + 1]);
         break;
-      default:
-        break;
+      default: break;
     }
     for (const std::string& l : lines) text += l + "\n";
     std::vector<uint8_t> bytes(text.begin(), text.end());

@@ -29,8 +29,14 @@ std::vector<uint8_t> Mutator::mutate(const std::vector<uint8_t>& valid, size_t k
 
 void Mutator::one(std::vector<uint8_t>& b, size_t keep) {
   static const uint32_t ints[] = {0xffffffffu, 0u, 1u, 0x7fffffffu, 0x80000000u, 0xffffu, 0x10000u, 0xfffffffeu};
-  static const double doubles[] = {std::nan(""), std::numeric_limits<double>::infinity(),
-                                   -std::numeric_limits<double>::infinity(), 1e300, -1e300, 0.0, 5e-324, 1e9};
+  static const double doubles[] = {std::nan(""),
+                                   std::numeric_limits<double>::infinity(),
+                                   -std::numeric_limits<double>::infinity(),
+                                   1e300,
+                                   -1e300,
+                                   0.0,
+                                   5e-324,
+                                   1e9};
   const size_t free_from = std::min(keep, b.size());
   const size_t span = b.size() - free_from;
   switch (below(9)) {
@@ -40,7 +46,7 @@ void Mutator::one(std::vector<uint8_t>& b, size_t keep) {
     case 1:  // a random byte
       if (span > 0) b[free_from + below(span)] = static_cast<uint8_t>(below(256));
       break;
-    case 2: {  // an interesting int32 over a small one (a count or a string length)
+    case 2: {                     // an interesting int32 over a small one (a count or a string length)
       std::vector<size_t> small;  // in a window of 512 bytes: logs are large
       const size_t from = free_from + (span > 512 ? below(span - 512) : 0);
       for (size_t at = from; at + 4 <= b.size() && at < from + 512; ++at)

@@ -88,7 +88,8 @@ TEST(BadNumbers, PeersRefuseThemOnTheirCommandLines) {
       {bin("hallux-planner") + url + "--step-length inf", "--step-length: 'inf' is not a finite number"},
       {bin("hallux-planner") + url + "--swing-time -1", "swing_time = -1.000000: must be 0.05..20 s"},
       {bin("hallux-controller") + url + "--toe-stiffness -1", "--toe-stiffness"},
-      {bin("hallux-controller") + url + "--controller-param walking.k_icp=nan", "walking.k_icp = 'nan': not a finite number"},
+      {bin("hallux-controller") + url + "--controller-param walking.k_icp=nan",
+       "walking.k_icp = 'nan': not a finite number"},
       {bin("hallux-controller") + url + "--idle-timeout 0", "--idle-timeout"},
       {bin("hallux-hold") + url + "--kp-leg 1e12", "--kp-leg: '1e12' is not a number in [0, 100000]"},
       {bin("hallux-send-footsteps") + "--swing-time nan /dev/null", "--swing-time"},
@@ -114,7 +115,8 @@ TEST(BadNumbers, RenderAndToolsRefuseThem) {
       {bin("hallux-walk-report") + "--out /tmp --contact-hold nan", "--contact-hold"},
       {bin("hallux-grf-profile") + "--lowpass -1 x.mot", "--lowpass"},
       {bin("hallux-fit-toe") + "--start-stiffness nan", "--start-stiffness"},
-      {bin("hallux-fit-toe") + "--stiffness-min 3000 --stiffness-max 30", "--stiffness-min must be below --stiffness-max"},
+      {bin("hallux-fit-toe") + "--stiffness-min 3000 --stiffness-max 30",
+       "--stiffness-min must be below --stiffness-max"},
   });
 }
 

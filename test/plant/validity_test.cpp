@@ -6,9 +6,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
-#include <cmath>
 #include <functional>
-#include <limits>
 #include <limits>
 
 #include "hallux/model/static_torques.hpp"
@@ -174,7 +172,8 @@ TEST(PlantValidity, BadPushesFromTheBusAreRefused) {
       if (s->tick != 10 || sent) return;
       sent = true;
       const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
-      const double cases[][3] = {{nan, 0, 0.1}, {0, nan, 0.1}, {1e9, 0, 0.1}, {100, 0, inf}, {100, 0, -1}, {100, 5, 0.1}};
+      const double cases[][3] = {{nan, 0, 0.1}, {0, nan, 0.1}, {1e9, 0, 0.1},
+                                 {100, 0, inf}, {100, 0, -1},  {100, 5, 0.1}};
       for (const auto& c : cases) {  // force x, point x, duration
         sim_control_t m{};
         m.run_id = s->run_id;

@@ -95,11 +95,13 @@ TEST(Lifecycle, PlannerStoppedForFourSecondsThenContinuedEndsInTheSameState) {
 }
 
 TEST(Lifecycle, APeerThatHearsNoPlantSaysWhatToCheck) {
-  const auto [rc, out] = test::run_command(std::string(HALLUX_SOURCE_DIR) + "/tools/hallux-netns timeout --preserve-status -s TERM 1.5 " +
-                                           HALLUX_BINARY_DIR + "/bin/hallux-controller --idle-timeout 0.5");
+  const auto [rc, out] =
+      test::run_command(std::string(HALLUX_SOURCE_DIR) + "/tools/hallux-netns timeout --preserve-status -s TERM 1.5 " +
+                        HALLUX_BINARY_DIR + "/bin/hallux-controller --idle-timeout 0.5");
   EXPECT_EQ(rc, 0) << out;
-  EXPECT_NE(out.find("no ROBOT_STATE heard in 0.5 s on LCM's default URL: is hallux-plant running on the same --lcm-url?"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find("no ROBOT_STATE heard in 0.5 s on LCM's default URL: is hallux-plant running on the same --lcm-url?"),
+      std::string::npos)
       << out;
   EXPECT_NE(out.find("ttl=1"), std::string::npos) << out;
   EXPECT_NE(out.find("ip route get 239.255.76.67"), std::string::npos) << out;
@@ -111,7 +113,8 @@ TEST(Lifecycle, APeerWhosePlantIsKilledSaysSoAndExitsWithCode2) {
   const std::string script = bin + "hallux-controller --idle-timeout 1 & c=$!; " + bin +
                              "hallux-plant --duration 100 --quiet & p=$!; sleep 1.5; kill -KILL $p; wait $c; "
                              "echo controller-exit=$?";
-  const auto [rc, out] = test::run_command(std::string(HALLUX_SOURCE_DIR) + "/tools/hallux-netns sh -c '" + script + "'");
+  const auto [rc, out] =
+      test::run_command(std::string(HALLUX_SOURCE_DIR) + "/tools/hallux-netns sh -c '" + script + "'");
   EXPECT_NE(out.find("controller-exit=2"), std::string::npos) << out;
   EXPECT_NE(out.find("no ROBOT_STATE from the plant (run "), std::string::npos) << out;
   EXPECT_NE(out.find("and no end of its run: it was killed, or the bus to it went away"), std::string::npos) << out;

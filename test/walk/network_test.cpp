@@ -93,13 +93,14 @@ TEST(OneBusTwoRuns, KeepApartAndReportEachOther) {
   o.final_state_path = (dir / "reference.txt").string();
   ASSERT_STREQ(walk::to_string(walk::run_walk(o).end), "completed");
   auto one = [&](const std::string& name) {
-    return std::string(HALLUX_SOURCE_DIR) + "/tools/hallux --bin " + HALLUX_BINARY_DIR + "/bin --model flat --duration " +
-           std::to_string(kShort) + " --no-log --plant-args '--quiet --fall-height 0.5 --final-state " +
-           (dir / (name + ".txt")).string() + "' plant planner controller > " + (dir / (name + ".out")).string() +
-           " 2>&1";
+    return std::string(HALLUX_SOURCE_DIR) + "/tools/hallux --bin " + HALLUX_BINARY_DIR +
+           "/bin --model flat --duration " + std::to_string(kShort) +
+           " --no-log --plant-args '--quiet --fall-height 0.5 --final-state " + (dir / (name + ".txt")).string() +
+           "' plant planner controller > " + (dir / (name + ".out")).string() + " 2>&1";
   };
   const std::string both = one("a") + " & " + one("b") + "; wait";
-  const auto [rc, out] = test::run_command(std::string(HALLUX_SOURCE_DIR) + "/tools/hallux-netns bash -c \"" + both + "\"");
+  const auto [rc, out] =
+      test::run_command(std::string(HALLUX_SOURCE_DIR) + "/tools/hallux-netns bash -c \"" + both + "\"");
   const std::string a = test::read_text(dir / "a.out"), b = test::read_text(dir / "b.out");
   const std::string reference = test::read_text(dir / "reference.txt");
   EXPECT_EQ(test::read_text(dir / "a.txt"), reference) << a;

@@ -45,40 +45,58 @@ int main(int argc, char** argv) {
   app.add_option("--foot", foot, "human foot to average: left, right or both")->capture_default_str();
   app.add_option("--body-mass", mass, "human body mass, kg, for every file (else header / documented value)")
       ->check(cli::Positive);
-  app.add_option("--samples", gopt.samples, "grid points over 0-100 % stance")->capture_default_str()
+  app.add_option("--samples", gopt.samples, "grid points over 0-100 % stance")
+      ->capture_default_str()
       ->check(cli::WholeInRange(3, 10000));
   app.add_option("--model", model, "robot: toe, or a URDF with toe joints")->capture_default_str();
-  app.add_option("--steps", steps, "forward steps of the fit's walk (>= 3; the left stances between its "
-                 "left swings are used)")->capture_default_str()->check(cli::WholeInRange(3, 20));
-  app.add_option("--start-stiffness", fo.start.stiffness, "first guess, N m/rad")->capture_default_str()->check(cli::Positive);
-  app.add_option("--start-damping", fo.start.damping, "first guess (or fixed value), N m s/rad")->capture_default_str()
+  app.add_option("--steps", steps,
+                 "forward steps of the fit's walk (>= 3; the left stances between its "
+                 "left swings are used)")
+      ->capture_default_str()
+      ->check(cli::WholeInRange(3, 20));
+  app.add_option("--start-stiffness", fo.start.stiffness, "first guess, N m/rad")
+      ->capture_default_str()
+      ->check(cli::Positive);
+  app.add_option("--start-damping", fo.start.damping, "first guess (or fixed value), N m s/rad")
+      ->capture_default_str()
       ->check(cli::Positive);
   app.add_flag("--fit-damping", fo.fit_damping, "fit the damping too");
   app.add_option("--stiffness-min", fo.stiffness_min, "N m/rad")->capture_default_str()->check(cli::Positive);
   app.add_option("--stiffness-max", fo.stiffness_max, "N m/rad")->capture_default_str()->check(cli::Positive);
   app.add_option("--damping-min", fo.damping_min, "N m s/rad")->capture_default_str()->check(cli::Positive);
   app.add_option("--damping-max", fo.damping_max, "N m s/rad")->capture_default_str()->check(cli::Positive);
-  app.add_option("--log-step", fo.log_step, "finite-difference step in ln(parameter)")->capture_default_str()
+  app.add_option("--log-step", fo.log_step, "finite-difference step in ln(parameter)")
+      ->capture_default_str()
       ->check(cli::InRange(1e-4, 2.0));
   app.add_flag("--forward", forward, "forward instead of central differences (half the walks per Jacobian)");
   app.add_option("--scan", fo.scan, "log-spaced stiffness grid evaluated first (0 = none); Ceres starts at its best")
-      ->capture_default_str()->check(cli::WholeInRange(0, 1000));
-  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")->capture_default_str()
+      ->capture_default_str()
+      ->check(cli::WholeInRange(0, 1000));
+  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")
+      ->capture_default_str()
       ->check(cli::WholeInRange(0, 1000));
   app.add_option("--jobs", jobs, "walks at once (0 = cores)")->capture_default_str()->check(cli::WholeInRange(0, 256));
-  app.add_option("--w-vertical", ro.w_vertical, "weight of the vertical profile")->capture_default_str()
+  app.add_option("--w-vertical", ro.w_vertical, "weight of the vertical profile")
+      ->capture_default_str()
       ->check(cli::NonNegative);
-  app.add_option("--w-fore-aft", ro.w_fore_aft, "weight of the fore-aft profile")->capture_default_str()
+  app.add_option("--w-fore-aft", ro.w_fore_aft, "weight of the fore-aft profile")
+      ->capture_default_str()
       ->check(cli::NonNegative);
-  app.add_option("--fall-penalty", ro.fall_penalty, "residual of a fallen walk, BW")->capture_default_str()
+  app.add_option("--fall-penalty", ro.fall_penalty, "residual of a fallen walk, BW")
+      ->capture_default_str()
       ->check(cli::NonNegative);
   app.add_option("--threshold", so.threshold_n, "robot contact threshold on the low-passed force, N")
-      ->capture_default_str()->check(cli::Positive);
-  app.add_option("--synthetic-stiffness", synthetic, "reference = the robot's own profile at this stiffness "
+      ->capture_default_str()
+      ->check(cli::Positive);
+  app.add_option("--synthetic-stiffness", synthetic,
+                 "reference = the robot's own profile at this stiffness "
                  "(and --start-damping) instead of human data: a fit that must find it again")
       ->check(cli::Positive);
-  app.add_option("--lowpass", so.lowpass_hz, "zero-lag low-pass of the robot's GRF before stance search and "
-                 "resampling, Hz (the human data get 20 Hz)")->capture_default_str()->check(cli::NonNegative);
+  app.add_option("--lowpass", so.lowpass_hz,
+                 "zero-lag low-pass of the robot's GRF before stance search and "
+                 "resampling, Hz (the human data get 20 Hz)")
+      ->capture_default_str()
+      ->check(cli::NonNegative);
   app.add_flag("--flat", flat, "also walk the flat-foot model and report its cost on the same reference");
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   HALLUX_CLI_PARSE(app, argc, argv);

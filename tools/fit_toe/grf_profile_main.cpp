@@ -95,16 +95,23 @@ int main(int argc, char** argv) {
   app.add_option("files", files, "GRF files (.mot/.sto/.csv)")->required();
   app.add_option("--foot", foot, "left, right or both")->capture_default_str();
   app.add_option("--body-mass", mass, "body mass in kg, for every file given")->check(cli::Positive);
-  app.add_option("--threshold", opt.stance.threshold_n, "contact threshold, N")->capture_default_str()->check(cli::Positive);
-  app.add_option("--min-duration", opt.stance.min_duration_s, "shortest stance, s")->capture_default_str()
+  app.add_option("--threshold", opt.stance.threshold_n, "contact threshold, N")
+      ->capture_default_str()
       ->check(cli::Positive);
-  app.add_option("--max-duration", opt.stance.max_duration_s, "longest stance, s")->capture_default_str()
+  app.add_option("--min-duration", opt.stance.min_duration_s, "shortest stance, s")
+      ->capture_default_str()
       ->check(cli::Positive);
-  app.add_option("--lowpass", opt.lowpass_hz, "zero-lag low-pass cutoff, Hz (0 = raw)")->capture_default_str()
+  app.add_option("--max-duration", opt.stance.max_duration_s, "longest stance, s")
+      ->capture_default_str()
+      ->check(cli::Positive);
+  app.add_option("--lowpass", opt.lowpass_hz, "zero-lag low-pass cutoff, Hz (0 = raw)")
+      ->capture_default_str()
       ->check(cli::NonNegative);
-  app.add_option("--samples", opt.samples, "grid points over 0-100 % stance")->capture_default_str()
+  app.add_option("--samples", opt.samples, "grid points over 0-100 % stance")
+      ->capture_default_str()
       ->check(cli::WholeInRange(3, 100000));
-  app.add_option("--force-scale", opt.force_scale, "multiplier from the file's force unit to N")->capture_default_str()
+  app.add_option("--force-scale", opt.force_scale, "multiplier from the file's force unit to N")
+      ->capture_default_str()
       ->check(cli::Positive);
   app.add_option("--fore-aft", fore_aft, "walking direction: plus-x, minus-x or braking-first")->capture_default_str();
   app.add_option("--time-col", time_col, "name of the time column (default: time)");

@@ -27,8 +27,8 @@ struct HoldGains {
 class HoldNode {
  public:
   HoldNode(lcm::LCM& lcm, const model::RobotModel& model, const HoldGains& gains = {},
-           const std::string& state_channel = "ROBOT_STATE",
-           const std::string& command_channel = "JOINT_COMMAND", int64_t run_id = 0);
+           const std::string& state_channel = "ROBOT_STATE", const std::string& command_channel = "JOINT_COMMAND",
+           int64_t run_id = 0);
   HoldNode(const HoldNode&) = delete;
   HoldNode& operator=(const HoldNode&) = delete;
   long long commands_sent() const { return sent_; }

@@ -17,8 +17,9 @@ int main(int argc, char** argv) {
   std::string path, channel = "ROBOT_STATE";
   app.add_option("log", path, "LCM log file")->required();
   app.add_option("--state-channel", channel, "robot state channel")->capture_default_str();
-  app.footer("Exit code 0 on success, 1 when the log cannot be read or holds no state (the message says why). "
-             "Corrupt events are skipped with a warning.");
+  app.footer(
+      "Exit code 0 on success, 1 when the log cannot be read or holds no state (the message says why). "
+      "Corrupt events are skipped with a warning.");
   HALLUX_CLI_PARSE(app, argc, argv);
 
   run_log::Channels channels;

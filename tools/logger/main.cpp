@@ -5,13 +5,14 @@
 // loses states at 1 kHz (seen: 111 of 2000).  Here the queue is unbounded.
 #include <CLI/CLI.hpp>
 
-#include "hallux/cli/number_checks.hpp"
 #include <lcm/lcm-cpp.hpp>
 
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+
+#include "hallux/cli/number_checks.hpp"
 
 namespace {
 

@@ -19,7 +19,9 @@ ControllerNode::ControllerNode(lcm::LCM& lcm, WalkingController& controller, con
       plan_decoder_(controller.model()),
       run_(options.run_id),
       inbox_(lcm, [this](const std::string& text) { warn(last_state_tick_, 0, "bad_message", text); }) {
-  run_.on_foreign = [this](int64_t other) { warn(last_state_tick_, 0, "other_run", other_run_text(other, run_.run_id())); };
+  run_.on_foreign = [this](int64_t other) {
+    warn(last_state_tick_, 0, "other_run", other_run_text(other, run_.run_id()));
+  };
   inbox_.subscribe<robot_state_t>(
       options_.state_channel, [this](const robot_state_t& m) { on_state(m); },
       [this](int64_t id) { return run_.accept_state(id); });
@@ -52,8 +54,9 @@ void ControllerNode::on_plan(const walking_plan_t& msg) {
     return;
   }
   if (!msg.footsteps.empty() && !(std::isfinite(cmd.swing_time) && cmd.swing_time > 0.0)) {
-    warn(msg.tick, msg.utime, "bad_plan",
-         "WALKING_PLAN tick " + std::to_string(msg.tick) + ": footstep swing_time is not finite and > 0 (plan ignored)");
+    warn(
+        msg.tick, msg.utime, "bad_plan",
+        "WALKING_PLAN tick " + std::to_string(msg.tick) + ": footstep swing_time is not finite and > 0 (plan ignored)");
     return;
   }
   plans_[msg.tick] = cmd;

@@ -42,7 +42,9 @@ class Inbox {
     add(channel, std::move(entry), std::move(accept));
   }
   // Only the run filter, no decoding (e.g. to notice another plant's ROBOT_STATE).
-  void watch(const std::string& channel, RunFilter accept) { add(channel, std::make_unique<Entry>(), std::move(accept)); }
+  void watch(const std::string& channel, RunFilter accept) {
+    add(channel, std::make_unique<Entry>(), std::move(accept));
+  }
 
   // Messages dropped as malformed or because their handler failed.
   long long dropped() const { return limiter_.total(); }

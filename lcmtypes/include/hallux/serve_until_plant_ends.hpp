@@ -17,8 +17,8 @@ namespace hallux {
 enum class PeerEnd { PlantEnded, Stopped, PlantSilent };
 
 struct PeerLoopOptions {
-  std::string process;            // for messages, e.g. "hallux-controller"
-  std::string lcm_url;            // as given ("" = LCM's default), for the hint
+  std::string process;  // for messages, e.g. "hallux-controller"
+  std::string lcm_url;  // as given ("" = LCM's default), for the hint
   // Wall s without a ROBOT_STATE of the run before a peer gives up on its
   // plant; longer than the plant's --peer-timeout (5 s), so a stall the
   // plant survives is one its peers survive too.

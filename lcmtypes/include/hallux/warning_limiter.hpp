@@ -18,7 +18,9 @@ class WarningLimiter {
   std::string note(const std::string& key, const std::string& text);
   // The same, keyed by the kind of problem: `text` with its numbers left out
   // (so "tick 5: NaN" and "tick 6: NaN" are one kind, a missing joint another).
-  std::string note_kind(const std::string& code, const std::string& text) { return note(code + ":" + kind(text), text); }
+  std::string note_kind(const std::string& code, const std::string& text) {
+    return note(code + ":" + kind(text), text);
+  }
   static std::string kind(const std::string& text);
   // `text` with bytes that are not printable ASCII written as \xNN: a report
   // quotes names out of malformed messages, and those reach terminals.

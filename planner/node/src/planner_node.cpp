@@ -14,11 +14,9 @@ constexpr size_t kRecentPlans = 8;  // a re-sent state names a plan at most one 
 }  // namespace
 
 PlannerNode::PlannerNode(lcm::LCM& lcm, const model::RobotModel& model, const PlannerNodeOptions& options)
-    : lcm_(lcm),
-      model_(model),
-      options_(options),
-      run_(options.run_id),
-      inbox_(lcm, [this](const std::string& text) { reject("bad_message", text); }) {
+    : lcm_(lcm), model_(model), options_(options), run_(options.run_id), inbox_(lcm, [this](const std::string& text) {
+        reject("bad_message", text);
+      }) {
   options_.gait.validate();
   run_.on_foreign = [this](int64_t other) {
     const std::string text = warnings_.note("other_run", other_run_text(other, run_.run_id()));
@@ -139,8 +137,10 @@ void PlannerNode::on_state(const robot_state_t& msg) {
     last_tick_ = msg.tick;
     last_utime_ = msg.utime;
     try {
-      if (!plan_) start(msg);
-      else watch_touchdown(msg, t);
+      if (!plan_)
+        start(msg);
+      else
+        watch_touchdown(msg, t);
     } catch (const std::exception& e) {
       reject("plan_failed", e.what());
       return;
@@ -175,8 +175,9 @@ void PlannerNode::on_footsteps(const footstep_plan_t& msg) {
   std::vector<Footstep> steps;
   for (const footstep_t& s : msg.steps) steps.push_back(from_message(s));
   plan_->set_steps(last_utime_ * 1e-6, steps, msg.replace);
-  publish_status(status_t::OK, "footsteps", "accepted " + std::to_string(steps.size()) + " footsteps (" +
-                                                (msg.replace ? "replacing" : "appended to") + " the queue)");
+  publish_status(status_t::OK, "footsteps",
+                 "accepted " + std::to_string(steps.size()) + " footsteps (" +
+                     (msg.replace ? "replacing" : "appended to") + " the queue)");
 }
 
 }  // namespace hallux::planner

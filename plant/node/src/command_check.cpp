@@ -41,16 +41,16 @@ std::string CommandChecker::check(const joint_command_t& cmd) const {
     if (cmd.kp[i] < 0 || cmd.kd[i] < 0)
       return "JOINT_COMMAND from '" + cmd.source + "' has a negative gain for joint '" + name + "'";
     if (cmd.kp[i] > kMaxKp || cmd.kd[i] > kMaxKd)
-      return "JOINT_COMMAND from '" + cmd.source + "' has kp = " + std::to_string(cmd.kp[i]) + ", kd = " +
-             std::to_string(cmd.kd[i]) + " for joint '" + name + "': gains must stay within " +
+      return "JOINT_COMMAND from '" + cmd.source + "' has kp = " + std::to_string(cmd.kp[i]) +
+             ", kd = " + std::to_string(cmd.kd[i]) + " for joint '" + name + "': gains must stay within " +
              std::to_string(static_cast<int>(kMaxKp)) + " N m/rad and " + std::to_string(static_cast<int>(kMaxKd)) +
              " N m s/rad";
   }
   return {};
 }
 
-Eigen::VectorXd CommandChecker::torques(const joint_command_t& cmd, const Eigen::VectorXd& q,
-                                        const Eigen::VectorXd& qd, TorqueCounts* counts) const {
+Eigen::VectorXd CommandChecker::torques(const joint_command_t& cmd, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                        TorqueCounts* counts) const {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(model_.num_joints());
   for (int i = 0; i < cmd.num_joints; ++i) {
     const int j = model_.find_joint(cmd.joint_name[i]);

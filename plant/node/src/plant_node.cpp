@@ -51,8 +51,7 @@ void validate(const PlantNodeOptions& o) {
           "resend_after must be 0.001..60 s");
   require(std::isfinite(o.peer_timeout) && o.peer_timeout > 0.0 && o.peer_timeout <= 3600.0,
           "peer_timeout must be > 0 and at most 3600 s");
-  require(std::isfinite(o.fall_height) && o.fall_height >= 0.0 && o.fall_height < 2.0,
-          "fall_height must be 0..2 m");
+  require(std::isfinite(o.fall_height) && o.fall_height >= 0.0 && o.fall_height < 2.0, "fall_height must be 0..2 m");
   require(std::isfinite(o.slide_limit), "slide_limit must be finite (<= 0: off)");
   require(std::isfinite(o.airborne_limit) && o.airborne_limit > 0.0, "airborne_limit must be finite and > 0 s");
   require(o.state_every >= 1, "state_every must be >= 1");
@@ -60,8 +59,7 @@ void validate(const PlantNodeOptions& o) {
 
 }  // namespace
 
-PlantNode::PlantNode(lcm::LCM& lcm, Plant& plant, const RobotPose& initial,
-                     const PlantNodeOptions& options)
+PlantNode::PlantNode(lcm::LCM& lcm, Plant& plant, const RobotPose& initial, const PlantNodeOptions& options)
     : lcm_(lcm),
       plant_(plant),
       initial_(initial),
@@ -69,9 +67,7 @@ PlantNode::PlantNode(lcm::LCM& lcm, Plant& plant, const RobotPose& initial,
       checker_(plant.model(), options.torque_limits),
       run_id_(options.run_id != 0 ? options.run_id : new_run_id()),
       slide_(plant.model(), options.slide_limit),
-      inbox_(lcm, [this](const std::string& text) {
-        publish_status(status_t::WARN, "bad_message", text);
-      }) {
+      inbox_(lcm, [this](const std::string& text) { publish_status(status_t::WARN, "bad_message", text); }) {
   validate(options_);
   for (const ScheduledPush& p : options_.pushes) {
     const int link = p.body.empty() ? 0 : plant_.model().find_link(p.body);
@@ -149,8 +145,8 @@ void PlantNode::on_command(const joint_command_t& cmd) {
     ++rejected_;
     // One line per distinct problem is enough to find it; the count says how often.
     if (error != last_error_ || rejected_ % 1000 == 1)
-      publish_status(status_t::ERROR, "bad_command", error + " (command rejected, tick " +
-                                                        std::to_string(cmd.tick) + ")");
+      publish_status(status_t::ERROR, "bad_command",
+                     error + " (command rejected, tick " + std::to_string(cmd.tick) + ")");
     return;
   }
   command_ = cmd;
@@ -181,7 +177,8 @@ void PlantNode::on_control(const sim_control_t& m) {
       const Eigen::Vector3d point(msg->point[0], msg->point[1], msg->point[2]);
       const std::string problem = check_push(force, point, msg->duration);
       if (!problem.empty()) {
-        publish_status(status_t::ERROR, "bad_push", "SIM_CONTROL push on '" + msg->body + "': " + problem + " (ignored)");
+        publish_status(status_t::ERROR, "bad_push",
+                       "SIM_CONTROL push on '" + msg->body + "': " + problem + " (ignored)");
         return;
       }
       plant_.push(link, force, point, msg->duration);

@@ -26,8 +26,8 @@ void validate(const PlantOptions& o) {
   };
   auto finite = [](double v) { return std::isfinite(v); };
   require(finite(o.tick) && o.tick >= 1e-4 && o.tick <= 0.1, "tick must be 0.1..100 ms");
-  require(o.integrator_step == 0.0 || (finite(o.integrator_step) && o.integrator_step >= kMinIntegratorStep &&
-                                       o.integrator_step <= o.tick),
+  require(o.integrator_step == 0.0 ||
+              (finite(o.integrator_step) && o.integrator_step >= kMinIntegratorStep && o.integrator_step <= o.tick),
           "integrator_step (--integrator-step) must be 0 (automatic) or between 10 us and the tick");
   require(finite(o.gravity) && o.gravity >= 0.0, "gravity must be finite and >= 0 m/s^2");
   require(finite(o.toe_stiffness) && o.toe_stiffness >= 0.0,
@@ -40,7 +40,8 @@ void validate(const PlantOptions& o) {
   require(finite(c.stiffness) && c.stiffness > 0.0, "contact stiffness must be finite and > 0 Pa");
   require(finite(c.dissipation) && c.dissipation >= 0.0,
           "contact dissipation (--contact-dissipation) must be finite and >= 0 s/m");
-  require(finite(c.static_friction) && c.static_friction >= 0.0, "static friction (--friction) must be finite and >= 0");
+  require(finite(c.static_friction) && c.static_friction >= 0.0,
+          "static friction (--friction) must be finite and >= 0");
   require(finite(c.dynamic_friction) && c.dynamic_friction >= 0.0,
           "dynamic friction (--dynamic-friction) must be finite and >= 0");
   require(finite(c.viscous_friction) && c.viscous_friction >= 0.0, "viscous friction must be finite and >= 0");

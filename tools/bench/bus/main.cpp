@@ -8,11 +8,10 @@
 // namespace. Prints figures; asserts nothing.
 #include <CLI/CLI.hpp>
 
-#include "hallux/cli/number_checks.hpp"
-#include <lcm/lcm-cpp.hpp>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -25,6 +24,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+#include "hallux/cli/number_checks.hpp"
 
 namespace {
 

@@ -2,14 +2,13 @@
 // asserts nothing.
 #include <CLI/CLI.hpp>
 
-#include "hallux/cli/number_checks.hpp"
-
 #include <cstdio>
 #include <iostream>
 #include <thread>
 
 #include "fit/fit.hpp"
 #include "fit/human_reference.hpp"
+#include "hallux/cli/number_checks.hpp"
 
 namespace ft = hallux::fit_toe;
 
@@ -27,7 +26,8 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "forward steps of the walk")->capture_default_str()->check(cli::WholeInRange(3, 20));
   app.add_option("--start-stiffness", fo.start.stiffness, "N m/rad")->capture_default_str()->check(cli::Positive);
   app.add_option("--scan", fo.scan, "bracket points")->capture_default_str()->check(cli::WholeInRange(0, 1000));
-  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")->capture_default_str()
+  app.add_option("--max-iterations", fo.max_iterations, "Ceres iterations")
+      ->capture_default_str()
       ->check(cli::WholeInRange(0, 1000));
   app.add_option("--jobs", jobs, "walks at once (0 = cores)")->capture_default_str()->check(cli::WholeInRange(0, 256));
   HALLUX_CLI_PARSE(app, argc, argv);

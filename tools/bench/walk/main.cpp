@@ -5,7 +5,6 @@
 // Prints figures; asserts nothing.
 #include <CLI/CLI.hpp>
 
-#include "hallux/cli/number_checks.hpp"
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,9 +18,10 @@
 #include <thread>
 #include <vector>
 
+#include "hallux/cli/number_checks.hpp"
+#include "hallux/controller/parameter_table.hpp"
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
-#include "hallux/controller/parameter_table.hpp"
 #include "hallux/walk/walk_cli.hpp"
 #include "hallux/walk/walk_runner.hpp"
 #include "process_cpu.hpp"

@@ -105,8 +105,8 @@ Table read_table(const std::string& path) {
                        t.names[c] + "' holds '" + cells[c] +
                        "', not a number; only numeric rows may follow the column names.");
       if (!std::isfinite(v))
-        throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " column '" +
-                       t.names[c] + "' holds '" + cells[c] +
+        throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " column '" + t.names[c] +
+                       "' holds '" + cells[c] +
                        "', not a finite number; repair the sample (a gap in the recording?) or drop the row.");
       t.columns[c].push_back(v);
     }

@@ -23,8 +23,8 @@ uint64_t big_endian(const unsigned char* p, int bytes) {
 LogReader::LogReader(const std::string& path) : path_(path) {
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) throw LogOpenError(path, std::strerror(errno));
-  const bool sized = std::fseek(file_, 0, SEEK_END) == 0 && (size_ = std::ftell(file_)) >= 0 &&
-                     std::fseek(file_, 0, SEEK_SET) == 0;
+  const bool sized =
+      std::fseek(file_, 0, SEEK_END) == 0 && (size_ = std::ftell(file_)) >= 0 && std::fseek(file_, 0, SEEK_SET) == 0;
   if (!sized) {
     std::fclose(file_);
     file_ = nullptr;

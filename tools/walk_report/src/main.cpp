@@ -2,12 +2,11 @@
 // LCM logs of a toe-model and a flat-foot walk.
 #include <CLI/CLI.hpp>
 
-#include "hallux/cli/number_checks.hpp"
-
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "hallux/cli/number_checks.hpp"
 #include "hallux/walk_report/walk_report.hpp"
 
 int main(int argc, char** argv) {

@@ -16,11 +16,14 @@ void add_walk_options(CLI::App& app, WalkCli& cli) {
   app.add_option("--config", cli.config, "gait parameters, 'key = value' lines as hallux-planner --config takes them");
   app.add_option("--gait", cli.gait, "one gait parameter KEY=VALUE (keys of the config file, e.g. steps=3, "
                                      "start_delay=2); after --config; may be repeated");
-  app.add_option("--duration", o.duration, "simulated s; 0 = the plan's end + --settle-time")->capture_default_str()
+  app.add_option("--duration", o.duration, "simulated s; 0 = the plan's end + --settle-time")
+      ->capture_default_str()
       ->check(checks::ZeroOrInRange(1e-3, 86400.0));
-  app.add_option("--settle-time", o.settle_time, "s of standing after the plan's end")->capture_default_str()
+  app.add_option("--settle-time", o.settle_time, "s of standing after the plan's end")
+      ->capture_default_str()
       ->check(checks::InRange(0.0, 3600.0));
-  app.add_option("--fall-height", o.fall_height, "m, pelvis below it: fell")->capture_default_str()
+  app.add_option("--fall-height", o.fall_height, "m, pelvis below it: fell")
+      ->capture_default_str()
       ->check(checks::InRange(0.0, 1.5));
   app.add_option("--slide-limit", o.slide_limit, "m a foot in planned support may slide: else fell (0 = off)")
       ->capture_default_str()
@@ -28,7 +31,8 @@ void add_walk_options(CLI::App& app, WalkCli& cli) {
   app.add_option("--push", cli.pushes, "T:FX,FY,FZ:DURATION[:BODY] (s, N, s; default body the pelvis); repeatable");
   plant::add_plant_options(app, o.plant);
   controller::add_controller_options(app, cli.controller);
-  app.add_option("--peer-timeout", o.peer_timeout, "wall s a node may stay silent")->capture_default_str()
+  app.add_option("--peer-timeout", o.peer_timeout, "wall s a node may stay silent")
+      ->capture_default_str()
       ->check(checks::InRange(0.01, 3600.0));
 }
 

@@ -69,20 +69,18 @@ inline CLI::Validator ZeroOrInRange(double lo, double hi) {
 // 1e10 with its own words).
 inline CLI::Validator WholeInRange(long long lo, long long hi) {
   return detail::number_check(
-      [lo, hi](double v) {
-        return v == std::floor(v) && v >= static_cast<double>(lo) && v <= static_cast<double>(hi);
-      },
+      [lo, hi](double v) { return v == std::floor(v) && v >= static_cast<double>(lo) && v <= static_cast<double>(hi); },
       "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 // Parses the command line like CLI11_PARSE, but a bad command line exits
 // with code 1 like every other bad input (CLI11's own codes are 100 and up);
 // --help still exits 0.
-#define HALLUX_CLI_PARSE(app, argc, argv)           \
-  try {                                             \
-    (app).parse((argc), (argv));                    \
-  } catch (const CLI::ParseError& e) {              \
-    return (app).exit(e) == 0 ? 0 : 1;              \
+#define HALLUX_CLI_PARSE(app, argc, argv) \
+  try {                                   \
+    (app).parse((argc), (argv));          \
+  } catch (const CLI::ParseError& e) {    \
+    return (app).exit(e) == 0 ? 0 : 1;    \
   }
 
 }  // namespace hallux::cli

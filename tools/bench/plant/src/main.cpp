@@ -2,11 +2,10 @@
 // standing under the joint hold (the target: >= 10x real time).
 #include <CLI/CLI.hpp>
 
-#include "hallux/cli/number_checks.hpp"
-
 #include <cstdio>
 
 #include "bench.hpp"
+#include "hallux/cli/number_checks.hpp"
 #include "hallux/plant/plant_cli.hpp"
 
 namespace {
@@ -34,12 +33,15 @@ int main(int argc, char** argv) {
   bench::BenchOptions o;
   bool node = false, node_only = false, check = false;
   app.add_option("--model", model, "flat, toe, both, or a URDF path")->capture_default_str();
-  app.add_option("--seconds", o.seconds, "simulated seconds timed")->capture_default_str()
+  app.add_option("--seconds", o.seconds, "simulated seconds timed")
+      ->capture_default_str()
       ->check(hallux::cli::InRange(1e-3, 3600));
-  app.add_option("--settle", o.settle, "simulated seconds run before timing")->capture_default_str()
+  app.add_option("--settle", o.settle, "simulated seconds run before timing")
+      ->capture_default_str()
       ->check(hallux::cli::InRange(0, 3600));
   plant::add_plant_options(app, o.plant);
-  app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")->capture_default_str()
+  app.add_option("--contact-stiffness", o.plant.contact.stiffness, "Pa")
+      ->capture_default_str()
       ->check(hallux::cli::Positive);
   app.add_flag("--check", check, "also check that changed torques are applied, never stale (exit 2 if not)");
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");

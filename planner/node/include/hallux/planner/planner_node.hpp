@@ -10,8 +10,8 @@
 // have missed) and its own.  Only the run followed is answered (see
 // RunFollower); bad input is reported on STATUS and ignored.
 
-#include <lcm/lcm-cpp.hpp>
 #include <deque>
+#include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <optional>
 

@@ -139,7 +139,7 @@ class PlantNode {
   std::vector<int> push_links_;    // per scheduled push
   SlideWatch slide_;
   int64_t plan_tick_ = -1;         // tick of the newest WALKING_PLAN
-  double last_contact_time_ = 0.0; // s, when a foot last touched the ground (from the states published)
+  double last_contact_time_ = 0.0;  // s, when a foot last touched the ground (from the states published)
   int plan_support_ = -1;
   PlantNodeTiming timing_;
   TorqueCounts torque_counts_;

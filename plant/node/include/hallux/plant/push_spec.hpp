@@ -14,9 +14,9 @@ namespace hallux::plant {
 // About seven times the robot's weight, for at most 10 s, at a point within
 // 1 m of the body's origin: enough to knock it over or throw it (which ends
 // the run as a fall), not so much that one step of the integrator is lost.
-constexpr double kMaxPushForce = 1e4;     // N
-constexpr double kMaxPushDuration = 10.0; // s
-constexpr double kMaxPushArm = 1.0;       // m
+constexpr double kMaxPushForce = 1e4;      // N
+constexpr double kMaxPushDuration = 10.0;  // s
+constexpr double kMaxPushArm = 1.0;        // m
 
 // "" for a push within those bounds (finite force and point, finite
 // duration > 0), else what is wrong.

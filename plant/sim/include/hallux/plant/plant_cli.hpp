@@ -40,7 +40,8 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
                  "stiction (elastic stiction, holds a loaded foot) or stribeck (Simbody's velocity-regularised "
                  "friction, creeps under load)")
       ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
-  app.add_option("--friction", c.static_friction, "static friction coefficient")->capture_default_str()
+  app.add_option("--friction", c.static_friction, "static friction coefficient")
+      ->capture_default_str()
       ->check(cli::InRange(0.0, 10.0));
   app.add_option("--dynamic-friction", c.dynamic_friction,
                  "sliding friction coefficient (at most --friction: a larger value is lowered to it)")
@@ -55,7 +56,8 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
   app.add_option("--transition-velocity", c.transition_velocity, "stribeck: regularisation, m/s")
       ->capture_default_str()
       ->check(cli::Positive);
-  app.add_option("--contact-dissipation", c.dissipation, "Hunt-Crossley dissipation, s/m")->capture_default_str()
+  app.add_option("--contact-dissipation", c.dissipation, "Hunt-Crossley dissipation, s/m")
+      ->capture_default_str()
       ->check(cli::NonNegative);
 }
 
