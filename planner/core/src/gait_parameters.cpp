@@ -33,8 +33,8 @@ void GaitParameters::validate() const {
   require(finite(touchdown_height) && touchdown_height > 0.0 && touchdown_height <= 0.1,
           "touchdown_height = " + std::to_string(touchdown_height) + ": must be in (0, 0.1] m");
   require(first_side == kLeft || first_side == kRight, "first_foot: must be left or right");
-  require(preview_steps >= 0, "preview_steps: must be >= 0 (0 = all steps)");
-  require(finite(start_delay) && start_delay >= 0.0, "start_delay: must be >= 0 s");
+  require(preview_steps >= 0 && preview_steps <= 1000, "preview_steps: must be 0 (all steps) .. 1000");
+  require(finite(start_delay) && start_delay >= 0.0 && start_delay <= 3600.0, "start_delay: must be 0..3600 s");
   require(finite(com_height) && (com_height == 0.0 || (com_height > 0.2 && com_height < 3.0)),
           "com_height = " + std::to_string(com_height) + ": must be 0 (from the model) or 0.2..3 m");
   require(finite(gravity) && gravity > 0.0, "gravity: must be > 0");

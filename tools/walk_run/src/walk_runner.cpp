@@ -3,6 +3,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -60,6 +61,12 @@ void copy_footholds(const std::vector<planner::Foothold>& from, planner::Foothol
 
 WalkResult run_walk(const WalkOptions& options) {
   options.gait.validate();
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  require(std::isfinite(options.duration) && options.duration >= 0.0, "walk duration must be finite and >= 0 s");
+  require(std::isfinite(options.settle_time) && options.settle_time >= 0.0 && options.settle_time <= 3600.0,
+          "walk settle time must be 0..3600 s");
   const model::RobotModel robot = model::load_urdf(model::resolve_model(options.model));
   const model::StandingPoseResult standing = model::solve_standing_pose(robot, {});
   const WalkPreview preview = preview_walk(robot, standing.pose, options.gait);
@@ -106,6 +113,12 @@ WalkResult run_walk(const WalkOptions& options) {
   node_options.pushes = options.pushes;
   node_options.peer_timeout = options.peer_timeout;
   node_options.quiet = true;  // the recorder prints the progress lines
+  // memq:// is private to this process, so no other run can be heard; a fixed
+  // id keeps the walk's log the same from one run to the next.
+  node_options.run_id = 1;
+  // memq:// loses nothing: a state sent again would only be a copy in the
+  // log, after a stall of the process (a loaded machine) of over 50 ms.
+  node_options.resend_after = 60.0;
   plant::PlantNode plant_node(lcm, plant, standing.pose, node_options);
 
   const auto wall_start = std::chrono::steady_clock::now();
