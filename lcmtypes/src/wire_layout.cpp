@@ -38,7 +38,9 @@ void walk_layout(WireCursor& c, const walking_plan_t&) {
   c.fixed(3, kInt64, "run_id, tick, utime");
   c.fixed(2 + 2 + 2 + 1 + 1, kDouble, "the ICP and CMP references, com_height_des, omega");
   c.fixed(2, kInt8, "support, swing_side");
-  c.fixed(1 + 3 + 3 + 3 + 4, kDouble, "the swing target");
+  c.fixed(2, kDouble, "swing_phase, transfer_phase");
+  c.fixed(1, kInt8, "unloading_side");
+  c.fixed(3 + 3 + 3 + 4, kDouble, "the swing target");
   c.fixed(2, kBoolean, "toe_off");
   const int32_t n = c.count("num_footsteps");
   c.fixed(n, kFootstepBytes, "footsteps");
