@@ -45,19 +45,29 @@ int write_plan(const model::RobotModel& robot, const planner::GaitParameters& ga
     planner::write_plan_csv(s, plan, 0.0, plan.end_time() + 0.5, 0.002);
     return s.str();
   }();
-  { std::ofstream f(base + "footholds.csv"); planner::write_footholds_csv(f, plan); }
-  { std::ofstream f(base + "outlines.csv"); planner::write_outlines_csv(f, plan); }
+  {
+    std::ofstream f(base + "footholds.csv");
+    planner::write_footholds_csv(f, plan);
+  }
+  {
+    std::ofstream f(base + "outlines.csv");
+    planner::write_outlines_csv(f, plan);
+  }
   const auto& c = plan.setup().cmp[0];
   char title[256];
   std::snprintf(title, sizeof title, "%s: omega %.3f 1/s (z %.3f m), entry %+.4f m, exit %+.4f m from the sole centre",
                 robot.name.c_str(), plan.setup().omega, plan.setup().com_height, c.entry.x(), c.exit.x());
-  { std::ofstream f(base + "plan.gp");
-    f << planner::gnuplot_script(base + "plan.png", base + "plan.csv", base + "footholds.csv", base + "outlines.csv", title); }
+  {
+    std::ofstream f(base + "plan.gp");
+    f << planner::gnuplot_script(base + "plan.png", base + "plan.csv", base + "footholds.csv", base + "outlines.csv",
+                                 title);
+  }
   std::printf("%s\nrest point (%.4f, %.4f) m; plan ends at %.3f s\n", title, plan.rest_point().x(),
               plan.rest_point().y(), plan.end_time());
   const std::string cmd = "gnuplot '" + base + "plan.gp'";
   if (std::system(cmd.c_str()) != 0) {
-    std::fprintf(stderr, "hallux-planner: gnuplot failed (install gnuplot-nox); the CSV files are in %s\n", dir.c_str());
+    std::fprintf(stderr, "hallux-planner: gnuplot failed (install gnuplot-nox); the CSV files are in %s\n",
+                 dir.c_str());
     return 1;
   }
   std::printf("wrote %splan.png\n", base.c_str());
@@ -97,8 +107,10 @@ int main(int argc, char** argv) {
   number("--preview-steps", &planner::GaitParameters::preview_steps, "CMP way-points planned ahead (0 = all)");
   number("--start-delay", &planner::GaitParameters::start_delay, "s of standing before the first step");
   number("--com-height", &planner::GaitParameters::com_height, "m for omega; 0 = the first state's CoM height");
-  number("--toe-fraction", &planner::GaitParameters::toe_fraction, "flat foot: sole fraction treated as toe for the CMPs");
-  CLI::Option* first = app.add_option("--first-foot", first_foot, "left or right")->check(CLI::IsMember({"left", "right"}));
+  number("--toe-fraction", &planner::GaitParameters::toe_fraction,
+         "flat foot: sole fraction treated as toe for the CMPs");
+  CLI::Option* first =
+      app.add_option("--first-foot", first_foot, "left or right")->check(CLI::IsMember({"left", "right"}));
   CLI::Option* closing = app.add_flag("--no-closing-step", no_closing, "end with the feet apart");
   CLI::Option* replan = app.add_flag("--no-replan", no_replan, "do not follow measured footholds");
   app.add_option("--idle-timeout", idle_timeout,

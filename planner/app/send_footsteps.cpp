@@ -13,8 +13,9 @@
 int main(int argc, char** argv) {
   using namespace hallux;
   namespace cli = hallux::cli;
-  CLI::App app{"hallux-send-footsteps: publish a footstep file on FOOTSTEP_PLAN.\n"
-               "File lines: 'replace = true|false', 'left|right x y [yaw_deg [swing_height swing_time transfer_time]]'."};
+  CLI::App app{
+      "hallux-send-footsteps: publish a footstep file on FOOTSTEP_PLAN.\n"
+      "File lines: 'replace = true|false', 'left|right x y [yaw_deg [swing_height swing_time transfer_time]]'."};
   std::string file, lcm_url, channel = "FOOTSTEP_PLAN";
   planner::GaitParameters defaults;
   long long run_id = 0;
@@ -45,8 +46,7 @@ int main(int argc, char** argv) {
     const std::string error = planner::check_footstep_plan(msg);
     if (!error.empty()) throw planner::ConfigError(file + ": " + error);
     lcm.publish(channel, &msg);
-    std::printf("sent %d footsteps on %s (%s)\n", msg.num_steps, channel.c_str(),
-                list.replace ? "replace" : "append");
+    std::printf("sent %d footsteps on %s (%s)\n", msg.num_steps, channel.c_str(), list.replace ? "replace" : "append");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-send-footsteps: %s\n", e.what());

@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
   app.add_option("--model", model_name, "flat, toe, or a URDF path")->capture_default_str();
   app.add_option("--lcm-url", lcm_url, "LCM provider URL (default: $LCM_DEFAULT_URL or LCM's default)");
   app.add_option("--mode", mode, "lockstep (deterministic) or realtime")
-      ->check(CLI::IsMember({"lockstep", "realtime"}))->capture_default_str();
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
   app.add_option("--duration", nopt.duration, "simulated seconds; 0 runs until stopped")
       ->capture_default_str()
       ->check(cli::NonNegative);
@@ -72,8 +73,9 @@ int main(int argc, char** argv) {
   app.add_flag("--wait-for-plan", nopt.wait_for_plan,
                "lockstep: step tick k only after WALKING_PLAN(k) too, so the controller always has plan k-1 "
                "at tick k (tools/hallux sets it when a planner runs)");
-  app.add_option("--push", pushes, "push at a simulated time, T:FX,FY,FZ:DURATION[:BODY] (s, N, s; default body the "
-                                   "pelvis), e.g. 2.5:400,0,0:0.1; may be repeated");
+  app.add_option("--push", pushes,
+                 "push at a simulated time, T:FX,FY,FZ:DURATION[:BODY] (s, N, s; default body the "
+                 "pelvis), e.g. 2.5:400,0,0:0.1; may be repeated");
   app.add_option("--resend-after", nopt.resend_after, "lockstep: wall s before an unanswered state is sent again")
       ->capture_default_str()
       ->check(cli::InRange(0.001, 60.0));
@@ -98,8 +100,10 @@ int main(int argc, char** argv) {
     plant::Plant plant(robot, popt);
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {
-      std::fprintf(stderr, "hallux-plant: cannot open LCM at '%s': for udpm, loopback needs multicast "
-                           "(see README, 'Multicast troubleshooting')\n", lcm_url.c_str());
+      std::fprintf(stderr,
+                   "hallux-plant: cannot open LCM at '%s': for udpm, loopback needs multicast "
+                   "(see README, 'Multicast troubleshooting')\n",
+                   lcm_url.c_str());
       return 1;
     }
     plant::PlantNode node(lcm, plant, standing.pose, nopt);

@@ -38,8 +38,7 @@ const char* view_name(View v) {
   return "side";
 }
 
-Camera Camera::looking_at(const CameraParams& p, const Eigen::Vector3d& target, int width,
-                          int height) {
+Camera Camera::looking_at(const CameraParams& p, const Eigen::Vector3d& target, int width, int height) {
   Camera c;
   c.width = width;
   c.height = height;
@@ -47,13 +46,11 @@ Camera Camera::looking_at(const CameraParams& p, const Eigen::Vector3d& target, 
   c.fovy_rad = deg(p.fov_deg);
   const double az = deg(view_azimuth(p.view) + p.azimuth_deg);
   const double el = deg(p.elevation_deg);
-  c.eye = target + p.distance * Eigen::Vector3d(std::cos(el) * std::cos(az),
-                                                std::cos(el) * std::sin(az), std::sin(el));
+  c.eye = target + p.distance * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
   return c;
 }
 
-Camera Camera::following(const CameraParams& p, const Eigen::Vector3d& pelvis, int width,
-                         int height) {
+Camera Camera::following(const CameraParams& p, const Eigen::Vector3d& pelvis, int width, int height) {
   return looking_at(p, Eigen::Vector3d(pelvis.x(), pelvis.y(), p.target_height), width, height);
 }
 

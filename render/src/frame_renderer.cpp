@@ -4,14 +4,13 @@
 
 namespace hallux::render {
 
-FrameRenderer::FrameRenderer(const model::RobotModel& model, MeshMode meshes, MeshLibrary& library,
-                             int width, int height)
+FrameRenderer::FrameRenderer(const model::RobotModel& model, MeshMode meshes, MeshLibrary& library, int width,
+                             int height)
     : model_(model), context_(width, height), foot_(FootOutline::from_model(model)) {
   drawables_ = std::make_unique<RobotDrawables>(model, meshes, library);
 }
 
-Camera FrameRenderer::follow_camera(const std::vector<Eigen::Isometry3d>& links,
-                                    const RenderOptions& o) {
+Camera FrameRenderer::follow_camera(const std::vector<Eigen::Isometry3d>& links, const RenderOptions& o) {
   return Camera::following(o.camera, links.at(0).translation(), o.width, o.height);
 }
 

@@ -25,8 +25,9 @@ GlContext::GlContext(int width, int height) {
   // RGBA colour, 24-bit depth, 8-bit stencil (the planar shadow uses it), no accumulation.
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!ctx)
-    throw RenderError("OSMesaCreateContextExt failed: is libosmesa6 installed and working? "
-                      "(try LIBGL_ALWAYS_SOFTWARE=1, GALLIUM_DRIVER=llvmpipe)");
+    throw RenderError(
+        "OSMesaCreateContextExt failed: is libosmesa6 installed and working? "
+        "(try LIBGL_ALWAYS_SOFTWARE=1, GALLIUM_DRIVER=llvmpipe)");
   ctx_ = ctx;
   resize(width, height);
 }
@@ -43,10 +44,9 @@ void GlContext::resize(int width, int height) {
 }
 
 void GlContext::make_current() {
-  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.data(), GL_UNSIGNED_BYTE,
-                         width_, height_))
-    throw RenderError("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" +
-                      std::to_string(height_) + " buffer; try a smaller --width/--height");
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw RenderError("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" + std::to_string(height_) +
+                      " buffer; try a smaller --width/--height");
   glViewport(0, 0, width_, height_);
 }
 

@@ -34,8 +34,8 @@ struct Handlers {
 };
 }  // namespace
 
-std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& channels,
-                     Session& session, std::ostream& log, const volatile std::sig_atomic_t* stop) {
+std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& channels, Session& session,
+                     std::ostream& log, const volatile std::sig_atomic_t* stop) {
   Handlers h{session, false, nullptr, std::chrono::steady_clock::now()};
   // Unsubscribed on return: `h` lives on this stack frame.  Only the run of
   // the first state heard is drawn (another run on the bus is reported).
@@ -58,8 +58,8 @@ std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& cha
         if (m.command == sim_control_t::STOP) h.stop_requested = true;
       },
       [&run](int64_t id) { return run.accept(id, true); });
-  log << "hallux-render: listening on " << (live.url.empty() ? "the default LCM URL" : live.url)
-      << " for " << channels.state << " (Ctrl-C, a STOP on " << channels.control << " or --duration ends it)\n";
+  log << "hallux-render: listening on " << (live.url.empty() ? "the default LCM URL" : live.url) << " for "
+      << channels.state << " (Ctrl-C, a STOP on " << channels.control << " or --duration ends it)\n";
 
   while (true) {
     if (h.error) std::rethrow_exception(h.error);

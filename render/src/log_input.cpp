@@ -56,15 +56,12 @@ void run_log(const std::string& path, const Channels& channels, Session& session
     }
   }
   for (const std::string& p : file->problems()) log << "hallux-render: warning: " << p << "\n";
-  if (events == 0)
-    throw RenderError("log '" + path + "' has no LCM events; is it an LCM log written by lcm-logger?");
+  if (events == 0) throw RenderError("log '" + path + "' has no LCM events; is it an LCM log written by lcm-logger?");
   if (decoded_states == 0) {
     std::string seen;
-    for (const auto& [name, n] : counts)
-      seen += (seen.empty() ? "" : ", ") + name + " x" + std::to_string(n);
+    for (const auto& [name, n] : counts) seen += (seen.empty() ? "" : ", ") + name + " x" + std::to_string(n);
     throw RenderError("log '" + path + "' has no robot_state_t messages on channel '" + channels.state +
-                      "' (it has: " + seen + "); pass --state-channel NAME, or record the plant's " +
-                      "ROBOT_STATE");
+                      "' (it has: " + seen + "); pass --state-channel NAME, or record the plant's " + "ROBOT_STATE");
   }
 }
 

@@ -7,9 +7,9 @@
 #include "hallux/render/image.hpp"
 
 #ifdef HALLUX_HAVE_ASSIMP
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #endif
 
 namespace hallux::render {
@@ -82,9 +82,9 @@ const TriangleMesh& MeshLibrary::load(const std::string& path) {
   // curved and sharp edges stay sharp.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS);
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 50.0f);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                aiProcess_GenSmoothNormals | aiProcess_PreTransformVertices);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_GenSmoothNormals | aiProcess_PreTransformVertices);
   if (!scene || !scene->mRootNode)
     throw RenderError("cannot read mesh '" + path + "': " + importer.GetErrorString() +
                       "; check the file or run with --meshes off");

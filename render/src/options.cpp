@@ -94,8 +94,8 @@ double at_least(const std::string& flag, const std::string& v, double lo) {
 int integer(const std::string& flag, const std::string& v, int lo, int hi) {
   const double x = number(flag, v);
   if (x != std::floor(x) || x < lo || x > hi)
-    throw RenderError(flag + " takes a whole number from " + std::to_string(lo) + " to " +
-                      std::to_string(hi) + ", not '" + v + "'");
+    throw RenderError(flag + " takes a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                      ", not '" + v + "'");
   return static_cast<int>(x);
 }
 }  // namespace
@@ -121,9 +121,13 @@ AppOptions parse_args(const std::vector<std::string>& args) {
     auto no_value = [&]() {
       if (has_value) throw RenderError(flag + " takes no value");
     };
-    if (flag == "--help" || flag == "-h") { no_value(); a.help = true; }
-    else if (flag == "--log") a.log_file = val();
-    else if (flag == "--lcm-url") a.live.url = val();
+    if (flag == "--help" || flag == "-h") {
+      no_value();
+      a.help = true;
+    } else if (flag == "--log")
+      a.log_file = val();
+    else if (flag == "--lcm-url")
+      a.live.url = val();
     else if (flag == "--start")
       s.start = at_least(flag, val(), 0.0);
     else if (flag == "--end")
@@ -133,43 +137,66 @@ AppOptions parse_args(const std::vector<std::string>& args) {
       if (*a.live.duration <= 0) throw RenderError("--duration must be > 0 seconds");
     } else if (flag == "--idle-timeout")
       a.live.idle_timeout = at_least(flag, val(), 0.0);
-    else if (flag == "--state-channel") a.channels.state = val();
-    else if (flag == "--plan-channel") a.channels.plan = val();
-    else if (flag == "--footstep-channel") a.channels.footsteps = val();
-    else if (flag == "--control-channel") a.channels.control = val();
-    else if (flag == "--model") s.model_path = val();
-    else if (flag == "--model-dir") s.model_dirs.push_back(val());
-    else if (flag == "--meshes") s.meshes = parse_mesh_mode(val());
-    else if (flag == "--mesh-dir") s.mesh_dirs.push_back(val());
-    else if (flag == "--out") s.out_dir = val();
-    else if (flag == "--fps") s.fps = number(flag, val());
-    else if (flag == "--width") r.width = integer(flag, val(), 16, 8192);
-    else if (flag == "--height") r.height = integer(flag, val(), 16, 8192);
-    else if (flag == "--no-frames") { no_value(); s.frames = false; }
-    else if (flag == "--video") { no_value(); s.video = true; }
-    else if (flag == "--ffmpeg") s.ffmpeg = val();
+    else if (flag == "--state-channel")
+      a.channels.state = val();
+    else if (flag == "--plan-channel")
+      a.channels.plan = val();
+    else if (flag == "--footstep-channel")
+      a.channels.footsteps = val();
+    else if (flag == "--control-channel")
+      a.channels.control = val();
+    else if (flag == "--model")
+      s.model_path = val();
+    else if (flag == "--model-dir")
+      s.model_dirs.push_back(val());
+    else if (flag == "--meshes")
+      s.meshes = parse_mesh_mode(val());
+    else if (flag == "--mesh-dir")
+      s.mesh_dirs.push_back(val());
+    else if (flag == "--out")
+      s.out_dir = val();
+    else if (flag == "--fps")
+      s.fps = number(flag, val());
+    else if (flag == "--width")
+      r.width = integer(flag, val(), 16, 8192);
+    else if (flag == "--height")
+      r.height = integer(flag, val(), 16, 8192);
+    else if (flag == "--no-frames") {
+      no_value();
+      s.frames = false;
+    } else if (flag == "--video") {
+      no_value();
+      s.video = true;
+    } else if (flag == "--ffmpeg")
+      s.ffmpeg = val();
     else if (flag == "--filmstrip") {
       const auto layout = s.filmstrip ? s.filmstrip->layout : FilmstripSpec::Layout::Tiles;
       s.filmstrip = FilmstripSpec::parse(val());
       s.filmstrip->layout = layout;
-    }
-    else if (flag == "--filmstrip-layout") {
+    } else if (flag == "--filmstrip-layout") {
       const std::string v = val();
       FilmstripSpec::Layout l;
-      if (v == "tiles") l = FilmstripSpec::Layout::Tiles;
-      else if (v == "overlay") l = FilmstripSpec::Layout::Overlay;
-      else throw RenderError("--filmstrip-layout takes tiles or overlay, not '" + v + "'");
-      if (!s.filmstrip) s.filmstrip = FilmstripSpec{0.0, 0.0, 0, l};
-      else s.filmstrip->layout = l;
-    }
-    else if (flag == "--png-level") s.png_level = integer(flag, val(), 0, 9);
-    else if (flag == "--view") r.camera.view = parse_view(val());
+      if (v == "tiles")
+        l = FilmstripSpec::Layout::Tiles;
+      else if (v == "overlay")
+        l = FilmstripSpec::Layout::Overlay;
+      else
+        throw RenderError("--filmstrip-layout takes tiles or overlay, not '" + v + "'");
+      if (!s.filmstrip)
+        s.filmstrip = FilmstripSpec{0.0, 0.0, 0, l};
+      else
+        s.filmstrip->layout = l;
+    } else if (flag == "--png-level")
+      s.png_level = integer(flag, val(), 0, 9);
+    else if (flag == "--view")
+      r.camera.view = parse_view(val());
     else if (flag == "--distance") {
       r.camera.distance = number(flag, val());
       if (r.camera.distance <= 0.2) throw RenderError("--distance must be more than 0.2 m");
-    }
-    else if (flag == "--elevation") r.camera.elevation_deg = number(flag, val());
-    else if (flag == "--azimuth") r.camera.azimuth_deg = number(flag, val());
+    } else if (flag == "--elevation")
+      r.camera.elevation_deg = number(flag, val());
+    else if (flag == "--azimuth")
+      r.camera.azimuth_deg = number(flag, val());
     else if (flag == "--fov") {
       r.camera.fov_deg = number(flag, val());
       if (r.camera.fov_deg <= 1 || r.camera.fov_deg >= 170) throw RenderError("--fov takes 1 < DEG < 170");
@@ -193,11 +220,13 @@ AppOptions parse_args(const std::vector<std::string>& args) {
       r.shadow = false;
     } else if (flag == "--grf-scale")
       r.overlay.grf_scale = at_least(flag, val(), 0.0);
-    else if (flag == "--joint-axes") { no_value(); r.joint_axes = true; }
-    else throw RenderError("unknown option '" + args[i] + "'; see hallux-render --help");
+    else if (flag == "--joint-axes") {
+      no_value();
+      r.joint_axes = true;
+    } else
+      throw RenderError("unknown option '" + args[i] + "'; see hallux-render --help");
   }
-  if (s.filmstrip && s.filmstrip->count == 0)
-    throw RenderError("--filmstrip-layout needs --filmstrip T0:T1:N");
+  if (s.filmstrip && s.filmstrip->count == 0) throw RenderError("--filmstrip-layout needs --filmstrip T0:T1:N");
   if (r.camera.elevation_deg <= -89 || r.camera.elevation_deg >= 89)
     throw RenderError("--elevation takes -89 < DEG < 89");
   return a;
@@ -226,8 +255,8 @@ int run_app(const AppOptions& a, std::ostream& log, const volatile std::sig_atom
     }
   }
   if (sum.states == 0) {
-    log << "hallux-render: error: no state between --start and --end (states cover " << sum.t_first
-        << " .. " << sum.t_last << " s); widen the range\n";
+    log << "hallux-render: error: no state between --start and --end (states cover " << sum.t_first << " .. "
+        << sum.t_last << " s); widen the range\n";
     return 1;
   }
   log << "hallux-render: " << sum.frames << " frames" << (a.session.frames ? " in " + a.session.out_dir : "")

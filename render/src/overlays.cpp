@@ -53,8 +53,7 @@ FootOutline FootOutline::from_model(const model::RobotModel& model) {
   return out;
 }
 
-OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan,
-                          const footstep_plan_t* steps) {
+OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan, const footstep_plan_t* steps) {
   OverlayData d;
   if (state) {
     if (std::isfinite(state->com[0]) && std::isfinite(state->com[1]))
@@ -66,8 +65,7 @@ OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan
         const double* w = toe ? state->toe_wrench[side] : state->foot_wrench[side];
         const auto p = centre_of_pressure(w);
         if (!p) continue;
-        d.grf.push_back(GrfArrow{Eigen::Vector3d(p->x(), p->y(), 0.0),
-                                 Eigen::Vector3d(w[0], w[1], w[2]), toe == 1});
+        d.grf.push_back(GrfArrow{Eigen::Vector3d(p->x(), p->y(), 0.0), Eigen::Vector3d(w[0], w[1], w[2]), toe == 1});
       }
     }
   }
@@ -89,8 +87,10 @@ void marker(const Eigen::Vector2d& p, const Rgb& c, bool filled, double z) {
   colour(c);
   glPushMatrix();
   glTranslated(p.x(), p.y(), z);
-  if (filled) shapes::disc(0.04);
-  else shapes::ring(0.055, 0.08);
+  if (filled)
+    shapes::disc(0.04);
+  else
+    shapes::ring(0.055, 0.08);
   glPopMatrix();
 }
 
@@ -110,8 +110,7 @@ void footstep_outline(const footstep_t& f, const FootOutline& foot) {
 }
 }  // namespace
 
-void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s,
-                          bool xray) {
+void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s, bool xray) {
   glDisable(GL_LIGHTING);
   // The x-ray pass runs after the robot: whatever the robot hides shows
   // through faintly instead of vanishing under a foot or the pelvis.

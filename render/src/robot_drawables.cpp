@@ -40,8 +40,7 @@ unsigned compile_mesh(const TriangleMesh& m) {
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, m.positions.data());
   glNormalPointer(GL_FLOAT, 0, m.normals.data());
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.indices.size()), GL_UNSIGNED_INT,
-                 m.indices.data());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.indices.size()), GL_UNSIGNED_INT, m.indices.data());
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
   glEndList();
@@ -52,8 +51,9 @@ unsigned compile_mesh(const TriangleMesh& m) {
 RobotDrawables::RobotDrawables(const model::RobotModel& model, MeshMode mode, MeshLibrary& meshes)
     : parts_(model.links.size()) {
   if (mode == MeshMode::On && !MeshLibrary::loader_available())
-    throw RenderError("--meshes on: this hallux-render was built without assimp; install "
-                      "libassimp-dev and rebuild, or use --meshes auto/off");
+    throw RenderError(
+        "--meshes on: this hallux-render was built without assimp; install "
+        "libassimp-dev and rebuild, or use --meshes auto/off");
   const bool try_meshes = mode != MeshMode::Off && MeshLibrary::loader_available();
   for (size_t i = 0; i < model.links.size(); ++i) {
     const model::Link& link = model.links[i];
@@ -68,8 +68,7 @@ RobotDrawables::RobotDrawables(const model::RobotModel& model, MeshMode mode, Me
       if (!path) {
         std::string dirs;
         for (const auto& d : meshes.search_dirs()) dirs += (dirs.empty() ? "" : ", ") + d;
-        const std::string msg = "mesh '" + g.mesh_filename + "' of link '" + link.name +
-                                "' not found in " + dirs;
+        const std::string msg = "mesh '" + g.mesh_filename + "' of link '" + link.name + "' not found in " + dirs;
         if (mode == MeshMode::On)
           throw RenderError(msg + "; install dart-doc, pass --mesh-dir DIR, or use --meshes auto/off");
         notes_.push_back(msg + "; drawing its primitives");

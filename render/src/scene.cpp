@@ -45,7 +45,7 @@ void begin_frame(const Camera& camera) {
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);  // meshes' winding is not trusted; two-sided lighting instead
   glShadeModel(GL_SMOOTH);
-  glEnable(GL_NORMALIZE);   // mesh scale and the arrow's matrices are not all rigid
+  glEnable(GL_NORMALIZE);  // mesh scale and the arrow's matrices are not all rigid
 
   glEnable(GL_LIGHTING);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
@@ -103,8 +103,7 @@ void draw_ground(const Eigen::Vector3d& centre, double half_extent, double spaci
   glEnable(GL_LIGHTING);
 }
 
-void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables,
-                const RobotPose& pose) {
+void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables, const RobotPose& pose) {
   glEnable(GL_LIGHTING);
   for (size_t i = 0; i < model.links.size(); ++i) {
     const int link = static_cast<int>(i);
@@ -114,8 +113,7 @@ void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables,
   }
 }
 
-void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables,
-                 const RobotPose& pose) {
+void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables, const RobotPose& pose) {
   // Projection onto the plane z = 0 along the key light: p' = p - (p_z / l_z) l.
   const Eigen::Vector3d& l = kKeyLight;
   Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
@@ -132,8 +130,7 @@ void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables
   glColor4f(0.0f, 0.0f, 0.0f, 0.28f * (1.0f - pose.fade));
   glPushMatrix();
   glMultMatrixd(S.data());
-  for (size_t i = 0; i < model.links.size(); ++i)
-    drawables.draw_link(static_cast<int>(i), pose.links[i]);
+  for (size_t i = 0; i < model.links.size(); ++i) drawables.draw_link(static_cast<int>(i), pose.links[i]);
   glPopMatrix();
   glDepthMask(GL_TRUE);
   glDisable(GL_STENCIL_TEST);

@@ -38,8 +38,7 @@ FilmstripSpec FilmstripSpec::parse(const std::string& text) {
 Session::Session(SessionOptions options, std::ostream& log) : o_(std::move(options)), log_(log) {
   if (!(o_.fps > 0.0) || o_.fps > 1000.0)
     throw RenderError("--fps " + std::to_string(o_.fps) + " is out of range; give 0 < fps <= 1000");
-  if (o_.start && o_.end && !(*o_.end > *o_.start))
-    throw RenderError("--end must be after --start");
+  if (o_.start && o_.end && !(*o_.end > *o_.start)) throw RenderError("--end must be after --start");
   std::error_code ec;
   fs::create_directories(o_.out_dir, ec);
   if (ec || !fs::is_directory(o_.out_dir))
@@ -69,16 +68,14 @@ void Session::ensure_renderer(const robot_state_t& s) {
     throw RenderError(e.what());
   }
   meshes_ = std::make_unique<MeshLibrary>(o_.mesh_dirs);
-  renderer_ = std::make_unique<FrameRenderer>(model_, o_.meshes, *meshes_, o_.render.width,
-                                              o_.render.height);
+  renderer_ = std::make_unique<FrameRenderer>(model_, o_.meshes, *meshes_, o_.render.width, o_.render.height);
   poser_ = std::make_unique<StatePoser>(model_);
   const RobotDrawables& d = renderer_->drawables();
-  log_ << "hallux-render: model " << model_.name << " from " << path << " (" << model_.num_joints()
-       << " joints" << (model_.has_toes() ? ", toes" : ", flat feet") << "), "
-       << (d.links_with_meshes() > 0
-               ? std::to_string(d.links_with_meshes()) + " links as meshes (" +
-                     std::to_string(d.mesh_triangles()) + " triangles)"
-               : std::string("primitives"))
+  log_ << "hallux-render: model " << model_.name << " from " << path << " (" << model_.num_joints() << " joints"
+       << (model_.has_toes() ? ", toes" : ", flat feet") << "), "
+       << (d.links_with_meshes() > 0 ? std::to_string(d.links_with_meshes()) + " links as meshes (" +
+                                           std::to_string(d.mesh_triangles()) + " triangles)"
+                                     : std::string("primitives"))
        << "\n";
   for (const std::string& note : d.notes()) log_ << "hallux-render: note: " << note << "\n";
 }
@@ -142,8 +139,7 @@ void Session::on_state(const robot_state_t& s) {
            << " (later bad states are counted, not reported)\n";
     return;
   }
-  const OverlayData overlays =
-      make_overlays(&s, plan_ ? &*plan_ : nullptr, steps_ ? &*steps_ : nullptr);
+  const OverlayData overlays = make_overlays(&s, plan_ ? &*plan_ : nullptr, steps_ ? &*steps_ : nullptr);
 
   if (want_frame) {
     const Image img = renderer_->render(links_, &overlays, o_.render);
@@ -168,8 +164,8 @@ void Session::write_filmstrip() {
   const FilmstripSpec& f = *o_.filmstrip;
   summary_.filmstrip_poses = static_cast<int>(captures_.size());
   if (captures_.empty()) {
-    log_ << "hallux-render: filmstrip: no state at or after t = " << f.t0 << " s (states cover "
-         << summary_.t_first << " .. " << summary_.t_last << " s); no filmstrip written\n";
+    log_ << "hallux-render: filmstrip: no state at or after t = " << f.t0 << " s (states cover " << summary_.t_first
+         << " .. " << summary_.t_last << " s); no filmstrip written\n";
     return;
   }
   if (static_cast<int>(captures_.size()) < f.count)
@@ -185,8 +181,8 @@ void Session::write_filmstrip() {
     Image strip(n * ro.width + (n - 1) * gap, ro.height);
     std::fill(strip.rgb.begin(), strip.rgb.end(), 40);
     for (int i = 0; i < n; ++i) {
-      const Image tile = renderer_->render(captures_[static_cast<size_t>(i)].links,
-                                           &captures_[static_cast<size_t>(i)].overlays, ro);
+      const Image tile =
+          renderer_->render(captures_[static_cast<size_t>(i)].links, &captures_[static_cast<size_t>(i)].overlays, ro);
       blit(tile, strip, i * (ro.width + gap), 0);
     }
     write_png(path, strip, o_.png_level);
@@ -204,8 +200,7 @@ void Session::write_filmstrip() {
     const double span = (hi - lo).head<2>().norm() + 1.0;  // + a body width each side
     CameraParams cp = ro.camera;
     cp.distance = std::max(cp.distance, 0.5 * span / std::tan(half_h));
-    const Camera cam = Camera::looking_at(cp, Eigen::Vector3d(mid.x(), mid.y(), cp.target_height),
-                                          ro.width, ro.height);
+    const Camera cam = Camera::looking_at(cp, Eigen::Vector3d(mid.x(), mid.y(), cp.target_height), ro.width, ro.height);
     std::vector<RobotPose> robots;
     const int n = static_cast<int>(captures_.size());
     for (int i = 0; i < n; ++i)

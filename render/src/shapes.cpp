@@ -10,7 +10,7 @@ namespace hallux::render::shapes {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
-}
+}  // namespace
 
 void box(const Eigen::Vector3d& size) {
   const Eigen::Vector3d h = 0.5 * size;

@@ -20,8 +20,8 @@ std::map<std::string, double> bent_knee_pose(double knee) {
   return q;
 }
 
-robot_state_t standing_state(const model::RobotModel& model, const std::map<std::string, double>& q_by_name,
-                             double x, double y, double time_s) {
+robot_state_t standing_state(const model::RobotModel& model, const std::map<std::string, double>& q_by_name, double x,
+                             double y, double time_s) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.num_joints());
   for (const auto& [name, angle] : q_by_name) {
     const int j = model.find_joint(name);
@@ -31,8 +31,7 @@ robot_state_t standing_state(const model::RobotModel& model, const std::map<std:
   base.translation() = Eigen::Vector3d(x, y, 0.0);
   auto X = model::forward_kinematics(model, base, q);
   double min_z = std::numeric_limits<double>::max();
-  for (const model::ContactPoint& c : model.contacts)
-    min_z = std::min(min_z, (X[c.link] * c.sole_point()).z());
+  for (const model::ContactPoint& c : model.contacts) min_z = std::min(min_z, (X[c.link] * c.sole_point()).z());
   base.translation().z() = -min_z;
   X = model::forward_kinematics(model, base, q);
 

@@ -25,8 +25,7 @@ std::vector<std::string> model_search_dirs(const std::vector<std::string>& extra
   return dirs;
 }
 
-std::string find_model_urdf(const std::string& model_name,
-                            const std::vector<std::string>& joint_names,
+std::string find_model_urdf(const std::string& model_name, const std::vector<std::string>& joint_names,
                             const std::vector<std::string>& dirs) {
   std::string tried;
   for (const std::string& dir : dirs) {
@@ -36,8 +35,7 @@ std::string find_model_urdf(const std::string& model_name,
       if (e.path().extension() == ".urdf") files.push_back(e.path());
     std::sort(files.begin(), files.end());  // deterministic choice
     // Exact file name first, then any file whose <robot name> matches.
-    std::stable_partition(files.begin(), files.end(),
-                          [&](const fs::path& p) { return p.stem() == model_name; });
+    std::stable_partition(files.begin(), files.end(), [&](const fs::path& p) { return p.stem() == model_name; });
     for (const fs::path& f : files) {
       model::RobotModel m;
       try {
@@ -49,15 +47,17 @@ std::string find_model_urdf(const std::string& model_name,
       tried += (tried.empty() ? "" : ", ") + f.string();
       bool all = true;
       for (const std::string& j : joint_names)
-        if (m.find_joint(j) < 0) { all = false; break; }
+        if (m.find_joint(j) < 0) {
+          all = false;
+          break;
+        }
       if (all) return f.string();
     }
   }
   std::string where;
   for (const auto& d : dirs) where += (where.empty() ? "" : ", ") + d;
-  throw RenderError("no URDF for model '" + model_name + "' with the state's " +
-                    std::to_string(joint_names.size()) + " joints in " + where +
-                    (tried.empty() ? "" : " (looked at " + tried + ")") +
+  throw RenderError("no URDF for model '" + model_name + "' with the state's " + std::to_string(joint_names.size()) +
+                    " joints in " + where + (tried.empty() ? "" : " (looked at " + tried + ")") +
                     "; pass --model URDF or add its directory to HALLUX_MODEL_PATH");
 }
 
@@ -68,8 +68,8 @@ void StatePoser::remap(const robot_state_t& s) {
   for (size_t i = 0; i < names_.size(); ++i) {
     const int j = model_.find_joint(names_[i]);
     if (j < 0)
-      throw RenderError("state joint '" + names_[i] + "' is not in model '" + model_.name + "' (" +
-                        model_.source + "); pass --model with the URDF the plant ran");
+      throw RenderError("state joint '" + names_[i] + "' is not in model '" + model_.name + "' (" + model_.source +
+                        "); pass --model with the URDF the plant ran");
     index_[i] = j;
     seen.insert(j);
   }
@@ -78,13 +78,11 @@ void StatePoser::remap(const robot_state_t& s) {
     if (!seen.count(j)) unnamed_.push_back(model_.joints[static_cast<size_t>(j)].name);
 }
 
-bool StatePoser::link_poses(const robot_state_t& s, std::vector<Eigen::Isometry3d>& out,
-                            std::string* why) {
-  if (s.num_joints < 0 || static_cast<size_t>(s.num_joints) != s.joint_name.size() ||
-      s.q.size() != s.joint_name.size())
+bool StatePoser::link_poses(const robot_state_t& s, std::vector<Eigen::Isometry3d>& out, std::string* why) {
+  if (s.num_joints < 0 || static_cast<size_t>(s.num_joints) != s.joint_name.size() || s.q.size() != s.joint_name.size())
     throw RenderError("robot_state_t has num_joints " + std::to_string(s.num_joints) + " but " +
-                      std::to_string(s.joint_name.size()) + " names and " +
-                      std::to_string(s.q.size()) + " angles; the sender is broken");
+                      std::to_string(s.joint_name.size()) + " names and " + std::to_string(s.q.size()) +
+                      " angles; the sender is broken");
   if (s.joint_name != names_) remap(s);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model_.num_joints());
   for (size_t i = 0; i < index_.size(); ++i) {

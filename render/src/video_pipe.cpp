@@ -32,12 +32,10 @@ std::string find_on_path(const std::string& program) {
   return "";
 }
 
-VideoPipe::VideoPipe(const std::string& path, int width, int height, double fps,
-                     const std::string& ffmpeg)
+VideoPipe::VideoPipe(const std::string& path, int width, int height, double fps, const std::string& ffmpeg)
     : path_(path), width_(width), height_(height) {
   const std::string exe = find_on_path(ffmpeg);
-  if (exe.empty())
-    throw RenderError("'" + ffmpeg + "' not found on PATH; install Debian's ffmpeg package for --video");
+  if (exe.empty()) throw RenderError("'" + ffmpeg + "' not found on PATH; install Debian's ffmpeg package for --video");
   // A write to a pipe whose reader died must become an error, not a signal.
   std::signal(SIGPIPE, SIG_IGN);
   int fds[2];
@@ -46,12 +44,34 @@ VideoPipe::VideoPipe(const std::string& path, int width, int height, double fps,
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   const std::string rate = std::to_string(fps);
   // x264 with yuv420p needs even dimensions; pad by one pixel when odd.
-  std::vector<std::string> args = {exe, "-hide_banner", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
-                                   "-framerate", rate, "-i", "pipe:0",
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                   "-c:v", "libx264", "-preset", "veryfast", "-crf", "20",
-                                   "-pix_fmt", "yuv420p", "-movflags", "+faststart", path};
+  std::vector<std::string> args = {exe,
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-s",
+                                   size,
+                                   "-framerate",
+                                   rate,
+                                   "-i",
+                                   "pipe:0",
+                                   "-vf",
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                   "-c:v",
+                                   "libx264",
+                                   "-preset",
+                                   "veryfast",
+                                   "-crf",
+                                   "20",
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-movflags",
+                                   "+faststart",
+                                   path};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -12,7 +12,7 @@
 namespace hallux::test {
 
 struct PushSpec {
-  double time = -1.0;  // s; < 0: none
+  double time = -1.0;                               // s; < 0: none
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N on the pelvis origin
   double duration = 0.1;
 };
@@ -21,14 +21,14 @@ struct RunResult {
   walk::WalkEnd end = walk::WalkEnd::Error;
   long long ticks = 0;
   long long fallbacks = 0;
-  double max_slip = 0.0;           // m, horizontal, either foot, from tick 0
-  double pelvis_drift = 0.0;       // m, |z(end) - z(0)|
+  double max_slip = 0.0;      // m, horizontal, either foot, from tick 0
+  double pelvis_drift = 0.0;  // m, |z(end) - z(0)|
   double min_pelvis_height = 1e9;
   double max_equality_residual = 0.0;
   double max_id_base_residual = 0.0;
-  double accel_rms = 0.0;          // rad/s^2, leg joints, commanded vs realised, after settle
-  double accel_signal_rms = 0.0;   // rad/s^2, RMS of the realised leg accelerations there
-  double final_icp_error = 0.0;    // m, ICP to the support centre at the end
+  double accel_rms = 0.0;         // rad/s^2, leg joints, commanded vs realised, after settle
+  double accel_signal_rms = 0.0;  // rad/s^2, RMS of the realised leg accelerations there
+  double final_icp_error = 0.0;   // m, ICP to the support centre at the end
   double max_icp_error = 0.0;
 };
 
@@ -61,7 +61,8 @@ class StandingObserver {
     }
     const bool ok = v.controller.output().qp_ok;
     if (ok) {
-      result.max_equality_residual = std::max(result.max_equality_residual, v.controller.diagnostics().equality_residual);
+      result.max_equality_residual =
+          std::max(result.max_equality_residual, v.controller.diagnostics().equality_residual);
       result.max_id_base_residual = std::max(result.max_id_base_residual, v.controller.diagnostics().id_base_residual);
     }
     // Against the ICP the controller holds (standing: the middle of the feet).

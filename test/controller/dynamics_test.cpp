@@ -24,8 +24,8 @@ void apply(RobotDynamics& d, const RobotStateInput& s) {
 // (enough for a central difference: the e^2 terms cancel).
 RobotStateInput advance(const RobotDynamics& d, const RobotStateInput& s, const Eigen::VectorXd& vdot, double e) {
   RobotStateInput o = s;
-  o.base.linear() = Eigen::AngleAxisd(e * s.base_omega.norm(), s.base_omega.normalized()).toRotationMatrix() *
-                    s.base.linear();
+  o.base.linear() =
+      Eigen::AngleAxisd(e * s.base_omega.norm(), s.base_omega.normalized()).toRotationMatrix() * s.base.linear();
   o.base.translation() += e * s.base_velocity;
   o.base_omega += e * vdot.head<3>();
   o.base_velocity += e * vdot.segment<3>(3);
@@ -129,8 +129,8 @@ TEST_P(Dynamics, CentroidalMomentumMatrixGivesSimbodysMomentumAndItsRate) {
       return dyn_.centroidal_momentum();
     };
     const Vector6 fd = (momentum(e) - momentum(-e)) / (2 * e);
-    EXPECT_LT((fd - rate).norm(), 1e-5 * (1 + rate.norm())) << "fd " << fd.transpose() << "\nA vdot + Adot v "
-                                                            << rate.transpose();
+    EXPECT_LT((fd - rate).norm(), 1e-5 * (1 + rate.norm()))
+        << "fd " << fd.transpose() << "\nA vdot + Adot v " << rate.transpose();
   }
 }
 
@@ -142,7 +142,8 @@ TEST_P(Dynamics, InverseDynamicsInvertsTheEquationsOfMotion) {
   Eigen::VectorXd h, vdot(dyn_.nv()), tau;
   dyn_.bias_forces(h);
   for (int i = 0; i < dyn_.nv(); ++i) vdot[i] = u(rng_);
-  const controller::PointForce f{model_.foot_link[0], dyn_.link_pose(model_.foot_link[0]) * Eigen::Vector3d(0.1, 0, -0.08),
+  const controller::PointForce f{model_.foot_link[0],
+                                 dyn_.link_pose(model_.foot_link[0]) * Eigen::Vector3d(0.1, 0, -0.08),
                                  Eigen::Vector3d(30, -20, 700)};
   dyn_.inverse_dynamics(vdot, {f}, tau);
   Matrix6X J;

@@ -1,9 +1,9 @@
 // hallux-plant and hallux-controller as two processes on UDP multicast in a
 // private network namespace (tools/hallux), recorded by lcm-logger.
 #include <gtest/gtest.h>
-#include <lcm/lcm-cpp.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
 #include <cstdlib>

@@ -26,10 +26,11 @@ TEST_P(Standing, TenSecondsWithoutDriftOrSlip) {
   // Commanded leg accelerations are what the plant does (RMS over leg joints
   // and ticks after 1 s).
   EXPECT_LT(r.accel_rms, ACCEL_TOLERANCE);
-  std::printf("[ measured ] drift %.2e m, slip %.2e m, eq residual %.1e, ID base residual %.1e, ICP error %.1e m, "
-              "accel RMS error %.3f rad/s^2 (realised RMS %.3f)\n",
-              r.pelvis_drift, r.max_slip, r.max_equality_residual, r.max_id_base_residual, r.final_icp_error,
-              r.accel_rms, r.accel_signal_rms);
+  std::printf(
+      "[ measured ] drift %.2e m, slip %.2e m, eq residual %.1e, ID base residual %.1e, ICP error %.1e m, "
+      "accel RMS error %.3f rad/s^2 (realised RMS %.3f)\n",
+      r.pelvis_drift, r.max_slip, r.max_equality_residual, r.max_id_base_residual, r.final_icp_error, r.accel_rms,
+      r.accel_signal_rms);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("flat", "toe"));

@@ -34,8 +34,7 @@ std::vector<Transition> run_left_knee() {
     if (std::abs(t - t_swing_l) < kDt / 2) knee.own_liftoff(t);
     if (std::abs(t - t_land_l) < kDt / 2) knee.own_touchdown(t);
     if (std::abs(t - t_land_r) < kDt / 2) knee.other_touchdown(t);
-    knee.update(t, kSwing, left_swing ? (t - t_swing_l) / kSwing : -1.0,
-                right_swing ? (t - t_swing_r) / kSwing : -1.0);
+    knee.update(t, kSwing, left_swing ? (t - t_swing_l) / kSwing : -1.0, right_swing ? (t - t_swing_r) / kSwing : -1.0);
     if (knee.state() != last) seen.push_back({t, knee.state()});
     last = knee.state();
   }
@@ -46,12 +45,12 @@ TEST(KneeStateMachine, TransitionsAtThePapersFractionsOfSwingTime) {
   const std::vector<Transition> seen = run_left_knee();
   const double t_swing_l = 0.5, t_land_l = 1.2, t_swing_r = 1.45, t_land_r = 2.15;
   const std::vector<Transition> expected = {
-      {t_swing_l, KneeState::Bent},                      // swing starts Bent
-      {t_swing_l + 0.4 * kSwing, KneeState::Straight},   // Bent -> Straight at 40 % of swing
-      {t_land_l, KneeState::Straighten},                 // heel strike
-      {t_land_l + 0.2 * kSwing, KneeState::Straight},    // Straighten -> Straight after 20 % of swing time
-      {t_swing_r + 0.5 * kSwing, KneeState::Collapse},   // late stance: the other leg half way through its swing
-      {t_land_r, KneeState::Bent},                       // the other heel strikes in double support
+      {t_swing_l, KneeState::Bent},                     // swing starts Bent
+      {t_swing_l + 0.4 * kSwing, KneeState::Straight},  // Bent -> Straight at 40 % of swing
+      {t_land_l, KneeState::Straighten},                // heel strike
+      {t_land_l + 0.2 * kSwing, KneeState::Straight},   // Straighten -> Straight after 20 % of swing time
+      {t_swing_r + 0.5 * kSwing, KneeState::Collapse},  // late stance: the other leg half way through its swing
+      {t_land_r, KneeState::Bent},                      // the other heel strikes in double support
   };
   ASSERT_EQ(seen.size(), expected.size());
   for (size_t i = 0; i < seen.size(); ++i) {

@@ -61,15 +61,19 @@ TEST_P(Core, KeepsEveryMultiplierWithinItsBounds) {
   for (const model::ContactPoint& p : model_.contacts) left_points += p.foot == 0;
   const double cap = 0.1 * weight() / (left_points * kBasisPerContact);
   for (size_t i = 0; i < model_.contacts.size(); ++i) {
-    if (model_.contacts[i].foot == 0) c.contacts[i].rho_max = cap;
-    else c.contacts[i].rho_min = 5.0;
+    if (model_.contacts[i].foot == 0)
+      c.contacts[i].rho_max = cap;
+    else
+      c.contacts[i].rho_min = 5.0;
   }
   ASSERT_TRUE(core_.solve(dyn_, c, out_, diag_)) << out_.status;
   for (size_t i = 0; i < model_.contacts.size(); ++i)
     for (int k = 0; k < kBasisPerContact; ++k) {
       const double rho = out_.rho[kBasisPerContact * static_cast<int>(i) + k];
-      if (model_.contacts[i].foot == 0) EXPECT_LE(rho, cap + 1e-9);
-      else EXPECT_GE(rho, 5.0 - 1e-9);
+      if (model_.contacts[i].foot == 0)
+        EXPECT_LE(rho, cap + 1e-9);
+      else
+        EXPECT_GE(rho, 5.0 - 1e-9);
     }
   EXPECT_LT(out_.foot_force[0].z(), 0.11 * weight());
   EXPECT_GT(out_.foot_force[1].z(), 0.85 * weight());

@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "fit/fit.hpp"
-#include "hallux/test/human_grf_files.hpp"
 #include "fit/human_reference.hpp"
+#include "hallux/test/human_grf_files.hpp"
 
 namespace fs = std::filesystem;
 
@@ -49,7 +49,7 @@ TEST(FitHumanData, ShortFitLowersTheCostFromItsStart) {
   Evaluator ev(make_simulation_setup(w, 0, {}), load_human_reference(mot_files(), {}).profile, {}, 0);
   FitOptions o;
   o.start = {60.0, 0.5};
-  o.scan = 2;            // the bracket's ends, 30 and 3000 N m/rad
+  o.scan = 2;  // the bracket's ends, 30 and 3000 N m/rad
   o.max_iterations = 2;
   const FitResult r = fit_toe_spring(ev, o, nullptr);
   EXPECT_TRUE(r.at_start.sim.walked) << r.at_start.sim.message;

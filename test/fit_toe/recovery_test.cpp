@@ -23,7 +23,8 @@ TEST(FitRecovery, FindsTheSyntheticStiffnessWithinTenPercentFromTwiceAway) {
   o.start = {2 * k_true, 0.5};
   o.max_iterations = 8;
   const FitResult r = fit_toe_spring(ev, o, &std::cout);
-  EXPECT_NEAR(r.fitted.stiffness, k_true, 0.1 * k_true) << "cost " << r.at_start.cost << " -> " << r.at_fitted.cost << "; Ceres: " << r.termination;
+  EXPECT_NEAR(r.fitted.stiffness, k_true, 0.1 * k_true)
+      << "cost " << r.at_start.cost << " -> " << r.at_fitted.cost << "; Ceres: " << r.termination;
 }
 
 }  // namespace

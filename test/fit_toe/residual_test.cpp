@@ -33,7 +33,7 @@ TEST(FitResidual, ZeroForTheReferenceItselfAndWeightedMeanSquareOtherwise) {
   const grf::Profile human = grf::reference_normal_walking(101);
   EXPECT_EQ(residuals(walked_with(human), human, {}).norm(), 0.0);
   grf::Profile shifted = human;
-  for (double& v : shifted.vertical_mean) v += 0.1;   // 0.1 BW everywhere
+  for (double& v : shifted.vertical_mean) v += 0.1;  // 0.1 BW everywhere
   for (double& v : shifted.fore_aft_mean) v -= 0.2;
   ResidualOptions o;
   o.w_vertical = 2.0;
@@ -101,9 +101,9 @@ TEST(FitRobotStances, BounceIsPartOfTheStanceAndCutRunsAreLeftOut) {
   EXPECT_NEAR(s[0].t_on, 2.0 + ramp, 1e-4);
   EXPECT_NEAR(s[0].t_off, 3.0 - ramp, 1e-4);
   ASSERT_EQ(s[0].vertical.size(), 101u);
-  EXPECT_NEAR(s[0].vertical[50], 1.0, 0.01);    // whole foot (sole + toe), in BW
-  EXPECT_NEAR(s[0].fore_aft[75], 0.2, 0.01);    // propulsive late
-  EXPECT_NEAR(s[0].fore_aft[25], -0.2, 0.01);   // braking early
+  EXPECT_NEAR(s[0].vertical[50], 1.0, 0.01);   // whole foot (sole + toe), in BW
+  EXPECT_NEAR(s[0].fore_aft[75], 0.2, 0.01);   // propulsive late
+  EXPECT_NEAR(s[0].fore_aft[25], -0.2, 0.01);  // braking early
 
   o.max_gap_s = 0.01;  // the bounce now splits the stance: only the longer part stays
   const std::vector<grf::Stance> split = robot_stances(records(bw), 0, bw, o);

@@ -21,8 +21,8 @@ SimulationSetup three_steps() {
 TEST(FitSimulation, SetupPicksTheMiddleLeftStanceAndStopsAfterIt) {
   const SimulationSetup s = three_steps();
   EXPECT_EQ(s.stances_expected, 1);
-  EXPECT_GT(s.stance.t_from, 1.0);      // after the standing start
-  EXPECT_LT(s.stop_time, 6.35);         // before the plan's end: the closing step is not simulated
+  EXPECT_GT(s.stance.t_from, 1.0);  // after the standing start
+  EXPECT_LT(s.stop_time, 6.35);     // before the plan's end: the closing step is not simulated
   EXPECT_NEAR(s.body_weight_n, 147.674 * 9.81, 2.0);
   walk::WalkOptions two;
   two.gait.steps = 2;
@@ -39,7 +39,7 @@ TEST(FitSimulation, WalkGivesOneStanceDeterministicallyAcrossThreads) {
   EXPECT_GT(p.stance_s_mean, 0.8);  // the robot's stance (~1.2 s) is slower than a human's
   EXPECT_LT(p.stance_s_mean, 1.8);
   const double peak = *std::max_element(p.vertical_mean.begin(), p.vertical_mean.end());
-  EXPECT_GT(peak, 0.9);             // it carries the body at some point of the stance
+  EXPECT_GT(peak, 0.9);  // it carries the body at some point of the stance
   EXPECT_LT(peak, 3.0);
   // ... and the first again alone: identical, so threads do not disturb each other.
   const Simulation alone = simulate(ev.setup(), ToeSpring{60.0, 0.5});

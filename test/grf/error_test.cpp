@@ -127,10 +127,10 @@ TEST(GrfErrors, NonNumericCellNamesLineAndColumn) {
 }
 
 TEST(GrfErrors, PlateFeetUnknown) {
-  const auto path = test::write_text(
-      "plates.mot",
-      "x\nendheader\ntime\tground_force_1_vx\tground_force_1_vy\tground_force_1_vz\n0\t0\t0\t0\n"
-      "0.1\t0\t0\t0\n0.2\t0\t0\t0\n");
+  const auto path =
+      test::write_text("plates.mot",
+                       "x\nendheader\ntime\tground_force_1_vx\tground_force_1_vy\tground_force_1_vz\n0\t0\t0\t0\n"
+                       "0.1\t0\t0\t0\n0.2\t0\t0\t0\n");
   GrfOptions o;
   o.body_mass_kg = 70;
   o.foot = Foot::left;

@@ -3,17 +3,17 @@
 // the ranges measured from these very files.  Skips without the files.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "grf/characteristics.hpp"
-#include "hallux/test/human_grf_files.hpp"
 #include "grf/load.hpp"
 #include "grf/resample.hpp"
+#include "hallux/test/human_grf_files.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,10 +30,14 @@ const std::map<std::string, double> kDocumentedMass = {
     {"opensim_gait2354_subject01_walk1_grf", 72.6},
     {"loadedwalking_subject11_noload_free_trial03_grf", 85.0668},
     {"loadedwalking_subject05_noload_free_trial03_grf", 112.43},
-    {"schreiber2019_2014001", 67.0}, {"schreiber2019_2014007", 65.0},
-    {"schreiber2019_2014014", 92.0}, {"schreiber2019_2014015", 67.0},
-    {"schreiber2019_2014022", 59.8}, {"schreiber2019_2015026", 51.5},
-    {"schreiber2019_2015032", 50.8}, {"schreiber2019_2015035", 81.5},
+    {"schreiber2019_2014001", 67.0},
+    {"schreiber2019_2014007", 65.0},
+    {"schreiber2019_2014014", 92.0},
+    {"schreiber2019_2014015", 67.0},
+    {"schreiber2019_2014022", 59.8},
+    {"schreiber2019_2015026", 51.5},
+    {"schreiber2019_2015032", 50.8},
+    {"schreiber2019_2015035", 81.5},
 };
 
 double documented_mass(const std::string& stem) {

@@ -32,8 +32,7 @@ double above_threshold(double duration, double peak_n, double threshold_n) {
   return duration - 2 * duration / M_PI * std::asin(threshold_n / peak_n);
 }
 
-std::string write_csv(const std::string& name, const Synthetic& s,
-                      const std::vector<std::string>& header) {
+std::string write_csv(const std::string& name, const Synthetic& s, const std::vector<std::string>& header) {
   const std::string path = tmp_path(name);
   std::ofstream out(path);
   out.precision(10);
@@ -47,8 +46,7 @@ std::string write_csv(const std::string& name, const Synthetic& s,
   return path;
 }
 
-std::string write_mot(const std::string& name, const Synthetic& s,
-                      const std::vector<std::string>& header) {
+std::string write_mot(const std::string& name, const Synthetic& s, const std::vector<std::string>& header) {
   const std::string path = tmp_path(name);
   std::ofstream out(path);
   out.precision(10);
@@ -60,8 +58,7 @@ std::string write_mot(const std::string& name, const Synthetic& s,
          "ground_force_l_vx\tground_force_l_vy\tground_force_l_vz\n";
   for (int i = 0; i <= n; ++i) {
     const double t = i / s.rate_hz;
-    out << t << '\t' << synthetic_fore_aft(s, t) << '\t' << synthetic_vertical(s, t) << '\t'
-        << 0.0 << "\t0\t0\t0\n";
+    out << t << '\t' << synthetic_fore_aft(s, t) << '\t' << synthetic_vertical(s, t) << '\t' << 0.0 << "\t0\t0\t0\n";
   }
   return path;
 }

@@ -7,9 +7,9 @@
 namespace hallux::grf::test {
 
 struct SyntheticStance {
-  double t0, duration;        // s; the force is > 0 on (t0, t0 + duration)
+  double t0, duration;  // s; the force is > 0 on (t0, t0 + duration)
   double peak_bw = 1.2;
-  double fore_aft_bw = 0.2;   // amplitude of -sin(2 pi s): braking first
+  double fore_aft_bw = 0.2;  // amplitude of -sin(2 pi s): braking first
 };
 
 struct Synthetic {
@@ -27,11 +27,9 @@ double above_threshold(double duration, double peak_n, double threshold_n);
 
 // CSV in the hallux frame (time,fx,fy,fz, z up); `header` lines are written
 // first as "# ..." comments.
-std::string write_csv(const std::string& name, const Synthetic& s,
-                      const std::vector<std::string>& header = {});
+std::string write_csv(const std::string& name, const Synthetic& s, const std::vector<std::string>& header = {});
 // OpenSim .mot, y up, per-foot columns ground_force_r_* (l_* stays zero).
-std::string write_mot(const std::string& name, const Synthetic& s,
-                      const std::vector<std::string>& header = {});
+std::string write_mot(const std::string& name, const Synthetic& s, const std::vector<std::string>& header = {});
 // Any text, for the malformed-file cases.
 std::string write_text(const std::string& name, const std::string& text);
 

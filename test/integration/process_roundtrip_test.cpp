@@ -115,8 +115,7 @@ TEST(Processes, PlantWithoutControllerEndsCleanlyWithExitCode2) {
     if (e->channel == "STATUS") {
       status_t s;
       s.decode(e->data, 0, e->datalen);
-      if (s.code == "peer_silent" && s.message.find("is the controller running") != std::string::npos)
-        explained = true;
+      if (s.code == "peer_silent" && s.message.find("is the controller running") != std::string::npos) explained = true;
     }
   EXPECT_TRUE(explained);
   fs::remove_all(dir);
@@ -135,11 +134,12 @@ std::pair<int, std::string> run(const std::string& cmd) {
 TEST(Processes, PlantRejectsAMalformedUrdfWithOneClearLine) {
   const fs::path bad = fs::temp_directory_path() / ("hallux-bad-" + std::to_string(::getpid()) + ".urdf");
   { std::ofstream(bad) << "<robot name='broken'><link name='a'>\n"; }
-  const auto [rc, out] = run(std::string(HALLUX_BINARY_DIR) + "/bin/hallux-plant --lcm-url memq:// --model " +
-                             bad.string());
+  const auto [rc, out] =
+      run(std::string(HALLUX_BINARY_DIR) + "/bin/hallux-plant --lcm-url memq:// --model " + bad.string());
   EXPECT_EQ(rc, 1);
   EXPECT_NE(out.find("hallux-plant: " + bad.string() + ": not a valid URDF"), std::string::npos) << out;
-  const auto [rc2, out2] = run(std::string(HALLUX_BINARY_DIR) + "/bin/hallux-plant --lcm-url memq:// --model /no/such.urdf");
+  const auto [rc2, out2] =
+      run(std::string(HALLUX_BINARY_DIR) + "/bin/hallux-plant --lcm-url memq:// --model /no/such.urdf");
   EXPECT_EQ(rc2, 1);
   EXPECT_NE(out2.find("cannot read URDF '/no/such.urdf'"), std::string::npos) << out2;
   fs::remove(bad);

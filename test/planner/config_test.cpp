@@ -36,7 +36,8 @@ TEST(Config, DefaultsAreThePapers) {
 
 TEST(Config, ReadsKeysAndComments) {
   GaitParameters p;
-  std::istringstream in("# a gait\nsteps = 3\n  step_length=0.4  # shorter\n\nfirst_foot = right\nclosing_step = false\n");
+  std::istringstream in(
+      "# a gait\nsteps = 3\n  step_length=0.4  # shorter\n\nfirst_foot = right\nclosing_step = false\n");
   read_config(in, "gait.cfg", p);
   EXPECT_EQ(p.steps, 3);
   EXPECT_DOUBLE_EQ(p.step_length, 0.4);

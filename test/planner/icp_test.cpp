@@ -14,18 +14,19 @@ namespace {
 // r_dot| up to about 7 m/s^2, so a continuous reference moves < 2 mm in xi and
 // < 0.02 m/s in xi_dot per 1 ms; the trapezoid residual of a C1 reference is
 // ~1e-6 m, and a jump shows in it at full size.
-constexpr double kMaxXiStep = 2e-3;      // m per ms
-constexpr double kMaxXiDotStep = 0.02;   // m/s per ms
-constexpr double kMaxSeam = 1e-5;        // m
+constexpr double kMaxXiStep = 2e-3;     // m per ms
+constexpr double kMaxXiDotStep = 0.02;  // m/s per ms
+constexpr double kMaxSeam = 1e-5;       // m
 
 class IcpBothModels : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IcpBothModels, ContinuousAtOneMillisecond) {
   const WalkingPlan plan = test::default_plan(GetParam());
   const test::Jumps j = test::max_jumps(plan, 0.0, plan.end_time() + 0.5);
-  std::printf("%s: largest 1 ms step: xi %.3g m (t %.3f s), xi_dot %.3g m/s (t %.3f s), cmp %.3g m; "
-              "trapezoid residual %.3g m (t %.3f s)\n",
-              GetParam().c_str(), j.xi, j.t_xi, j.xi_dot, j.t_xi_dot, j.cmp, j.seam, j.t_seam);
+  std::printf(
+      "%s: largest 1 ms step: xi %.3g m (t %.3f s), xi_dot %.3g m/s (t %.3f s), cmp %.3g m; "
+      "trapezoid residual %.3g m (t %.3f s)\n",
+      GetParam().c_str(), j.xi, j.t_xi, j.xi_dot, j.t_xi_dot, j.cmp, j.seam, j.t_seam);
   EXPECT_LT(j.seam, kMaxSeam);
   EXPECT_LT(j.xi, kMaxXiStep);
   EXPECT_LT(j.xi_dot, kMaxXiDotStep);
@@ -71,15 +72,16 @@ TEST_P(IcpBothModels, SatisfiesTheIcpDynamics) {
     const Eigen::Vector2d fd = (plan.sample(t + h).icp.xi - plan.sample(t - h).icp.xi) / (2 * h);
     worst_fd = std::max(worst_fd, (fd - omega * (s.icp.xi - s.icp.cmp)).norm());
   }
-  std::printf("%s: |xi_dot - omega (xi - cmp)| <= %.2g (reported), %.2g m/s (finite difference)\n",
-              GetParam().c_str(), worst_reported, worst_fd);
+  std::printf("%s: |xi_dot - omega (xi - cmp)| <= %.2g (reported), %.2g m/s (finite difference)\n", GetParam().c_str(),
+              worst_reported, worst_fd);
   EXPECT_LT(worst_reported, 1e-9);
   EXPECT_LT(worst_fd, 1e-5);  // central difference with h = 1 us: O(h^2 xi''') plus rounding
 }
 
 // Convex hull (monotone chain) and a point-in-hull test with a margin.
 std::vector<Eigen::Vector2d> hull(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(),
+            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
   };

@@ -11,7 +11,9 @@
 
 namespace hallux::planner::test {
 
-inline std::string model_path(const std::string& file) { return std::string(HALLUX_SOURCE_DIR) + "/plant/models/" + file; }
+inline std::string model_path(const std::string& file) {
+  return std::string(HALLUX_SOURCE_DIR) + "/plant/models/" + file;
+}
 
 struct Standing {
   model::RobotModel model;
@@ -57,11 +59,20 @@ inline Jumps max_jumps(const WalkingPlan& plan, double t0, double t1) {
   for (double t = t0 + 1e-3; t <= t1; t += 1e-3) {
     const PlanSample s = plan.sample(t);
     const double dx = (s.icp.xi - prev.icp.xi).norm(), dv = (s.icp.xi_dot - prev.icp.xi_dot).norm();
-    if (dx > j.xi) { j.xi = dx; j.t_xi = t; }
-    if (dv > j.xi_dot) { j.xi_dot = dv; j.t_xi_dot = t; }
+    if (dx > j.xi) {
+      j.xi = dx;
+      j.t_xi = t;
+    }
+    if (dv > j.xi_dot) {
+      j.xi_dot = dv;
+      j.t_xi_dot = t;
+    }
     j.cmp = std::max(j.cmp, (s.icp.cmp - prev.icp.cmp).norm());
     const double r = (s.icp.xi - prev.icp.xi - 0.5e-3 * (s.icp.xi_dot + prev.icp.xi_dot)).norm();
-    if (r > j.seam) { j.seam = r; j.t_seam = t; }
+    if (r > j.seam) {
+      j.seam = r;
+      j.t_seam = t;
+    }
     prev = s;
   }
   return j;

@@ -18,8 +18,8 @@ const Phase& transfer_before(const WalkingPlan& plan, int step) {
 
 TEST(Replan, ShiftedTouchdownKeepsTheIcpContinuous) {
   WalkingPlan plan = test::default_plan("toe");
-  const WalkingPlan original = plan;  // the plan as it was, for the moved footholds
-  const int landed = 1;  // the right foot's first step
+  const WalkingPlan original = plan;                                  // the plan as it was, for the moved footholds
+  const int landed = 1;                                               // the right foot's first step
   const double t_now = transfer_before(plan, landed + 1).t0 + 0.004;  // seen a few ticks after touchdown
   Foothold measured = plan.steps()[landed].foothold;
   measured.position += Eigen::Vector3d(-0.06, 0.03, 0.005);  // short, outwards, a bit high
@@ -33,8 +33,8 @@ TEST(Replan, ShiftedTouchdownKeepsTheIcpContinuous) {
   EXPECT_LT((after.xi_dot - before.xi_dot).norm(), 1e-9);
   // From the replan on (the step into t_now is checked above: old vs new plan).
   const test::Jumps j = test::max_jumps(plan, t_now, plan.end_time() + 0.5);
-  std::printf("after replan: largest 1 ms step xi %.3g m, xi_dot %.3g m/s, trapezoid residual %.3g m\n", j.xi,
-              j.xi_dot, j.seam);
+  std::printf("after replan: largest 1 ms step xi %.3g m, xi_dot %.3g m/s, trapezoid residual %.3g m\n", j.xi, j.xi_dot,
+              j.seam);
   EXPECT_LT(j.xi, kMaxXiStep);
   EXPECT_LT(j.xi_dot, kMaxXiDotStep);
   EXPECT_LT(j.seam, kMaxSeam);

@@ -13,8 +13,7 @@ double urdf_mass_sum(const std::string& path) {
   tinyxml2::XMLDocument doc;
   EXPECT_EQ(doc.LoadFile(path.c_str()), tinyxml2::XML_SUCCESS);
   double sum = 0.0;
-  for (auto* link = doc.RootElement()->FirstChildElement("link"); link;
-       link = link->NextSiblingElement("link"))
+  for (auto* link = doc.RootElement()->FirstChildElement("link"); link; link = link->NextSiblingElement("link"))
     if (auto* inertial = link->FirstChildElement("inertial"))
       sum += inertial->FirstChildElement("mass")->DoubleAttribute("value");
   return sum;
@@ -47,18 +46,19 @@ TEST(Models, JointCountsMatchThePaper) {
 TEST(Models, ToeSplitPreservesEachFootsMassAndCentreOfMass) {
   const model::RobotModel flat = model::load_urdf(test::model_path("atlas_v3_flat.urdf"));
   const model::RobotModel toe = model::load_urdf(test::model_path("atlas_v3_toe.urdf"));
-  const auto Xf = model::forward_kinematics(flat, Eigen::Isometry3d::Identity(),
-                                            Eigen::VectorXd::Zero(flat.num_joints()));
-  const auto Xt = model::forward_kinematics(toe, Eigen::Isometry3d::Identity(),
-                                            Eigen::VectorXd::Zero(toe.num_joints()));
+  const auto Xf =
+      model::forward_kinematics(flat, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(flat.num_joints()));
+  const auto Xt =
+      model::forward_kinematics(toe, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(toe.num_joints()));
   for (int side = 0; side < 2; ++side) {
     const model::Inertial& foot = flat.links[flat.foot_link[side]].inertial;
     const model::Inertial& heel = toe.links[toe.foot_link[side]].inertial;
     const model::Inertial& tip = toe.links[toe.toe_link[side]].inertial;
     EXPECT_NEAR(heel.mass + tip.mass, foot.mass, 1e-9);
     const Eigen::Vector3d c_flat = Xf[flat.foot_link[side]] * foot.com;
-    const Eigen::Vector3d c_toe = (heel.mass * (Xt[toe.foot_link[side]] * heel.com) +
-                                   tip.mass * (Xt[toe.toe_link[side]] * tip.com)) / (heel.mass + tip.mass);
+    const Eigen::Vector3d c_toe =
+        (heel.mass * (Xt[toe.foot_link[side]] * heel.com) + tip.mass * (Xt[toe.toe_link[side]] * tip.com)) /
+        (heel.mass + tip.mass);
     EXPECT_LT((c_flat - c_toe).norm(), 1e-9);
   }
 }

@@ -67,8 +67,7 @@ TEST(PlantNode, LockstepRunsEveryTickAndIsByteIdenticalTwice) {
 
 // Answers each state with a command spoiled by `spoil`.
 struct BadController {
-  BadController(lcm::LCM& lcm, const model::RobotModel& model,
-                std::function<void(joint_command_t&)> spoil)
+  BadController(lcm::LCM& lcm, const model::RobotModel& model, std::function<void(joint_command_t&)> spoil)
       : lcm_(lcm), model_(model), spoil_(std::move(spoil)) {
     lcm.subscribe("ROBOT_STATE", &BadController::on, this);
   }
@@ -111,8 +110,7 @@ void expect_rejected(std::function<void(joint_command_t&)> spoil, const std::str
   EXPECT_GT(node.rejected_commands(), 0);
   bool found = false;
   for (const status_t& s : status.all)
-    if (s.level == status_t::ERROR && s.code == "bad_command" &&
-        s.message.find(expected_text) != std::string::npos)
+    if (s.level == status_t::ERROR && s.code == "bad_command" && s.message.find(expected_text) != std::string::npos)
       found = true;
   EXPECT_TRUE(found) << "no bad_command status containing '" << expected_text << "'";
   ASSERT_FALSE(status.all.empty());

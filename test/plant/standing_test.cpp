@@ -19,7 +19,6 @@ struct Standing : ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(Standing, HoldsFiveSecondsWithoutDriftOrSlip) {
-
   // Let the contact settle (sub-millimetre penetration), then measure.
   for (int k = 0; k < 500; ++k) plant.step(test::hold_torques(plant, standing.pose.q, ff));
   const double z0 = plant.link_pose(0).translation().z();
@@ -119,9 +118,10 @@ TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   const double implicit_rate = largest_standing_joint_rate(model, implicit_contact);
   const double explicit_rate = largest_standing_joint_rate(model, explicit_contact);
   const double default_rate = largest_standing_joint_rate(model, options);
-  std::printf("[ measured ] largest joint rate standing at 0.5 ms: %.4f rad/s implicit, %.4f rad/s explicit contact; "
-              "at the default step (%.3f ms, explicit): %.4f rad/s\n",
-              implicit_rate, explicit_rate, plant.integrator_step() * 1e3, default_rate);
+  std::printf(
+      "[ measured ] largest joint rate standing at 0.5 ms: %.4f rad/s implicit, %.4f rad/s explicit contact; "
+      "at the default step (%.3f ms, explicit): %.4f rad/s\n",
+      implicit_rate, explicit_rate, plant.integrator_step() * 1e3, default_rate);
   // What is left is the slow settling sway under the joint hold (~0.1 rad/s).
   EXPECT_LT(implicit_rate, 0.3) << "rad/s";
   EXPECT_LT(default_rate, 0.3) << "rad/s";

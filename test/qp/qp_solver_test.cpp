@@ -1,9 +1,9 @@
-#include "alloc_counter.hpp"
 #include "hallux/qp/qp_solver.hpp"
+#include "alloc_counter.hpp"
 #include "hallux/qp/synthetic.hpp"
 
-#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -40,8 +40,8 @@ Kkt kkt_errors(const QpProblem& p, const QpResult& r) {
   if (me) Aty = p.A_eq.transpose() * r.y_eq;
   if (mi) Ctz = p.C_ineq.transpose() * r.z_ineq;
   const Eigen::VectorXd res = Hx + p.g - Aty - Ctz - r.z_lower + r.z_upper;
-  const double sscale = std::max({1.0, inf_norm(Hx), inf_norm(p.g), inf_norm(Aty), inf_norm(Ctz),
-                                  inf_norm(r.z_lower), inf_norm(r.z_upper)});
+  const double sscale = std::max(
+      {1.0, inf_norm(Hx), inf_norm(p.g), inf_norm(Aty), inf_norm(Ctz), inf_norm(r.z_lower), inf_norm(r.z_upper)});
   e.stationarity = inf_norm(res) / sscale;
 
   const double xn = inf_norm(r.x);
@@ -63,15 +63,13 @@ Kkt kkt_errors(const QpProblem& p, const QpResult& r) {
     const double scale = 1.0 + xn;
     if (std::isfinite(lo)) {
       e.primal = std::max(e.primal, (lo - r.x[j]) / scale);
-      e.complementarity =
-          std::max(e.complementarity, std::abs(r.z_lower[j] * (r.x[j] - lo)) / (zscale * scale));
+      e.complementarity = std::max(e.complementarity, std::abs(r.z_lower[j] * (r.x[j] - lo)) / (zscale * scale));
     } else {
       e.dual = std::max(e.dual, std::abs(r.z_lower[j]) / zscale);  // no bound, no multiplier
     }
     if (std::isfinite(up)) {
       e.primal = std::max(e.primal, (r.x[j] - up) / scale);
-      e.complementarity =
-          std::max(e.complementarity, std::abs(r.z_upper[j] * (up - r.x[j])) / (zscale * scale));
+      e.complementarity = std::max(e.complementarity, std::abs(r.z_upper[j] * (up - r.x[j])) / (zscale * scale));
     } else {
       e.dual = std::max(e.dual, std::abs(r.z_upper[j]) / zscale);
     }
@@ -89,9 +87,7 @@ void expect_kkt(const QpProblem& p, const QpResult& r, const char* what) {
   EXPECT_LT(e.complementarity, kKktTol) << what;
 }
 
-double objective(const QpProblem& p, const Eigen::VectorXd& x) {
-  return 0.5 * x.dot(p.H * x) + p.g.dot(x);
-}
+double objective(const QpProblem& p, const Eigen::VectorXd& x) { return 0.5 * x.dot(p.H * x) + p.g.dot(x); }
 
 void expect_all_finite(const QpResult& r) {
   EXPECT_TRUE(r.x.allFinite());
@@ -166,7 +162,7 @@ TEST(QpSolver, RandomControllerSizedProblemsSatisfyKkt) {
     synthetic::RandomSpec spec;
     spec.n = 70;
     spec.me = 6;
-    spec.mi = static_cast<int>(seed % 3) * 4;       // 0, 4, 8 general rows
+    spec.mi = static_cast<int>(seed % 3) * 4;             // 0, 4, 8 general rows
     spec.n_lower = 32 + static_cast<int>(seed % 3) * 16;  // 32, 48, 64 bounds
     spec.n_upper = seed % 2 ? 5 : 0;
     spec.seed = seed;
@@ -256,8 +252,8 @@ TEST(QpSolver, WarmStartOnPerturbedRandomProblem) {
     QpResult first, warm, cold;
     ASSERT_EQ(solver.solve(p, first), QpStatus::Optimal);
     // A slightly different problem: cost gradient and curvature move by 1e-3.
-    const QpProblem q0 = synthetic::random_feasible_problem({spec.n, spec.me, spec.mi,
-                                                             spec.n_lower, spec.n_upper, seed + 1000});
+    const QpProblem q0 =
+        synthetic::random_feasible_problem({spec.n, spec.me, spec.mi, spec.n_lower, spec.n_upper, seed + 1000});
     p.g += 1e-3 * q0.g;
     p.H += 1e-3 * q0.H;
     ASSERT_EQ(solver.solve(p, warm), QpStatus::Optimal);
@@ -445,12 +441,27 @@ TEST(QpSolver, InvalidInputIsReported) {
     p.C_ineq = Eigen::RowVector2d(1.0, nan);
     p.d_ineq = Eigen::VectorXd::Zero(1);
   });
-  add([&](QpProblem& p) { p.g.resize(3); p.g.setZero(); });
-  add([&](QpProblem& p) { p.A_eq.resize(1, 3); p.A_eq.setOnes(); });
-  add([&](QpProblem& p) { p.b_eq.resize(2); p.b_eq.setZero(); });
-  add([&](QpProblem& p) { p.lower.resize(1); p.lower.setZero(); });
+  add([&](QpProblem& p) {
+    p.g.resize(3);
+    p.g.setZero();
+  });
+  add([&](QpProblem& p) {
+    p.A_eq.resize(1, 3);
+    p.A_eq.setOnes();
+  });
+  add([&](QpProblem& p) {
+    p.b_eq.resize(2);
+    p.b_eq.setZero();
+  });
+  add([&](QpProblem& p) {
+    p.lower.resize(1);
+    p.lower.setZero();
+  });
   add([&](QpProblem& p) { p.H(0, 1) = 1.0; });  // not symmetric
-  add([&](QpProblem& p) { p.H.resize(0, 0); p.g.resize(0); });
+  add([&](QpProblem& p) {
+    p.H.resize(0, 0);
+    p.g.resize(0);
+  });
   for (std::size_t i = 0; i < problems.size(); ++i) {
     QpSolver solver;
     QpResult r;
@@ -461,9 +472,9 @@ TEST(QpSolver, InvalidInputIsReported) {
 }
 
 TEST(QpSolver, NonConvexIsReported) {
-  for (const Eigen::Matrix2d& H : {Eigen::Matrix2d((Eigen::Matrix2d() << 1, 0, 0, -1).finished()),
-                                   Eigen::Matrix2d(Eigen::Matrix2d::Zero()),
-                                   Eigen::Matrix2d((Eigen::Matrix2d() << 1, 1, 1, 1).finished())}) {
+  for (const Eigen::Matrix2d& H :
+       {Eigen::Matrix2d((Eigen::Matrix2d() << 1, 0, 0, -1).finished()), Eigen::Matrix2d(Eigen::Matrix2d::Zero()),
+        Eigen::Matrix2d((Eigen::Matrix2d() << 1, 1, 1, 1).finished())}) {
     QpProblem p = tiny_problem();
     p.H = H;
     QpSolver solver;

@@ -5,10 +5,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <thread>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "hallux/model/robot_model.hpp"
 #include "hallux/render/app.hpp"

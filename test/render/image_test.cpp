@@ -185,7 +185,11 @@ TEST(RenderImage, ToeLinkTurnsWithItsJoint) {
     int lo = im.height, hi = -1, n = 0;
     for (int y = 0; y < im.height; ++y)
       for (int x = 0; x < im.width; ++x)
-        if (is_toe_colour(im.at(x, y))) { lo = std::min(lo, y); hi = std::max(hi, y); ++n; }
+        if (is_toe_colour(im.at(x, y))) {
+          lo = std::min(lo, y);
+          hi = std::max(hi, y);
+          ++n;
+        }
     return std::pair{n, hi - lo + 1};
   };
   for (MeshMode mode : {MeshMode::Off, MeshMode::Auto}) {

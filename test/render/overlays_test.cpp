@@ -23,8 +23,11 @@ TEST(Overlays, CentreOfPressureFromWorldOriginMoment) {
 
 TEST(Overlays, MeasuredIcpUsesOmegaFromComHeight) {
   hallux::robot_state_t s{};
-  s.com[0] = 0.1; s.com[1] = 0.02; s.com[2] = 0.9;
-  s.com_velocity[0] = 0.5; s.com_velocity[1] = -0.1;
+  s.com[0] = 0.1;
+  s.com[1] = 0.02;
+  s.com[2] = 0.9;
+  s.com_velocity[0] = 0.5;
+  s.com_velocity[1] = -0.1;
   const double omega = std::sqrt(9.81 / 0.9);
   const auto icp = measured_icp(s);
   ASSERT_TRUE(icp);
@@ -37,7 +40,9 @@ TEST(Overlays, MeasuredIcpUsesOmegaFromComHeight) {
 TEST(Overlays, NetCopAveragesFeetAndToesByForce) {
   hallux::robot_state_t s{};
   auto push = [](double* w, double fz, double x, double y) {
-    w[2] = fz; w[3] = y * fz; w[4] = -x * fz;
+    w[2] = fz;
+    w[3] = y * fz;
+    w[4] = -x * fz;
   };
   push(s.foot_wrench[0], 300, 0.0, 0.1);
   push(s.toe_wrench[0], 100, 0.2, 0.1);

@@ -3,11 +3,11 @@
 // element of the file as it was.
 #include <gtest/gtest.h>
 
+#include <tinyxml2.h>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
-#include <tinyxml2.h>
 
 #include "hallux/toes/toe_split.hpp"
 

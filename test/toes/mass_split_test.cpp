@@ -47,8 +47,7 @@ TEST(ToesMassSplit, UniformBoxSplitsIntoTwoSolidBoxes) {
 // parallel-axis term alone exceeds iyy), so the toe mass is reduced, and the
 // pair still equals the foot exactly.
 TEST(ToesMassSplit, CompactFootReducesToeMassAndStillPreservesEverything) {
-  const ht::AlignedBox sole = box({-0.0839280, -0.0653720, -0.080970},
-                                  {0.1793990, 0.0647250, -0.027496});
+  const ht::AlignedBox sole = box({-0.0839280, -0.0653720, -0.080970}, {0.1793990, 0.0647250, -0.027496});
   ht::RigidInertia foot;
   foot.mass = 2.05;
   foot.com = {0.027, 0.0, -0.067};
@@ -67,8 +66,7 @@ TEST(ToesMassSplit, CompactFootReducesToeMassAndStillPreservesEverything) {
   EXPECT_NEAR(s.toe.com.z(), foot.com.z(), kTol);
   // Heel keeps half the foot's RMS spread in every direction (the rule's floor).
   const Eigen::Matrix3d margin =
-      ht::second_moment(s.heel.inertia) -
-      0.25 * (s.heel.mass / foot.mass) * ht::second_moment(foot.inertia);
+      ht::second_moment(s.heel.inertia) - 0.25 * (s.heel.mass / foot.mass) * ht::second_moment(foot.inertia);
   EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(margin).eigenvalues().minCoeff(), -1e-15);
   // Whole grams.
   EXPECT_NEAR(s.toe.mass * 1000.0, std::round(s.toe.mass * 1000.0), 1e-9);
@@ -76,8 +74,8 @@ TEST(ToesMassSplit, CompactFootReducesToeMassAndStillPreservesEverything) {
 
 TEST(ToesMassSplit, PhysicalInertiaCheck) {
   EXPECT_TRUE(ht::is_physical_inertia(Eigen::Vector3d(1, 1, 1).asDiagonal()));
-  EXPECT_TRUE(ht::is_physical_inertia(Eigen::Vector3d(1, 1, 2).asDiagonal()));   // flat plate
-  EXPECT_FALSE(ht::is_physical_inertia(Eigen::Vector3d(1, 1, 2.1).asDiagonal())); // triangle
+  EXPECT_TRUE(ht::is_physical_inertia(Eigen::Vector3d(1, 1, 2).asDiagonal()));     // flat plate
+  EXPECT_FALSE(ht::is_physical_inertia(Eigen::Vector3d(1, 1, 2.1).asDiagonal()));  // triangle
   EXPECT_FALSE(ht::is_physical_inertia(Eigen::Vector3d(1, -1, 1).asDiagonal()));
   Eigen::Matrix3d skew = Eigen::Matrix3d::Identity();
   skew(0, 1) = 0.1;

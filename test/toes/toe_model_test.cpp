@@ -3,6 +3,7 @@
 // joints and contact points of every foot.
 #include <gtest/gtest.h>
 
+#include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -10,7 +11,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <urdf_parser/urdf_parser.h>
 #include <vector>
 
 #include "hallux/toes/toe_split.hpp"
@@ -59,8 +59,7 @@ Body composite(const Body& a, const Body& b) {
 
 bool physical(const Eigen::Matrix3d& inertia) {
   const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
-  return e.minCoeff() > 0 && e(0) + e(1) >= e(2) - 1e-15 && e(0) + e(2) >= e(1) - 1e-15 &&
-         e(1) + e(2) >= e(0) - 1e-15;
+  return e.minCoeff() > 0 && e(0) + e(1) >= e(2) - 1e-15 && e(0) + e(2) >= e(1) - 1e-15 && e(1) + e(2) >= e(0) - 1e-15;
 }
 
 struct Box {
@@ -70,7 +69,7 @@ struct Box {
 // Named box geometry of a link, in `frame_from_link`.
 template <class Element>
 Box named_box(const std::vector<std::shared_ptr<Element>>& elements, const std::string& name,
-             const Eigen::Isometry3d& frame_from_link) {
+              const Eigen::Isometry3d& frame_from_link) {
   for (const auto& e : elements) {
     if (e->name != name || e->geometry->type != urdf::Geometry::BOX) continue;
     const Eigen::Vector3d half = 0.5 * vec(std::static_pointer_cast<urdf::Box>(e->geometry)->dim);
@@ -117,8 +116,8 @@ struct Expected {
 };
 
 // Every check of one foot.
-void check_foot(const urdf::ModelInterface& flat, const urdf::ModelInterface& toes,
-               const std::string& side, const Expected& x) {
+void check_foot(const urdf::ModelInterface& flat, const urdf::ModelInterface& toes, const std::string& side,
+                const Expected& x) {
   SCOPED_TRACE(side + "_foot");
   const auto foot = flat.getLink(side + "_foot");
   const auto heel = toes.getLink(side + "_foot");

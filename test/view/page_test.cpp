@@ -149,10 +149,12 @@ TEST(Page, OverlaysKneeStatesAndPlanFollowTheLog) {
     EXPECT_NEAR(f[L.at("cmp_des").get<int>()], com_x + 0.02, 1e-5);
     const bool left_up = t[i] >= 0.3 && t[i] < 0.6;
     // Left foot GRF: half the weight straight up, or nothing while lifted.
-    if (left_up) EXPECT_TRUE(std::isnan(f[wrench + 4]));
-    else EXPECT_NEAR(f[wrench + 4], 0.5 * weight, 1e-2 * weight);
+    if (left_up)
+      EXPECT_TRUE(std::isnan(f[wrench + 4]));
+    else
+      EXPECT_NEAR(f[wrench + 4], 0.5 * weight, 1e-2 * weight);
     EXPECT_NEAR(f[wrench + 2 * stride + 4], 0.5 * weight, 1e-2 * weight);  // right foot
-    EXPECT_TRUE(std::isnan(f[wrench + stride + 4]));                      // no toe link
+    EXPECT_TRUE(std::isnan(f[wrench + stride + 4]));                       // no toe link
     EXPECT_EQ(ks[2 * i], knee_state(t[i])) << t[i];
     EXPECT_EQ(ks[2 * i + 1], 3 - knee_state(t[i]));
     const auto& set = r.at("footstep_sets").at(fs[i]);

@@ -1,7 +1,7 @@
 #include "synthetic_log.hpp"
 
-#include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
 #include <cstdlib>

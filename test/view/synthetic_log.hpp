@@ -15,18 +15,18 @@ inline std::string toe_urdf() { return std::string(HALLUX_SOURCE_DIR) + "/plant/
 std::filesystem::path temp_dir(const std::string& name);
 
 struct SyntheticLog {
-  double seconds = 1.2;          // states at 1 kHz from t = 0
-  bool states = true;            // false: STATUS messages only
-  std::string model_name;        // empty: the model's own name
-  double speed = 0.3;            // m/s of the pelvis along x
+  double seconds = 1.2;    // states at 1 kHz from t = 0
+  bool states = true;      // false: STATUS messages only
+  std::string model_name;  // empty: the model's own name
+  double speed = 0.3;      // m/s of the pelvis along x
   // The left foot is off the ground in [lift, land): a heel strike at land.
   double lift = 0.3, land = 0.6;
 };
 
 // Known signals of the log (the tests compare against them).
-double knee_angle(double t);        // both knees, rad
-int knee_state(double t);           // commanded for the left knee; right = 3 - left
-double footstep_x(double t);        // the plan's first footstep x: 0.5 before 0.5 s, 1.0 after
+double knee_angle(double t);  // both knees, rad
+int knee_state(double t);     // commanded for the left knee; right = 3 - left
+double footstep_x(double t);  // the plan's first footstep x: 0.5 before 0.5 s, 1.0 after
 
 // Writes ROBOT_STATE (the robot standing with bent knees, moving forward),
 // JOINT_COMMAND (knee states) and WALKING_PLAN (desired ICP/CMP, two

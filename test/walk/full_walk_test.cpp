@@ -57,8 +57,8 @@ TEST_P(FullWalk, ThreeProcessesEndInTheSameStateAsOneProcess) {
   o.final_state_path = (dir / "in-process.txt").string();
   const walk::WalkResult r = walk::run_walk(o);
   ASSERT_STREQ(walk::to_string(r.end), "completed") << o.model << ": " << r.message;
-  const auto [rc, out] = test::run_command(test::launcher(
-      o.model, r.duration, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string()));
+  const auto [rc, out] = test::run_command(
+      test::launcher(o.model, r.duration, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string()));
   ASSERT_EQ(rc, 0) << out;
   EXPECT_EQ(test::read_text(dir / "in-process.txt"), test::read_text(dir / "processes.txt"));
   test::fs::remove_all(dir);

@@ -106,9 +106,9 @@ TEST(LockstepMatchToe, ToeSpringOptionsReachPlantAndControllerAlike) {
   o.plant.toe_damping = 0.4;
   o.final_state_path = (dir / "soft.txt").string();
   walk::run_walk(o);
-  const auto [rc, out] = test::run_command(test::launcher(
-      "toe", 0.5, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string(),
-      "--no-log --toe-stiffness 200 --toe-damping 0.4"));
+  const auto [rc, out] = test::run_command(
+      test::launcher("toe", 0.5, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string(),
+                     "--no-log --toe-stiffness 200 --toe-damping 0.4"));
   ASSERT_EQ(rc, 0) << out;
   const std::string soft = test::read_text(dir / "soft.txt");
   EXPECT_EQ(soft, test::read_text(dir / "processes.txt"));

@@ -13,8 +13,8 @@ namespace {
 
 TEST(WalkRealtime, ThreeProcessesRunAgainstTheWallClockAndEnd) {
   const test::fs::path dir = test::scratch_dir("realtime");
-  const auto [rc, out] = test::run_command(test::launcher(
-      "flat", 2.0, dir, "--fall-height 0.5", "--mode realtime --planner-args '--start-delay 10'"));
+  const auto [rc, out] = test::run_command(
+      test::launcher("flat", 2.0, dir, "--fall-height 0.5", "--mode realtime --planner-args '--start-delay 10'"));
   ASSERT_TRUE(rc == 0 || rc == 3) << "finished (0) or fell (3), got " << rc << ": " << out;
   if (rc == 3) {
     EXPECT_NE(out.find("hallux-plant: fell at t="), std::string::npos) << out;

@@ -45,7 +45,7 @@ TEST(SlideWatch, AFootOutOfSupportMayMoveAndIsAnchoredAgain) {
   Standing s;
   plant::SlideWatch watch(s.robot, 0.05);
   s.plant.reset(s.shifted(0.0, 0.0));
-  EXPECT_EQ(watch.update(s.plant, kStanding), "");  // anchors both feet
+  EXPECT_EQ(watch.update(s.plant, kStanding), "");     // anchors both feet
   EXPECT_EQ(watch.update(s.plant, kRightSingle), "");  // the left foot swings: its anchor goes
   // Everything 10 cm on, now in left single support: the left foot takes a
   // new anchor where it is, the right one is out of support.

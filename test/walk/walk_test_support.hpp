@@ -1,9 +1,9 @@
 #pragma once
 // Helpers for the walk tests: run tools/hallux, read files.
 
-#include <lcm/lcm-cpp.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -50,8 +50,8 @@ inline std::pair<int, std::string> run_command(const std::string& cmd) {
 inline std::string launcher(const std::string& model, double duration, const fs::path& dir,
                             const std::string& plant_args, const std::string& extra = "") {
   return std::string(HALLUX_SOURCE_DIR) + "/tools/hallux --bin " + HALLUX_BINARY_DIR + "/bin --model " + model +
-         " --duration " + std::to_string(duration) + " --log-dir " + dir.string() + " --log-name run.lcmlog " +
-         extra + " --plant-args '--quiet --resend-after 1 " + plant_args + "' plant planner controller";
+         " --duration " + std::to_string(duration) + " --log-dir " + dir.string() + " --log-name run.lcmlog " + extra +
+         " --plant-args '--quiet --resend-after 1 " + plant_args + "' plant planner controller";
 }
 
 // The plant's "end" STATUS message in a log ("" when there is none).

@@ -63,9 +63,9 @@ TEST(WalkEvents, CompleteStancesRunFromHeelStrikeToToeOff) {
 TEST(WalkEvents, KneeStateTransitionsOfTheLeftLeg) {
   const ModelRun run = analyse_synthetic("knee", SyntheticWalk{});
   const std::vector<KneeTransition> tr = knee_transitions(run.series, 0);
-  const std::vector<std::tuple<double, int, int>> want = {
-      {0.50, -1, 3}, {0.78, 3, 1}, {1.20, 1, 0}, {1.34, 0, 1}, {1.80, 1, 2},
-      {2.40, 2, 3},  {2.68, 3, 1}, {3.10, 1, 0}, {3.24, 0, 1}};
+  const std::vector<std::tuple<double, int, int>> want = {{0.50, -1, 3}, {0.78, 3, 1}, {1.20, 1, 0},
+                                                          {1.34, 0, 1},  {1.80, 1, 2}, {2.40, 2, 3},
+                                                          {2.68, 3, 1},  {3.10, 1, 0}, {3.24, 0, 1}};
   ASSERT_EQ(tr.size(), want.size());
   for (std::size_t i = 0; i < want.size(); ++i) {
     EXPECT_NEAR(tr[i].t, std::get<0>(want[i]), kTick) << i;

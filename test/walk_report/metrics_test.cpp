@@ -33,7 +33,7 @@ TEST(WalkMetrics, CompletedWalk) {
   EXPECT_NEAR(m.t_window_begin, kSwing1, 1.5e-3);
   EXPECT_NEAR(m.t_window_end, kLand3, 1.5e-3);
   EXPECT_NEAR(m.com_z_mean, com_z_mean(kSwing1, kLand3), 5e-5);  // discrete mean vs integral
-  EXPECT_NEAR(m.com_z_min, 0.98, 1e-6);   // sin = -1 at t = 0.75, 1.75, 2.75 (sampled)
+  EXPECT_NEAR(m.com_z_min, 0.98, 1e-6);                          // sin = -1 at t = 0.75, 1.75, 2.75 (sampled)
   EXPECT_NEAR(m.com_z_max, 1.02, 1e-6);
   EXPECT_NEAR(m.com_z_range, 0.04, 2e-6);
 }

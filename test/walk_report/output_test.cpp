@@ -27,8 +27,10 @@ std::string read_text(const fs::path& p) {
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out(1);
   for (char c : line) {
-    if (c == ',') out.emplace_back();
-    else out.back() += c;
+    if (c == ',')
+      out.emplace_back();
+    else
+      out.back() += c;
   }
   return out;
 }
@@ -56,8 +58,7 @@ Pixels read_png(const fs::path& p) {
 long count_near(const Pixels& px, int r, int g, int b, int tol = 30) {
   long n = 0;
   for (std::size_t i = 0; i + 2 < px.rgb.size(); i += 3)
-    if (std::abs(px.rgb[i] - r) <= tol && std::abs(px.rgb[i + 1] - g) <= tol && std::abs(px.rgb[i + 2] - b) <= tol)
-      ++n;
+    if (std::abs(px.rgb[i] - r) <= tol && std::abs(px.rgb[i + 1] - g) <= tol && std::abs(px.rgb[i + 2] - b) <= tol) ++n;
   return n;
 }
 
@@ -72,7 +73,7 @@ void expect_plot(const fs::path& png, bool toe_curve, bool flat_curve) {
   EXPECT_EQ(px.height, 850);
   const long total = static_cast<long>(px.width) * px.height;
   const long white = count_near(px, 255, 255, 255, 8);
-  EXPECT_GT(white, total / 2) << png;        // a plot, not noise
+  EXPECT_GT(white, total / 2) << png;           // a plot, not noise
   EXPECT_LT(white, total - total / 50) << png;  // at least 2 % ink
   if (toe_curve) {
     EXPECT_GT(count_near(px, 0xd6, 0x27, 0x28), 1500) << png << ": toe curve";
@@ -104,16 +105,16 @@ TEST(WalkOutput, GnuplotHasAPngTerminal) { EXPECT_FALSE(png_terminal().empty());
 TEST(WalkOutput, BothModelsGiveCsvsFiguresAndTable) {
   const ReportResult r = report("both", true, true);
   const fs::path out = fs::path(r.files.front()).parent_path();
-  for (const char* f : {"walk-toe.csv", "walk-flat.csv", "fig4.png", "fig5.png", "fig6.png", "report.md",
-                        "report.csv", "fig4.gp"})
+  for (const char* f :
+       {"walk-toe.csv", "walk-flat.csv", "fig4.png", "fig5.png", "fig6.png", "report.md", "report.csv", "fig4.gp"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   expect_plot(out / "fig4.png", true, true);
   expect_plot(out / "fig5.png", true, false);  // the flat model has no toe
   expect_plot(out / "fig6.png", true, true);
 
   const std::string md = read_text(out / "report.md");
-  for (const char* s : {"| | toe | flat |", "| outcome | completed | completed |", "distance walked",
-                        "2nd knee peak", "toe-off GRF x peak", "energy per metre", "## Definitions", "(fig4.png)"})
+  for (const char* s : {"| | toe | flat |", "| outcome | completed | completed |", "distance walked", "2nd knee peak",
+                        "toe-off GRF x peak", "energy per metre", "## Definitions", "(fig4.png)"})
     EXPECT_NE(md.find(s), std::string::npos) << s;
   const std::string csv = read_text(out / "report.csv");
   std::istringstream lines(csv);

@@ -38,8 +38,8 @@ int support(double t) {
 }
 
 std::vector<std::string> joint_names(const SyntheticWalk& w) {
-  std::vector<std::string> n = {w.knees ? "l_leg_kny" : "l_leg_knee", w.knees ? "r_leg_kny" : "r_leg_knee",
-                                "l_leg_hpy", "r_leg_hpy", "back_bkz"};
+  std::vector<std::string> n = {w.knees ? "l_leg_kny" : "l_leg_knee", w.knees ? "r_leg_kny" : "r_leg_knee", "l_leg_hpy",
+                                "r_leg_hpy", "back_bkz"};
   if (w.toes) {
     n.push_back("l_leg_toe");
     n.push_back("r_leg_toe");
@@ -89,11 +89,9 @@ double left_grf_x(double t) {
 double left_grf_z(double t) {
   if (!in(t, kLand1, kSwing3)) return t < kSwing1 ? 700.0 : 0.0;
   // Humps broad enough that the 20 Hz low-pass keeps their peaks.
-  auto hump = [t](double centre, double half_width) {
-    return std::max(0.0, 1.0 - std::abs(t - centre) / half_width);
-  };
-  return 800.0 + 700.0 * hump(1.5, 0.15)    // outside the last 30 %
-         + 400.0 * hump(2.2, 0.12);         // inside
+  auto hump = [t](double centre, double half_width) { return std::max(0.0, 1.0 - std::abs(t - centre) / half_width); };
+  return 800.0 + 700.0 * hump(1.5, 0.15)  // outside the last 30 %
+         + 400.0 * hump(2.2, 0.12);       // inside
 }
 
 // l_leg_hpy: tau = 30 sin(wt), qd = 2 sin(wt): power 60 sin^2(wt) >= 0.
@@ -110,10 +108,10 @@ double positive_work(double t) {
 
 int left_knee_state(double t) {
   if (t < kSwing1) return -1;
-  if (t < kSwing1 + 0.28) return 3;   // Bent, then Straight at 40 % of the 0.7 s swing
+  if (t < kSwing1 + 0.28) return 3;  // Bent, then Straight at 40 % of the 0.7 s swing
   if (t < kLand1) return 1;
-  if (t < kLand1 + 0.14) return 0;    // Straighten, Straight at 20 %
-  if (t < kSwing2 + 0.35) return 1;   // Collapse at 50 % of the right swing
+  if (t < kLand1 + 0.14) return 0;   // Straighten, Straight at 20 %
+  if (t < kSwing2 + 0.35) return 1;  // Collapse at 50 % of the right swing
   if (t < kSwing3) return 2;
   if (t < kSwing3 + 0.28) return 3;
   if (t < kLand3) return 1;
@@ -216,8 +214,7 @@ std::string write_synthetic_log(const std::string& path, const SyntheticWalk& w)
     c.knee_state[1] = -1;
     write(log, "JOINT_COMMAND", c, utime, eventnum);
   }
-  if (w.plant_end)
-    write(log, "STATUS", status("end", status_t::OK, ticks, "finished"), ticks * 1000, eventnum);
+  if (w.plant_end) write(log, "STATUS", status("end", status_t::OK, ticks, "finished"), ticks * 1000, eventnum);
   return path;
 }
 

@@ -15,8 +15,8 @@ namespace hallux::walk_report::test {
 // the process ends (unless HALLUX_KEEP_TEST_FILES is set, to look at it).
 inline std::filesystem::path temp_root() {
   struct Root {
-    std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                 ("hallux-walk-report-test-" + std::to_string(::getpid()));
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("hallux-walk-report-test-" + std::to_string(::getpid()));
     ~Root() {
       std::error_code ec;
       if (!std::getenv("HALLUX_KEEP_TEST_FILES")) std::filesystem::remove_all(path, ec);

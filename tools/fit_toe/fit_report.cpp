@@ -36,7 +36,8 @@ void write_fit_report(const std::string& dir, const HumanReference& human, const
   const grf::Profile& h = human.profile;
   auto cols = [&](const Evaluated* e, std::size_t i) {
     if (!e || e->sim.profile.percent.size() != h.percent.size()) return std::string(",,");
-    return "," + std::to_string(e->sim.profile.vertical_mean[i]) + "," + std::to_string(e->sim.profile.fore_aft_mean[i]);
+    return "," + std::to_string(e->sim.profile.vertical_mean[i]) + "," +
+           std::to_string(e->sim.profile.fore_aft_mean[i]);
   };
   for (std::size_t i = 0; i < h.percent.size(); ++i)
     c << h.percent[i] << ',' << h.vertical_mean[i] << ',' << h.fore_aft_mean[i] << cols(&fit.at_start, i)

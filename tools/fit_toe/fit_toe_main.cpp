@@ -116,11 +116,10 @@ int main(int argc, char** argv) {
                                                : ft::load_human_reference(files, gopt);
     std::printf("reference: %s\n", human.description.c_str());
     std::printf("walk: %s model, %d steps, left stances in %.2f-%.2f s (%d expected), simulated to %.2f s\n",
-                model.c_str(), steps, setup.stance.t_from, setup.stance.t_to, setup.stances_expected,
-                setup.stop_time);
+                model.c_str(), steps, setup.stance.t_from, setup.stance.t_to, setup.stances_expected, setup.stop_time);
     ft::Evaluator evaluator(setup, human.profile, ro, jobs);
-    std::printf("fit: %s, step %.3f in ln, %d walks at once\n", fo.central ? "central differences" : "forward differences",
-                fo.log_step, evaluator.jobs());
+    std::printf("fit: %s, step %.3f in ln, %d walks at once\n",
+                fo.central ? "central differences" : "forward differences", fo.log_step, evaluator.jobs());
     const ft::FitResult fit = ft::fit_toe_spring(evaluator, fo, &std::cout);
 
     std::optional<ft::Evaluated> flat_eval;

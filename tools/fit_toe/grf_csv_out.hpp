@@ -10,7 +10,6 @@ namespace hallux::fit_toe {
 // Columns: percent, vertical_mean_bw, vertical_sd_bw, fore_aft_mean_bw,
 // fore_aft_sd_bw, and with a reference also ref_vertical_bw, ref_fore_aft_bw.
 // Returns false (errno set) if the file cannot be written.
-bool write_profile_csv(const std::string& path, const grf::Profile& p,
-                       const std::optional<grf::Profile>& reference);
+bool write_profile_csv(const std::string& path, const grf::Profile& p, const std::optional<grf::Profile>& reference);
 
 }  // namespace hallux::fit_toe

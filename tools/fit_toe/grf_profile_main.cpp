@@ -29,12 +29,12 @@ grf::Characteristics of(const grf::Stance& s) {
 }
 
 void print_stance(const grf::Stance& s, const grf::Characteristics& c) {
-  std::printf("  %-11s %-6s %6.3f-%6.3f s %5.3f s | F1 %4.2f@%2.0f%% valley %4.2f@%2.0f%% F2 %4.2f@%2.0f%% | "
-              "brake %6.3f@%2.0f%% prop %5.3f@%2.0f%% cross %2.0f%%\n",
-              s.channel.c_str(), grf::to_string(s.foot), s.t_on, s.t_off, s.duration(), c.f1.value,
-              c.f1.percent, c.valley.value, c.valley.percent, c.f2.value, c.f2.percent,
-              c.braking.value, c.braking.percent, c.propulsive.value, c.propulsive.percent,
-              c.crossover_percent);
+  std::printf(
+      "  %-11s %-6s %6.3f-%6.3f s %5.3f s | F1 %4.2f@%2.0f%% valley %4.2f@%2.0f%% F2 %4.2f@%2.0f%% | "
+      "brake %6.3f@%2.0f%% prop %5.3f@%2.0f%% cross %2.0f%%\n",
+      s.channel.c_str(), grf::to_string(s.foot), s.t_on, s.t_off, s.duration(), c.f1.value, c.f1.percent,
+      c.valley.value, c.valley.percent, c.f2.value, c.f2.percent, c.braking.value, c.braking.percent,
+      c.propulsive.value, c.propulsive.percent, c.crossover_percent);
 }
 
 struct MeanSd {
@@ -58,20 +58,25 @@ void print_summary(const std::vector<grf::Characteristics>& cs, const grf::Profi
   };
   std::printf("\nper-stance characteristic values (mean +- SD over %zu stances):\n", cs.size());
   std::printf("  %-16s %6.3f +- %5.3f s\n", "stance time", p.stance_s_mean, p.stance_s_sd);
-  line("F1", [](auto& c) { return c.f1.value; }, [](auto& c) { return c.f1.percent; });
-  line("valley", [](auto& c) { return c.valley.value; }, [](auto& c) { return c.valley.percent; });
-  line("F2", [](auto& c) { return c.f2.value; }, [](auto& c) { return c.f2.percent; });
-  line("peak braking", [](auto& c) { return c.braking.value; }, [](auto& c) { return c.braking.percent; });
-  line("peak propulsive", [](auto& c) { return c.propulsive.value; }, [](auto& c) { return c.propulsive.percent; });
+  line(
+      "F1", [](auto& c) { return c.f1.value; }, [](auto& c) { return c.f1.percent; });
+  line(
+      "valley", [](auto& c) { return c.valley.value; }, [](auto& c) { return c.valley.percent; });
+  line(
+      "F2", [](auto& c) { return c.f2.value; }, [](auto& c) { return c.f2.percent; });
+  line(
+      "peak braking", [](auto& c) { return c.braking.value; }, [](auto& c) { return c.braking.percent; });
+  line(
+      "peak propulsive", [](auto& c) { return c.propulsive.value; }, [](auto& c) { return c.propulsive.percent; });
   const MeanSd x = stat(cs, [](auto& c) { return c.crossover_percent; });
   std::printf("  %-16s %4.1f +- %3.1f %% stance\n", "crossover", x.mean, x.sd);
 
   const auto a = grf::characteristics(p.percent, p.vertical_mean, p.fore_aft_mean);
-  std::printf("\naveraged profile: F1 %.3f@%.0f%%  valley %.3f@%.0f%%  F2 %.3f@%.0f%%  "
-              "braking %.3f@%.0f%%  propulsive %.3f@%.0f%%  crossover %.0f%%\n",
-              a.f1.value, a.f1.percent, a.valley.value, a.valley.percent, a.f2.value, a.f2.percent,
-              a.braking.value, a.braking.percent, a.propulsive.value, a.propulsive.percent,
-              a.crossover_percent);
+  std::printf(
+      "\naveraged profile: F1 %.3f@%.0f%%  valley %.3f@%.0f%%  F2 %.3f@%.0f%%  "
+      "braking %.3f@%.0f%%  propulsive %.3f@%.0f%%  crossover %.0f%%\n",
+      a.f1.value, a.f1.percent, a.valley.value, a.valley.percent, a.f2.value, a.f2.percent, a.braking.value,
+      a.braking.percent, a.propulsive.value, a.propulsive.percent, a.crossover_percent);
 }
 
 }  // namespace
@@ -129,13 +134,20 @@ int main(int argc, char** argv) {
   try {
     opt.foot = grf::parse_foot(foot, "--foot");
     opt.body_mass_kg = mass;
-    if (fore_aft == "plus-x") opt.fore_aft = grf::ForeAftSign::plus_x;
-    else if (fore_aft == "minus-x") opt.fore_aft = grf::ForeAftSign::minus_x;
-    else if (fore_aft == "braking-first") opt.fore_aft = grf::ForeAftSign::braking_first;
-    else throw grf::GrfError("--fore-aft is '" + fore_aft + "'; use plus-x, minus-x or braking-first.");
-    if (up == "y") opt.columns.up = grf::UpAxis::y;
-    else if (up == "z") opt.columns.up = grf::UpAxis::z;
-    else if (!up.empty()) throw grf::GrfError("--up is '" + up + "'; use y or z.");
+    if (fore_aft == "plus-x")
+      opt.fore_aft = grf::ForeAftSign::plus_x;
+    else if (fore_aft == "minus-x")
+      opt.fore_aft = grf::ForeAftSign::minus_x;
+    else if (fore_aft == "braking-first")
+      opt.fore_aft = grf::ForeAftSign::braking_first;
+    else
+      throw grf::GrfError("--fore-aft is '" + fore_aft + "'; use plus-x, minus-x or braking-first.");
+    if (up == "y")
+      opt.columns.up = grf::UpAxis::y;
+    else if (up == "z")
+      opt.columns.up = grf::UpAxis::z;
+    else if (!up.empty())
+      throw grf::GrfError("--up is '" + up + "'; use y or z.");
     if (!time_col.empty()) opt.columns.time = time_col;
     if (!fa_col.empty()) opt.columns.fore_aft = fa_col;
     if (!vert_col.empty()) opt.columns.vertical = vert_col;
@@ -150,9 +162,8 @@ int main(int argc, char** argv) {
     std::vector<grf::Characteristics> cs;
     for (const auto& f : files) {
       const auto trial = grf::load_grf(f, opt);
-      std::printf("%s: layout %s, %.0f Hz, body mass %.2f kg (%s), %zu stance(s)\n", f.c_str(),
-                  trial.layout.c_str(), trial.sample_hz, trial.body_mass_kg,
-                  trial.mass_source.c_str(), trial.stances.size());
+      std::printf("%s: layout %s, %.0f Hz, body mass %.2f kg (%s), %zu stance(s)\n", f.c_str(), trial.layout.c_str(),
+                  trial.sample_hz, trial.body_mass_kg, trial.mass_source.c_str(), trial.stances.size());
       for (const auto& s : trial.stances) {
         cs.push_back(of(s));
         print_stance(s, cs.back());
@@ -169,11 +180,12 @@ int main(int argc, char** argv) {
     std::printf("\nwrote %s\n", csv.c_str());
     if (!no_plot) {
       if (!hallux::fit_toe::gnuplot_available()) {
-        std::fprintf(stderr, "gnuplot not found on PATH, so no PNG was written (install it with "
-                             "`apt-get install -y gnuplot-nox`); the CSV is complete.\n");
+        std::fprintf(stderr,
+                     "gnuplot not found on PATH, so no PNG was written (install it with "
+                     "`apt-get install -y gnuplot-nox`); the CSV is complete.\n");
       } else {
-        const std::string title = std::to_string(profile.n_stances) + " stances from " +
-                                  std::to_string(files.size()) + " file(s)";
+        const std::string title =
+            std::to_string(profile.n_stances) + " stances from " + std::to_string(files.size()) + " file(s)";
         const std::string err = hallux::fit_toe::plot_profile_png(png, profile, ref, title);
         if (!err.empty()) throw grf::GrfError("plotting " + png + " failed: " + err + ".");
         std::printf("wrote %s\n", png.c_str());

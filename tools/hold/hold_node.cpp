@@ -40,8 +40,8 @@ void HoldNode::on_state(const robot_state_t& m) {
       const int j = model_.find_joint(msg->joint_name[i]);
       if (j >= 0) pose.q[j] = msg->q[i];
     }
-    const Eigen::Quaterniond qb(msg->base_orientation[0], msg->base_orientation[1],
-                                msg->base_orientation[2], msg->base_orientation[3]);
+    const Eigen::Quaterniond qb(msg->base_orientation[0], msg->base_orientation[1], msg->base_orientation[2],
+                                msg->base_orientation[3]);
     pose.base.linear() = qb.normalized().toRotationMatrix();
     pose.base.translation() = Eigen::Vector3d(msg->base_position[0], msg->base_position[1], msg->base_position[2]);
     const Eigen::VectorXd ff = model::static_standing_torques(model_, pose, 9.81);

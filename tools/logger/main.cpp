@@ -44,9 +44,10 @@ class Writer {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"hallux-logger: record an LCM bus into a log file (lcm-logger's format: lcm-logplayer,\n"
-               "hallux-render --log and the log tools read it), keeping every message however long the\n"
-               "logger is kept off the CPU. Stops on SIGINT/SIGTERM."};
+  CLI::App app{
+      "hallux-logger: record an LCM bus into a log file (lcm-logger's format: lcm-logplayer,\n"
+      "hallux-render --log and the log tools read it), keeping every message however long the\n"
+      "logger is kept off the CPU. Stops on SIGINT/SIGTERM."};
   std::string path, lcm_url, channel = ".*";
   bool force = false, quiet = false;
   app.add_option("file", path, "log file to write")->required();

@@ -6,10 +6,10 @@
 
 #include <cstdio>
 
+#include "hallux/model/model_files.hpp"
 #include "hallux/walk/walk_cli.hpp"
 #include "hallux/walk/walk_runner.hpp"
 #include "trace_observer.hpp"
-#include "hallux/model/model_files.hpp"
 
 int main(int argc, char** argv) {
   using namespace hallux;
@@ -34,10 +34,9 @@ int main(int argc, char** argv) {
     cli.options.observers.push_back([&trace](const walk::TickView& v) { trace.observe(v); });
     const walk::WalkResult r = walk::run_walk(cli.options);
     std::printf("%s: %s\n", walk::to_string(r.end), r.message.c_str());
-    std::printf("final feet L (%.3f %.3f) R (%.3f %.3f); planned L (%.3f %.3f) R (%.3f %.3f)\n",
-                r.feet[0].position.x(), r.feet[0].position.y(), r.feet[1].position.x(), r.feet[1].position.y(),
-                r.planned_final[0].position.x(), r.planned_final[0].position.y(), r.planned_final[1].position.x(),
-                r.planned_final[1].position.y());
+    std::printf("final feet L (%.3f %.3f) R (%.3f %.3f); planned L (%.3f %.3f) R (%.3f %.3f)\n", r.feet[0].position.x(),
+                r.feet[0].position.y(), r.feet[1].position.x(), r.feet[1].position.y(), r.planned_final[0].position.x(),
+                r.planned_final[0].position.y(), r.planned_final[1].position.x(), r.planned_final[1].position.y());
     std::printf("largest slide of a support foot: %.4f m\n", r.max_slide);
     trace.print_summary(timing);
     return walk::exit_code(r);

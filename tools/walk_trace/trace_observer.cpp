@@ -59,15 +59,17 @@ void TraceObserver::write_csv_row(const walk::TickView& v) {
   c << in.time << ',' << w.com.x() << ',' << w.com.y() << ',' << w.com.z() << ',' << w.icp.icp.x() << ','
     << w.icp.icp.y() << ',' << w.icp_reference.x() << ',' << w.icp_reference.y() << ',' << w.icp.cmp.x() << ','
     << w.icp.cmp.y() << ',' << in.q[knee_[0]] << ',' << in.q[knee_[1]] << ',' << w.knee_desired[0] << ','
-    << w.knee_desired[1] << ',' << static_cast<int>(w.knee_state[0]) << ',' << static_cast<int>(w.knee_state[1])
-    << ',' << static_cast<int>(w.foot_mode[0]) << ',' << static_cast<int>(w.foot_mode[1]) << ','
-    << wb.foot_force[0].z() << ',' << wb.foot_force[1].z() << ',' << wb.foot_force[0].x() << ','
-    << wb.foot_force[1].x() << ',' << fw.foot[0][2] + fw.toe[0][2] << ',' << fw.foot[1][2] + fw.toe[1][2] << ','
-    << (tl >= 0 ? in.q[tl] : 0.0) << ',' << (tr >= 0 ? in.q[tr] : 0.0) << ',' << fl.x() << ',' << fl.z() << ','
-    << fr.x() << ',' << fr.z() << ',' << in.base.translation().z() << ',' << out.qp_ok << ',' << tau[jmax] << ','
-    << robot_.joints[jmax].name << ',' << (wb.vdot.size() > 0 ? wb.vdot.cwiseAbs().maxCoeff() : 0.0) << ',';
-  if (w.have_measured_cmp) c << w.measured_cmp.x() << ',' << w.measured_cmp.y();
-  else c << ',';
+    << w.knee_desired[1] << ',' << static_cast<int>(w.knee_state[0]) << ',' << static_cast<int>(w.knee_state[1]) << ','
+    << static_cast<int>(w.foot_mode[0]) << ',' << static_cast<int>(w.foot_mode[1]) << ',' << wb.foot_force[0].z() << ','
+    << wb.foot_force[1].z() << ',' << wb.foot_force[0].x() << ',' << wb.foot_force[1].x() << ','
+    << fw.foot[0][2] + fw.toe[0][2] << ',' << fw.foot[1][2] + fw.toe[1][2] << ',' << (tl >= 0 ? in.q[tl] : 0.0) << ','
+    << (tr >= 0 ? in.q[tr] : 0.0) << ',' << fl.x() << ',' << fl.z() << ',' << fr.x() << ',' << fr.z() << ','
+    << in.base.translation().z() << ',' << out.qp_ok << ',' << tau[jmax] << ',' << robot_.joints[jmax].name << ','
+    << (wb.vdot.size() > 0 ? wb.vdot.cwiseAbs().maxCoeff() : 0.0) << ',';
+  if (w.have_measured_cmp)
+    c << w.measured_cmp.x() << ',' << w.measured_cmp.y();
+  else
+    c << ',';
   c << ',' << fw.toe[0][2] << ',' << fw.toe[1][2] << ',' << (tl >= 0 ? in.qd[tl] : 0.0) << ','
     << (tr >= 0 ? in.qd[tr] : 0.0) << ',' << tau[ankle_[0]] << ',' << tau[ankle_[1]] << ','
     << v.controller.diagnostics().qp_iterations << ',' << v.controller.diagnostics().active_set_size << ',';
@@ -142,9 +144,10 @@ void TraceObserver::track_swing_accelerations(const walk::TickView& v) {
 void TraceObserver::print_summary(bool timing) const {
   std::printf("QP failures (fallback hold): %lld\n", qp_failures_);
   if (swing_n_ > 0)
-    std::printf("swing-leg joints, 10-90 %% of swing: commanded vs realised acceleration RMS error %.3f rad/s^2, "
-                "realised RMS %.3f rad/s^2\n",
-                std::sqrt(swing_err2_ / swing_n_), std::sqrt(swing_sig2_ / swing_n_));
+    std::printf(
+        "swing-leg joints, 10-90 %% of swing: commanded vs realised acceleration RMS error %.3f rad/s^2, "
+        "realised RMS %.3f rad/s^2\n",
+        std::sqrt(swing_err2_ / swing_n_), std::sqrt(swing_sig2_ / swing_n_));
   if (timing) {
     timing_all_.print("controller tick time, whole run");
     timing_walk_.print("controller tick time, while walking");

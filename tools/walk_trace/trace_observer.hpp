@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "hallux/walk/walk_options.hpp"
 #include "hallux/walk/tick_timing.hpp"
+#include "hallux/walk/walk_options.hpp"
 
 namespace hallux::tools {
 

@@ -79,8 +79,8 @@ void Formulation::add_task_product(const TaskRows& t, qp::QpProblem& p) const {
 }
 
 double Formulation::task_cost(const TaskRows& t, const Eigen::VectorXd& x) const {
-  const Eigen::VectorXd e =
-      t.identity ? Eigen::VectorXd(x.segment(t.col, t.width()) - t.b) : Eigen::VectorXd(t.J * x.segment(t.col, t.width()) - t.b);
+  const Eigen::VectorXd e = t.identity ? Eigen::VectorXd(x.segment(t.col, t.width()) - t.b)
+                                       : Eigen::VectorXd(t.J * x.segment(t.col, t.width()) - t.b);
   return e.dot(t.w.asDiagonal() * e);
 }
 

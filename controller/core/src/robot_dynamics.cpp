@@ -52,9 +52,9 @@ DynamicsModel::DynamicsModel(const model::RobotModel& model, double gravity)
   // turns about z of its frames, R carries z onto the URDF axis, so q agrees.
   for (const model::Joint& j : model_.joints) {
     const Rotation R(UnitVec3(to_vec3(j.axis)), ZAxis);
-    bodies_[j.child_link] = MobilizedBody::Pin(bodies_[j.parent_link], to_transform(j.origin) * Transform(R),
-                                               Body::Rigid(to_mass_properties(model_.links[j.child_link].inertial)),
-                                               Transform(R));
+    bodies_[j.child_link] =
+        MobilizedBody::Pin(bodies_[j.parent_link], to_transform(j.origin) * Transform(R),
+                           Body::Rigid(to_mass_properties(model_.links[j.child_link].inertial)), Transform(R));
   }
   default_state_ = system_.realizeTopology();
   system_.realizeModel(default_state_);
@@ -104,12 +104,12 @@ void RobotDynamics::set_state(const Eigen::Isometry3d& base, const Eigen::Vector
                               const Eigen::VectorXd& qd) {
   if (q.size() != model().num_joints() || qd.size() != model().num_joints())
     throw std::invalid_argument("RobotDynamics::set_state: " + std::to_string(q.size()) + " angles, " +
-                                std::to_string(qd.size()) + " rates for " +
-                                std::to_string(model().num_joints()) + " joints");
+                                std::to_string(qd.size()) + " rates for " + std::to_string(model().num_joints()) +
+                                " joints");
   const Eigen::Quaterniond qb(base.linear());
-  dm_->body(0).setQToFitTransform(
-      state_, SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
-                               to_vec3(base.translation())));
+  dm_->body(0).setQToFitTransform(state_,
+                                  SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
+                                                   to_vec3(base.translation())));
   for (int j = 0; j < model().num_joints(); ++j) dm_->body(model().joints[j].child_link).setOneQ(state_, 0, q[j]);
   SimTK::Vector& u = state_.updU();
   for (int k = 0; k < 3; ++k) {
@@ -251,7 +251,9 @@ Vector6 RobotDynamics::frame_bias(int link, const Eigen::Vector3d& point) const 
   return out;
 }
 
-Eigen::Vector3d RobotDynamics::com() const { return to_eigen(dm_->matter().calcSystemMassCenterLocationInGround(state_)); }
+Eigen::Vector3d RobotDynamics::com() const {
+  return to_eigen(dm_->matter().calcSystemMassCenterLocationInGround(state_));
+}
 
 Eigen::Vector3d RobotDynamics::com_velocity() const {
   return to_eigen(dm_->matter().calcSystemMassCenterVelocityInGround(state_));

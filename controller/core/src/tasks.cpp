@@ -9,8 +9,8 @@ Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) {
   return aa.angle() * aa.axis();
 }
 
-TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int link,
-                          const Eigen::Matrix3d& R_des, double kp, double kd, double weight) {
+TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Matrix3d& R_des,
+                          double kp, double kd, double weight) {
   TaskRows t;
   t.name = name;
   Matrix6X J;
@@ -42,8 +42,8 @@ TaskRows link_pose_task(const std::string& name, const RobotDynamics& dyn, int l
   return t;
 }
 
-TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link,
-                         const Eigen::Isometry3d& hold, double kp, double kd, double weight) {
+TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Isometry3d& hold,
+                         double kp, double kd, double weight) {
   return link_pose_task(name, dyn, link, hold, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kp, kd, weight);
 }
 
@@ -73,8 +73,7 @@ TaskRows pivot_task(const std::string& name, const RobotDynamics& dyn, int link,
   return t;
 }
 
-TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des,
-                            const Vector6& weights) {
+TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des, const Vector6& weights) {
   TaskRows t;
   t.name = "momentum";
   t.J = A;

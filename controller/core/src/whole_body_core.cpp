@@ -29,10 +29,8 @@ TaskRows motion_rows(const RobotDynamics& dyn, const MotionTask& t) {
       return orientation_task(t.name, dyn, t.link, t.target.linear(), t.kp, t.kd, t.weight);
     case MotionTask::Kind::Pose:
       return link_pose_task(t.name, dyn, t.link, t.target, t.velocity, t.acceleration, t.kp, t.kd, t.weight);
-    case MotionTask::Kind::Pivot:
-      return pivot_task(t.name, dyn, t.link, t.point, t.hold, t.kp, t.kd, t.weight);
-    case MotionTask::Kind::JointAcceleration:
-      return joint_acceleration_rows(dyn, t);
+    case MotionTask::Kind::Pivot: return pivot_task(t.name, dyn, t.link, t.point, t.hold, t.kp, t.kd, t.weight);
+    case MotionTask::Kind::JointAcceleration: return joint_acceleration_rows(dyn, t);
   }
   throw std::logic_error("motion task '" + t.name + "': unknown kind");
 }
@@ -83,8 +81,8 @@ bool WholeBodyCore::solve(const RobotDynamics& dyn, const WholeBodyCommand& comm
                           WholeBodyDiagnostics& diag) {
   const auto t0 = Clock::now();
   if (static_cast<int>(command.contacts.size()) != contacts_.size())
-    throw std::invalid_argument("WholeBodyCore: " + std::to_string(command.contacts.size()) +
-                                " contact commands for " + std::to_string(contacts_.size()) + " contact points");
+    throw std::invalid_argument("WholeBodyCore: " + std::to_string(command.contacts.size()) + " contact commands for " +
+                                std::to_string(contacts_.size()) + " contact points");
   if (eq_rows_.empty()) {
     eq_rows_ = {0, 1, 2, 3, 4, 5};
     for (int j : passive_joints_) eq_rows_.push_back(dyn.joint_v(j));
@@ -199,13 +197,14 @@ void WholeBodyCore::set_bounds(const WholeBodyCommand& command) {
   formulation_.set_bounds(lower, upper);
 }
 
-void WholeBodyCore::inverse_dynamics(const RobotDynamics& dyn, const WholeBodyCommand& command,
-                                     WholeBodyOutput& out, WholeBodyDiagnostics& diag) const {
+void WholeBodyCore::inverse_dynamics(const RobotDynamics& dyn, const WholeBodyCommand& command, WholeBodyOutput& out,
+                                     WholeBodyDiagnostics& diag) const {
   const int nv = dyn.nv(), nrho = contacts_.num_rho();
   out.vdot = result_.x.head(nv);
   out.rho = result_.x.tail(nrho);
   diag.equality_residual = formulation_.equality_residual(result_.x);
-  for (const TaskRows& t : formulation_.tasks()) diag.task_costs.emplace_back(t.name, formulation_.task_cost(t, result_.x));
+  for (const TaskRows& t : formulation_.tasks())
+    diag.task_costs.emplace_back(t.name, formulation_.task_cost(t, result_.x));
   out.contact_forces = contacts_.forces(out.rho);
   std::vector<PointForce> forces;
   out.foot_force[0].setZero();

@@ -17,7 +17,6 @@
 // dual step is r = R^-1 J1' n_p.
 #include "hallux/qp/qp_solver.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,9 +28,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One vectorised pass; a sum of absolute values is finite iff every entry is
 // (short of overflowing 1e308, which is no sane QP data either).
-bool is_finite(const Eigen::Ref<const Eigen::MatrixXd>& m) {
-  return std::isfinite(m.cwiseAbs().sum());
-}
+bool is_finite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return std::isfinite(m.cwiseAbs().sum()); }
 
 }  // namespace
 
@@ -98,8 +95,7 @@ bool QpSolver::validate(const QpProblem& p, QpResult& result) {
     fail(result, QpStatus::InvalidInput, "C_ineq/d_ineq sizes inconsistent");
     return false;
   }
-  if ((p.lower.size() != 0 && p.lower.size() != n_) ||
-      (p.upper.size() != 0 && p.upper.size() != n_)) {
+  if ((p.lower.size() != 0 && p.lower.size() != n_) || (p.upper.size() != 0 && p.upper.size() != n_)) {
     fail(result, QpStatus::InvalidInput, "lower/upper must be empty or of size n");
     return false;
   }
@@ -503,8 +499,7 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
   return true;
 }
 
-void QpSolver::write_result(const QpProblem& p, QpResult& result, QpStatus status,
-                            const char* message) {
+void QpSolver::write_result(const QpProblem& p, QpResult& result, QpStatus status, const char* message) {
   result.x.resize(n_);
   for (int c = 0; c < n_; ++c) result.x[perm_[c]] = x_[c];
   result.y_eq.setZero(me_);
@@ -585,8 +580,7 @@ QpStatus QpSolver::solve(const QpProblem& p, QpResult& result) {
   if (static_cast<int>(active_.capacity()) < n) active_.reserve(n);
   if (static_cast<int>(warm_bounds_.capacity()) < n) warm_bounds_.reserve(n);
   in_active_.resize(ids_.count());
-  if (result.active_set.capacity() < static_cast<std::size_t>(n))
-    result.active_set.reserve(n);
+  if (result.active_set.capacity() < static_cast<std::size_t>(n)) result.active_set.reserve(n);
   if (warm_.capacity() < static_cast<std::size_t>(n)) warm_.reserve(n);
 
   if (!factorize(p, result)) return result.status;
@@ -605,8 +599,7 @@ QpStatus QpSolver::solve(const QpProblem& p, QpResult& result) {
   add_equalities();
   if (options_.warm_start && warm_n_ == n && warm_me_ == me_ && warm_mi_ == mi_) {
     for (int id : warm_) {
-      if (id >= ids_.inequality(0) && id < ids_.inequality(mi_) && !in_active_[id])
-        add_structural(p, id, 1.0);
+      if (id >= ids_.inequality(0) && id < ids_.inequality(mi_) && !in_active_[id]) add_structural(p, id, 1.0);
     }
   }
   solve_on_active_set(p);

@@ -113,8 +113,7 @@ void ControllerProblems::problem_at(double t, QpProblem& out) const {
   const int per_foot = std::max(1, nc / 2);
 
   const Eigen::MatrixXd Lm =
-      mass_sqrt_.asDiagonal() *
-      (Eigen::MatrixXd::Identity(nv_, nv_) + mass_noise_ + std::sin(1.3 * t) * mass_wobble_);
+      mass_sqrt_.asDiagonal() * (Eigen::MatrixXd::Identity(nv_, nv_) + mass_noise_ + std::sin(1.3 * t) * mass_wobble_);
   const Eigen::MatrixXd M = Lm * Lm.transpose();
   const Eigen::VectorXd h = h0_ + 0.5 * std::sin(2.0 * t) * h_wobble_;
 
@@ -152,8 +151,8 @@ void ControllerProblems::problem_at(double t, QpProblem& out) const {
   // Lateral pushes and CoP excursions towards the foot edges: they are what
   // unloads some friction-cone edges (rho = 0) in a real gait.
   wrench_des << kMass * 2.0 * std::sin(3.0 * t), kMass * 1.5 * std::sin(2.0 * t + 1.0),
-      kMass * (kGravity + 1.0 * std::sin(4.0 * t)), 40.0 * std::sin(t + 0.3),
-      30.0 * std::sin(1.7 * t), 10.0 * std::sin(0.9 * t);
+      kMass * (kGravity + 1.0 * std::sin(4.0 * t)), 40.0 * std::sin(t + 0.3), 30.0 * std::sin(1.7 * t),
+      10.0 * std::sin(0.9 * t);
   Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(6, n);
   rows.rightCols(nrho_) = wrench;
   add_task(rows, wrench_des, 1e-2);

@@ -12,8 +12,7 @@ const char* to_string(FootMode m) {
   return "?";
 }
 
-FootEvents FootModeTracker::update(int side, const WalkingCommand& cmd, bool in_contact, bool toe_off_ready,
-                                   double t) {
+FootEvents FootModeTracker::update(int side, const WalkingCommand& cmd, bool in_contact, bool toe_off_ready, double t) {
   FootEvents ev;
   const bool swinging = cmd.walking() && cmd.swing_side == side;
   const bool toe_off = cmd.walking() && cmd.support == PlanSupport::Double && cmd.toe_off[side];

@@ -14,7 +14,8 @@ void WalkingLayer::set_posture(const RobotStateInput& state, const RobotDynamics
   p.kp = Eigen::VectorXd::Constant(nj, p_.posture.kp);
   p.kd = Eigen::VectorXd::Constant(nj, p_.posture.kd);
   p.weight = Eigen::VectorXd::Constant(dyn.nv(), p_.posture.weight);
-  const double dt = last_tick_ >= 0 ? std::max(0.0, static_cast<double>(state.tick - last_tick_) * state.tick_period) : 0.0;
+  const double dt =
+      last_tick_ >= 0 ? std::max(0.0, static_cast<double>(state.tick - last_tick_) * state.tick_period) : 0.0;
   last_tick_ = state.tick;
   p.extra.resize(0);
   if (!status_.walking) {

@@ -23,8 +23,7 @@ void KneeStateMachine::update(double t, double swing_time, double own_swing_phas
     case KneeState::Bent:
       if (own_swing_phase >= p_.bent_to_straight) enter(KneeState::Straight, t);
       break;
-    case KneeState::Collapse:
-      break;  // leaves on the other foot's touchdown (or this foot's lift-off)
+    case KneeState::Collapse: break;  // leaves on the other foot's touchdown (or this foot's lift-off)
   }
 }
 

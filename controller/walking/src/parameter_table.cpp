@@ -145,7 +145,8 @@ void add_knee(Builder& b, KneeParameters& k) {
 
 void add_load(Builder& b, LoadParameters& l) {
   b.boolean("load.enabled", l.enabled, "hand the load over between the feet (force bounds and objectives)");
-  b.real("load.unload_start", l.unload_start, 0, 1, "", "transfer phase where the trailing foot's bound starts to fall");
+  b.real("load.unload_start", l.unload_start, 0, 1, "",
+         "transfer phase where the trailing foot's bound starts to fall");
   b.real("load.unload_end", l.unload_end, 0, 1, "", "transfer phase where the trailing foot's bound reaches zero");
   b.real("load.ramp_in_time", l.ramp_in_time, 0, 1, "s", "time over which a landed foot's force bound rises");
   b.real("load.max_force", l.max_force, 0.1, 10, "BW", "a foot's force bound when not ramped");
@@ -180,8 +181,7 @@ ParameterTable::ParameterTable(ControllerParameters& p) {
 const ParameterTable::Entry& ParameterTable::find(const std::string& key) const {
   for (const Entry& e : entries_)
     if (e.key == key) return e;
-  throw ParameterError("unknown controller parameter '" + key +
-                       "' (hallux-controller --controller-params lists them)");
+  throw ParameterError("unknown controller parameter '" + key + "' (hallux-controller --controller-params lists them)");
 }
 
 void ParameterTable::set(const std::string& key, const std::string& value) {

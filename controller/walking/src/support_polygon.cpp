@@ -18,7 +18,8 @@ Eigen::Vector2d closest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector
 
 void SupportPolygon::set(const std::vector<Eigen::Vector2d>& points) {
   std::vector<Eigen::Vector2d> p = points;
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(),
+            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   hull_.clear();
   if (p.size() < 3) {
     hull_ = p;

@@ -63,7 +63,8 @@ bool WalkingPlanDecoder::decode(const walking_plan_t& m, WalkingCommand& out, st
     // Sole frame -> foot link origin: the sole centre sits at `offset` in the foot frame.
     const Eigen::Vector3d offset = R * sole_in_foot_[out.swing_side];
     out.swing.pose.linear() = R;
-    out.swing.pose.translation() = Eigen::Vector3d(m.swing_position[0], m.swing_position[1], m.swing_position[2]) - offset;
+    out.swing.pose.translation() =
+        Eigen::Vector3d(m.swing_position[0], m.swing_position[1], m.swing_position[2]) - offset;
     // The swing keeps the yaw of its target: no angular velocity to carry over.
     out.swing.velocity = Eigen::Vector3d(m.swing_velocity[0], m.swing_velocity[1], m.swing_velocity[2]);
     out.swing.acceleration = Eigen::Vector3d(m.swing_acceleration[0], m.swing_acceleration[1], m.swing_acceleration[2]);

@@ -16,8 +16,8 @@ double micros(Clock::time_point a, Clock::time_point b) {
 model::RobotPose checked_nominal(const model::RobotModel& model, const model::RobotPose* nominal) {
   model::RobotPose pose = nominal ? *nominal : model::solve_standing_pose(model, {}).pose;
   if (pose.q.size() != model.num_joints())
-    throw std::invalid_argument("controller: nominal posture has " + std::to_string(pose.q.size()) +
-                                " joints, model " + std::to_string(model.num_joints()));
+    throw std::invalid_argument("controller: nominal posture has " + std::to_string(pose.q.size()) + " joints, model " +
+                                std::to_string(model.num_joints()));
   return pose;
 }
 

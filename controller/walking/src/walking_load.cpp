@@ -22,8 +22,8 @@ bool in_contact(FootMode m) { return m == FootMode::Support || m == FootMode::To
 // How far the current transfer has unloaded `side`: 0 loaded .. 1 unloaded.
 double WalkingLayer::unload_fraction(int side) const {
   const LoadParameters& l = p_.load;
-  if (!l.enabled || !status_.walking || command_.support != PlanSupport::Double ||
-      command_.unloading_side != side || command_.transfer_phase < 0.0 || !in_contact(feet_[1 - side].mode()))
+  if (!l.enabled || !status_.walking || command_.support != PlanSupport::Double || command_.unloading_side != side ||
+      command_.transfer_phase < 0.0 || !in_contact(feet_[1 - side].mode()))
     return 0.0;  // never unload the only foot on the ground
   const double span = std::max(l.unload_end - l.unload_start, 1e-6);
   return smoothstep((command_.transfer_phase - l.unload_start) / span);
@@ -48,7 +48,8 @@ void WalkingLayer::bound_foot_forces(WholeBodyCommand& out) const {
     // link's dynamics looked free and the QP's answer flung the foot.
     const double scale = std::max(1.0 - unload_fraction(side), p_.load.floor);
     int active = 0;
-    for (size_t i = 0; i < model_.contacts.size(); ++i) active += model_.contacts[i].foot == side && out.contacts[i].active;
+    for (size_t i = 0; i < model_.contacts.size(); ++i)
+      active += model_.contacts[i].foot == side && out.contacts[i].active;
     if (active == 0 || scale >= 1.0) continue;
     const double bound = scale * p_.load.max_force * weight * per_basis / (kBasisPerContact * active);
     for (size_t i = 0; i < model_.contacts.size(); ++i)

@@ -46,14 +46,15 @@ void WalkingLayer::add_foot_tasks(double t, WholeBodyCommand& out) const {
         const double keep = 1.0 - u * u * (3.0 - 2.0 * u);
         Eigen::Isometry3d target = command_.swing.pose;
         target.translation() += keep * liftoff_dp_[s];
-        target.linear() = Eigen::AngleAxisd(keep * liftoff_drot_[s].norm(),
-                                            liftoff_drot_[s].norm() > 1e-12 ? liftoff_drot_[s].normalized()
-                                                                            : Eigen::Vector3d::UnitZ())
+        target.linear() = Eigen::AngleAxisd(keep * liftoff_drot_[s].norm(), liftoff_drot_[s].norm() > 1e-12
+                                                                                ? liftoff_drot_[s].normalized()
+                                                                                : Eigen::Vector3d::UnitZ())
                               .toRotationMatrix() *
                           target.linear();
-        const double late = std::clamp((command_.swing_phase - p_.feet.landing_phase) /
-                                           std::max(1.0 - p_.feet.landing_phase, 1e-6), 0.0, 1.0);
-        const double weight = sw.weight * (1.0 + (p_.feet.landing_weight_scale - 1.0) * late * late * (3.0 - 2.0 * late));
+        const double late = std::clamp(
+            (command_.swing_phase - p_.feet.landing_phase) / std::max(1.0 - p_.feet.landing_phase, 1e-6), 0.0, 1.0);
+        const double weight =
+            sw.weight * (1.0 + (p_.feet.landing_weight_scale - 1.0) * late * late * (3.0 - 2.0 * late));
         out.motion.push_back(pose_goal(foot_names[s], foot, target, command_.swing.velocity,
                                        command_.swing.acceleration, sw.kp, sw.kd, weight));
         break;

@@ -23,8 +23,7 @@ double to_double(const std::string& key, const std::string& v) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != v.size() || !std::isfinite(x))
-    throw ConfigError(key + " = '" + v + "': not a number");
+  if (used != v.size() || !std::isfinite(x)) throw ConfigError(key + " = '" + v + "': not a number");
   return x;
 }
 
@@ -66,9 +65,12 @@ const std::map<std::string, Setter>& setters() {
       {"initial_transfer_time", dbl(&GaitParameters::initial_transfer_time)},
       {"final_transfer_time", dbl(&GaitParameters::final_transfer_time)},
       {"first_foot", Setter([](GaitParameters& p, const std::string& k, const std::string& v) {
-         if (v == "left") p.first_side = kLeft;
-         else if (v == "right") p.first_side = kRight;
-         else throw ConfigError(k + " = '" + v + "': expected left or right");
+         if (v == "left")
+           p.first_side = kLeft;
+         else if (v == "right")
+           p.first_side = kRight;
+         else
+           throw ConfigError(k + " = '" + v + "': expected left or right");
        })},
       {"closing_step", boolean(&GaitParameters::closing_step)},
       {"preview_steps", integer(&GaitParameters::preview_steps)},

@@ -38,8 +38,7 @@ void GaitParameters::validate() const {
   require(finite(com_height) && (com_height == 0.0 || (com_height > 0.2 && com_height < 3.0)),
           "com_height = " + std::to_string(com_height) + ": must be 0 (from the model) or 0.2..3 m");
   require(finite(gravity) && gravity > 0.0, "gravity: must be > 0");
-  require(finite(toe_fraction) && toe_fraction > 0.0 && toe_fraction < 0.6,
-          "toe_fraction: must be in (0, 0.6)");
+  require(finite(toe_fraction) && toe_fraction > 0.0 && toe_fraction < 0.6, "toe_fraction: must be in (0, 0.6)");
 }
 
 }  // namespace hallux::planner

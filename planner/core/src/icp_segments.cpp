@@ -45,8 +45,8 @@ IcpSample IcpBackward::at(double t) const {
     return out;
   }
   // Last segment starting at or before t (the first one also extends backwards).
-  auto it = std::upper_bound(segments_.begin(), segments_.end(), t,
-                             [](double v, const CmpSegment& s) { return v < s.t0; });
+  auto it =
+      std::upper_bound(segments_.begin(), segments_.end(), t, [](double v, const CmpSegment& s) { return v < s.t0; });
   const size_t i = it == segments_.begin() ? 0 : static_cast<size_t>(it - segments_.begin()) - 1;
   return in_segment(i, t);
 }

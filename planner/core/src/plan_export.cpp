@@ -23,10 +23,9 @@ void write_plan_csv(std::ostream& out, const WalkingPlan& plan, double t0, doubl
   for (long i = 0; i <= n; ++i) {
     const double t = t0 + i * dt;
     const PlanSample s = plan.sample(t);
-    out << t << ',' << s.icp.xi.x() << ',' << s.icp.xi.y() << ',' << s.icp.xi_dot.x() << ',' << s.icp.xi_dot.y()
-        << ',' << s.icp.cmp.x() << ',' << s.icp.cmp.y() << ',' << s.support << ',' << s.swing_side << ','
-        << s.swing_phase << ',' << s.swing.position.x() << ',' << s.swing.position.y() << ','
-        << s.swing.position.z() << '\n';
+    out << t << ',' << s.icp.xi.x() << ',' << s.icp.xi.y() << ',' << s.icp.xi_dot.x() << ',' << s.icp.xi_dot.y() << ','
+        << s.icp.cmp.x() << ',' << s.icp.cmp.y() << ',' << s.support << ',' << s.swing_side << ',' << s.swing_phase
+        << ',' << s.swing.position.x() << ',' << s.swing.position.y() << ',' << s.swing.position.z() << '\n';
   }
 }
 
@@ -36,8 +35,8 @@ void write_footholds_csv(std::ostream& out, const WalkingPlan& plan) {
   int i = 0;
   for (const Foothold& f : all_footholds(plan)) {
     const Eigen::Vector2d e = plan.entry_cmp(f), x = plan.exit_cmp(f);
-    out << i++ - 2 << ',' << f.side << ',' << f.position.x() << ',' << f.position.y() << ',' << f.yaw << ','
-        << e.x() << ',' << e.y() << ',' << x.x() << ',' << x.y() << '\n';
+    out << i++ - 2 << ',' << f.side << ',' << f.position.x() << ',' << f.position.y() << ',' << f.yaw << ',' << e.x()
+        << ',' << e.y() << ',' << x.x() << ',' << x.y() << '\n';
   }
 }
 
@@ -47,8 +46,8 @@ void write_outlines_csv(std::ostream& out, const WalkingPlan& plan) {
   for (const Foothold& f : all_footholds(plan)) {
     const FootCmpOffsets& c = plan.setup().cmp[f.side];
     const double w = c.sole_half_width;
-    const Eigen::Vector2d corners[5] = {{c.sole_back, -w}, {c.sole_front, -w}, {c.sole_front, w},
-                                        {c.sole_back, w}, {c.sole_back, -w}};
+    const Eigen::Vector2d corners[5] = {
+        {c.sole_back, -w}, {c.sole_front, -w}, {c.sole_front, w}, {c.sole_back, w}, {c.sole_back, -w}};
     for (const auto& p : corners) {
       const Eigen::Vector2d q = f.to_world(p);
       out << q.x() << ',' << q.y() << '\n';
@@ -57,11 +56,11 @@ void write_outlines_csv(std::ostream& out, const WalkingPlan& plan) {
   }
 }
 
-std::string gnuplot_script(const std::string& png, const std::string& plan_csv,
-                           const std::string& footholds_csv, const std::string& outlines_csv,
-                           const std::string& title) {
+std::string gnuplot_script(const std::string& png, const std::string& plan_csv, const std::string& footholds_csv,
+                           const std::string& outlines_csv, const std::string& title) {
   std::ostringstream s;
-  s << "# hallux plan plot: gnuplot " << "this_file\n"
+  s << "# hallux plan plot: gnuplot "
+    << "this_file\n"
     << "set terminal pngcairo size 1400,1000 font ',10'\n"
     << "set output '" << png << "'\n"
     << "set datafile separator ','\n"

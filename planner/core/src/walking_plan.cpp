@@ -81,14 +81,14 @@ void WalkingPlan::rebuild() {
   seams_.resize(n + 1);
   for (const Phase& ph : phases_)
     if (ph.type != PhaseType::Swing && ph.step > 0)
-      seams_[ph.step] = IcpConnector(ph.t0, windows_[ph.step - 1].at(ph.t0), ph.t1, windows_[ph.step].at(ph.t1),
-                                     setup_.omega);
+      seams_[ph.step] =
+          IcpConnector(ph.t0, windows_[ph.step - 1].at(ph.t0), ph.t1, windows_[ph.step].at(ph.t1), setup_.omega);
 }
 
 int WalkingPlan::phase_index(double t) const {
   if (phases_.empty() || t < phases_.front().t0) return -1;
-  const auto it = std::upper_bound(phases_.begin(), phases_.end(), t,
-                                   [](double v, const Phase& p) { return v < p.t0; });
+  const auto it =
+      std::upper_bound(phases_.begin(), phases_.end(), t, [](double v, const Phase& p) { return v < p.t0; });
   const int i = static_cast<int>(it - phases_.begin()) - 1;
   return t < phases_[i].t1 ? i : static_cast<int>(phases_.size());
 }
@@ -121,9 +121,12 @@ PlanSample WalkingPlan::sample(double t) const {
   const Phase& ph = phases_[i];
   out.phase = &ph;
   out.step = ph.step;
-  if (connector_.covers(t)) out.icp = connector_.at(t);
-  else if (seams_[ph.step].covers(t)) out.icp = seams_[ph.step].at(t);
-  else out.icp = windows_[ph.step].at(t);
+  if (connector_.covers(t))
+    out.icp = connector_.at(t);
+  else if (seams_[ph.step].covers(t))
+    out.icp = seams_[ph.step].at(t);
+  else
+    out.icp = windows_[ph.step].at(t);
   const auto& feet = feet_before_[ph.step];
   out.feet[0] = feet[0];
   out.feet[1] = feet[1];

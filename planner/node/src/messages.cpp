@@ -58,8 +58,8 @@ footstep_plan_t to_message(const std::vector<Footstep>& steps, bool replace, int
 
 std::string check_footstep_plan(const footstep_plan_t& m) {
   if (m.num_steps != static_cast<int32_t>(m.steps.size()) || m.num_steps <= 0)
-    return "FOOTSTEP_PLAN with num_steps = " + std::to_string(m.num_steps) + " and " +
-           std::to_string(m.steps.size()) + " steps (needs at least one)";
+    return "FOOTSTEP_PLAN with num_steps = " + std::to_string(m.num_steps) + " and " + std::to_string(m.steps.size()) +
+           " steps (needs at least one)";
   for (size_t i = 0; i < m.steps.size(); ++i) {
     const footstep_t& s = m.steps[i];
     const std::string which = "FOOTSTEP_PLAN step " + std::to_string(i) + ": ";

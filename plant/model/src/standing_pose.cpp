@@ -26,9 +26,9 @@ Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R) {
 struct Problem {
   const RobotModel& model;
   const StandingPoseOptions& options;
-  std::vector<int> free_joints;     // leg chains
+  std::vector<int> free_joints;  // leg chains
   Eigen::VectorXd q_nominal;
-  Eigen::Vector3d sole_offset[2];   // sole centre in foot frame
+  Eigen::Vector3d sole_offset[2];  // sole centre in foot frame
   int evaluations = 0;
 
   RobotPose pose(const double* x) const {
@@ -145,9 +145,8 @@ StandingPoseResult solve_standing_pose(const RobotModel& model, const StandingPo
   result.evaluations = problem.evaluations;
   if (result.foot_error > 1e-6 || result.com_error > 1e-6) {
     std::ostringstream msg;
-    msg << model.source << ": no standing posture with root height " << options.root_height
-        << " m and stance width " << options.stance_width << " m (foot residual " << result.foot_error
-        << ", CoM residual " << result.com_error
+    msg << model.source << ": no standing posture with root height " << options.root_height << " m and stance width "
+        << options.stance_width << " m (foot residual " << result.foot_error << ", CoM residual " << result.com_error
         << "); choose a root height the legs can reach (--pelvis-height) or a narrower stance (--stance-width)";
     throw ModelError(msg.str());
   }

@@ -5,8 +5,7 @@
 
 namespace hallux::model {
 
-Eigen::VectorXd static_standing_torques(const RobotModel& model, const RobotPose& pose,
-                                        double gravity) {
+Eigen::VectorXd static_standing_torques(const RobotModel& model, const RobotPose& pose, double gravity) {
   const auto X = forward_kinematics(model, pose.base, pose.q);
   const Eigen::Vector3d com = centre_of_mass(model, X);
   const double weight = model.total_mass() * gravity;

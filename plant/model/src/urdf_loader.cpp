@@ -13,9 +13,8 @@ namespace {
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  T.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   return T;
 }
@@ -32,8 +31,8 @@ Inertial to_inertial(const urdf::InertialSharedPtr& in) {
   return out;
 }
 
-Geometry to_geometry(const std::string& name, const urdf::Pose& origin,
-                     const urdf::GeometrySharedPtr& g, const std::string& where) {
+Geometry to_geometry(const std::string& name, const urdf::Pose& origin, const urdf::GeometrySharedPtr& g,
+                     const std::string& where) {
   Geometry out;
   out.name = name;
   out.origin = to_isometry(origin);
@@ -77,8 +76,7 @@ void merge_inertial(Inertial& parent, const Inertial& child, const Eigen::Isomet
     return mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   };
   parent.inertia = parent.inertia + shift(parent.mass, parent.com - c) +
-                   T.linear() * child.inertia * T.linear().transpose() +
-                   shift(child.mass, c_child - c);
+                   T.linear() * child.inertia * T.linear().transpose() + shift(child.mass, c_child - c);
   parent.com = c;
   parent.mass = m;
 }
@@ -128,8 +126,7 @@ struct Builder {
       if (uj.type == urdf::Joint::REVOLUTE && uj.limits) {
         j.lower = uj.limits->lower;
         j.upper = uj.limits->upper;
-        if (j.lower > j.upper)
-          throw ModelError(source + ": joint '" + uj.name + "' has lower limit > upper limit");
+        if (j.lower > j.upper) throw ModelError(source + ": joint '" + uj.name + "' has lower limit > upper limit");
       } else {
         j.lower = -1e10;
         j.upper = 1e10;
@@ -150,9 +147,7 @@ struct Builder {
   }
 };
 
-bool starts_with(const std::string& s, const std::string& prefix) {
-  return s.compare(0, prefix.size(), prefix) == 0;
-}
+bool starts_with(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
 
 // Sole contacts are the sphere collisions named sole_contact_*.  A link with
 // sole contacts whose parent link also has them is a toe link.
@@ -170,10 +165,13 @@ void find_feet(RobotModel& model) {
     const int foot_link = is_toe ? model.joints[pj].parent_link : static_cast<int>(i);
     const std::string& foot_name = model.links[foot_link].name;
     int side;
-    if (starts_with(foot_name, "l_") || starts_with(foot_name, "left")) side = 0;
-    else if (starts_with(foot_name, "r_") || starts_with(foot_name, "right")) side = 1;
-    else throw ModelError(model.source + ": foot link '" + foot_name +
-                          "' has sole contacts but its name does not start with l_/r_ or left/right");
+    if (starts_with(foot_name, "l_") || starts_with(foot_name, "left"))
+      side = 0;
+    else if (starts_with(foot_name, "r_") || starts_with(foot_name, "right"))
+      side = 1;
+    else
+      throw ModelError(model.source + ": foot link '" + foot_name +
+                       "' has sole contacts but its name does not start with l_/r_ or left/right");
     if (is_toe) {
       model.toe_link[side] = static_cast<int>(i);
       model.toe_joint[side] = pj;
@@ -206,7 +204,8 @@ void find_feet(RobotModel& model) {
 RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
   if (!urdf)
-    throw ModelError(source_name + ": not a valid URDF (urdfdom could not parse it; its message is above). "
+    throw ModelError(source_name +
+                     ": not a valid URDF (urdfdom could not parse it; its message is above). "
                      "Check the XML against the URDF spec.");
   const urdf::LinkConstSharedPtr root = urdf->getRoot();
   if (!root) throw ModelError(source_name + ": URDF has no root link");

@@ -16,8 +16,8 @@ CommandChecker::CommandChecker(const model::RobotModel& model, const TorqueLimit
 std::string CommandChecker::check(const joint_command_t& cmd) const {
   const size_t n = actuated_names_.size();
   if (cmd.num_joints != static_cast<int>(n))
-    return "JOINT_COMMAND from '" + cmd.source + "' names " + std::to_string(cmd.num_joints) +
-           " joints; the model '" + model_.name + "' has " + std::to_string(n) +
+    return "JOINT_COMMAND from '" + cmd.source + "' names " + std::to_string(cmd.num_joints) + " joints; the model '" +
+           model_.name + "' has " + std::to_string(n) +
            " actuated joints: send one entry per actuated joint (toe springs excluded)";
   std::set<std::string> seen;
   for (int i = 0; i < cmd.num_joints; ++i) {
@@ -29,15 +29,13 @@ std::string CommandChecker::check(const joint_command_t& cmd) const {
     if (model_.joints[j].is_toe)
       return "JOINT_COMMAND from '" + cmd.source + "' drives toe joint '" + name +
              "', which is a passive spring: leave it out";
-    if (!seen.insert(name).second)
-      return "JOINT_COMMAND from '" + cmd.source + "' names joint '" + name + "' twice";
+    if (!seen.insert(name).second) return "JOINT_COMMAND from '" + cmd.source + "' names joint '" + name + "' twice";
     const double values[5] = {cmd.tau[i], cmd.q_des[i], cmd.qd_des[i], cmd.kp[i], cmd.kd[i]};
     const char* fields[5] = {"tau", "q_des", "qd_des", "kp", "kd"};
     for (int k = 0; k < 5; ++k)
       if (!std::isfinite(values[k]))
-        return "JOINT_COMMAND from '" + cmd.source + "' has " + fields[k] + " = " +
-               std::to_string(values[k]) + " for joint '" + name +
-               "': every value must be finite (check the controller's QP status)";
+        return "JOINT_COMMAND from '" + cmd.source + "' has " + fields[k] + " = " + std::to_string(values[k]) +
+               " for joint '" + name + "': every value must be finite (check the controller's QP status)";
     if (cmd.kp[i] < 0 || cmd.kd[i] < 0)
       return "JOINT_COMMAND from '" + cmd.source + "' has a negative gain for joint '" + name + "'";
     if (cmd.kp[i] > kMaxKp || cmd.kd[i] > kMaxKd)

@@ -17,9 +17,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string seconds_text(double s) {
   char buf[32];
@@ -215,8 +213,8 @@ bool PlantNode::step_with_command() {
     plant_.step(tau);
   } catch (const std::exception& e) {
     publish_status(status_t::FATAL, "integrator",
-                   std::string("integration failed at t=") + std::to_string(plant_.time()) + " s: " +
-                       e.what() + " (lower --integrator-step or the command's gains)");
+                   std::string("integration failed at t=") + std::to_string(plant_.time()) + " s: " + e.what() +
+                       " (lower --integrator-step or the command's gains)");
     return false;
   }
   // The support of the plan for the tick just stepped (lockstep with a planner: exactly plan k).
@@ -363,8 +361,7 @@ RunEnd PlantNode::run_realtime() {
       last_command_tick = command_.tick;
       last_command_wall = Clock::now();
     } else if (seconds_since(last_command_wall) > options_.peer_timeout) {
-      publish_status(status_t::FATAL, "peer_silent",
-                     "no new JOINT_COMMAND for " + seconds_text(options_.peer_timeout));
+      publish_status(status_t::FATAL, "peer_silent", "no new JOINT_COMMAND for " + seconds_text(options_.peer_timeout));
       return RunEnd::PeerSilent;
     }
     if (!paused_ && !step_with_command()) return RunEnd::Error;

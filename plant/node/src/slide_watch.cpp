@@ -23,7 +23,8 @@ Eigen::Vector2d SlideWatch::point_xy(const Plant& plant, int contact) const {
 
 std::string SlideWatch::update(const Plant& plant, int support) {
   if (limit_ <= 0) return "";
-  const bool in_support[2] = {support == 0 || support == 1 || support == 3, support == 0 || support == 2 || support == 3};
+  const bool in_support[2] = {support == 0 || support == 1 || support == 3,
+                              support == 0 || support == 2 || support == 3};
   if (!in_support[0] && !in_support[1]) {
     for (Foot& f : feet_) f.anchored = false;
     return "";
@@ -52,8 +53,9 @@ std::string SlideWatch::update(const Plant& plant, int support) {
     max_slide_ = std::max(max_slide_, slide);
     if (slide > limit_) {
       char line[200];
-      std::snprintf(line, sizeof line, "foot slid %.3f m at t=%.3f s (%s foot, in support since t=%.3f s; limit %.3f m)",
-                    slide, plant.time(), side == 0 ? "left" : "right", f.since, limit_);
+      std::snprintf(line, sizeof line,
+                    "foot slid %.3f m at t=%.3f s (%s foot, in support since t=%.3f s; limit %.3f m)", slide,
+                    plant.time(), side == 0 ? "left" : "right", f.since, limit_);
       return line;
     }
   }

@@ -165,7 +165,7 @@ void Plant::add_toe_column(ToeJoint& toe, double slope) {
     if (!(normal > 0.0)) continue;
     const SimTK::Vec3 r = cf.getContactPoint() - X.p();
     const SimTK::Vec3 v = V[1] + V[0] % r;  // slip: the ground is still
-    const SimTK::Vec3 je = axis % r;         // contact velocity per unit toe rate
+    const SimTK::Vec3 je = axis % r;        // contact velocity per unit toe rate
     const double vx = v[0], vy = v[1], slip = std::sqrt(vx * vx + vy * vy);
     if (slip < 1e-9) continue;  // the friction law is flat (zero slope) at rest
     double mu = 0.0, dmu = 0.0;
@@ -173,8 +173,8 @@ void Plant::add_toe_column(ToeJoint& toe, double slope) {
     const double along = normal * std::max(0.0, dmu), across = normal * mu / slip;
     const double tx = vx / slip, ty = vy / slip, jt = tx * je[0] + ty * je[1];
     // D je = along (t t^T) je + across (I - t t^T) je, tangential only
-    const SimTK::Vec3 f(along * jt * tx + across * (je[0] - jt * tx),
-                        along * jt * ty + across * (je[1] - jt * ty), 0.0);
+    const SimTK::Vec3 f(along * jt * tx + across * (je[0] - jt * tx), along * jt * ty + across * (je[1] - jt * ty),
+                        0.0);
     body_force_[toe.body] += SimTK::SpatialVec(r % f, f);
     touching = true;
   }

@@ -17,8 +17,8 @@ void JointForces::bind(const SimTK::State& s) {
   }
 }
 
-void JointForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
-                            SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
+void JointForces::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                            SimTK::Vector& mobility_forces) const {
   if (q_index_.size() != joints_.size()) throw std::logic_error("JointForces: bind() was not called");
   if (joints_.empty()) return;
   const SimTK::Vector& q = matter_->getQ(s);  // the matter subsystem's own q, u numbering

@@ -108,9 +108,9 @@ void Plant::reset(const RobotPose& pose, const Eigen::VectorXd& qd) {
                                 " joint angles, the model has " + std::to_string(model().num_joints()));
   SimTK::State s = default_state_;
   const Eigen::Quaterniond qb(pose.base.linear());
-  robot_.body(0).setQToFitTransform(
-      s, SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
-                          to_vec3(pose.base.translation())));
+  robot_.body(0).setQToFitTransform(s,
+                                    SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
+                                                     to_vec3(pose.base.translation())));
   for (int j = 0; j < model().num_joints(); ++j) robot_.joint_body(j).setOneQ(s, 0, pose.q[j]);
   s.updU() = 0;
   for (int j = 0; j < model().num_joints(); ++j) robot_.joint_body(j).setOneU(s, 0, qd[j]);
@@ -165,8 +165,8 @@ void Plant::substep(double h, double t_end, bool refresh_implicit) {
   sys.realize(s, SimTK::Stage::Acceleration);
   SimTK::Vector du = h * s.getUDot();
   implicit_damping_correction(h, du, refresh_implicit);
-  s.updU() += du;                        // invalidates Velocity; Position at q0 stays valid
-  sys.multiplyByN(s, s.getU(), qdot_);   // N(q0) u1
+  s.updU() += du;                       // invalidates Velocity; Position at q0 stays valid
+  sys.multiplyByN(s, s.getU(), qdot_);  // N(q0) u1
   s.updQ() += h * qdot_;
   s.setTime(t_end);
   sys.realize(s, SimTK::Stage::Position);
@@ -196,8 +196,8 @@ void Plant::step(const Eigen::VectorXd& tau) {
     // Semi-explicit Euler cannot fail softly; a blow-up (gains too high for
     // the step) shows as non-finite state, reported as the integrator did.
     if (!SimTK::isFinite(state_.getY().normRMS()))
-      throw std::runtime_error("Plant::step: the state became non-finite at t=" + std::to_string(time()) +
-                               " s (step " + std::to_string(h) + " s)");
+      throw std::runtime_error("Plant::step: the state became non-finite at t=" + std::to_string(time()) + " s (step " +
+                               std::to_string(h) + " s)");
   } catch (...) {
     state_.updY() = y_before;
     state_.setTime(time_before);

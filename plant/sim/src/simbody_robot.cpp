@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "joint_forces.hpp"
 #include "hallux/plant/sphere_ground_contact.hpp"
+#include "joint_forces.hpp"
 
 namespace hallux::plant {
 namespace {
@@ -29,8 +29,7 @@ SimTK::MassProperties to_mass_properties(const model::Inertial& in) {
 }
 
 SimTK::ContactMaterial to_material(const ContactOptions& c) {
-  return SimTK::ContactMaterial(c.stiffness, c.dissipation, c.static_friction, c.dynamic_friction,
-                                c.viscous_friction);
+  return SimTK::ContactMaterial(c.stiffness, c.dissipation, c.static_friction, c.dynamic_friction, c.viscous_friction);
 }
 
 // Sliding friction above static friction is not physical and Simbody's
@@ -61,8 +60,8 @@ void SimbodyRobot::add_bodies() {
   const bool stribeck = options_.contact.friction == FrictionModel::Stribeck;
   // Ground: HalfSpace fills x > 0 of its frame; turn it so the solid is z < 0.
   if (stribeck)
-    matter_.Ground().updBody().addContactSurface(
-        Transform(Rotation(Pi / 2, YAxis)), ContactSurface(ContactGeometry::HalfSpace(), material));
+    matter_.Ground().updBody().addContactSurface(Transform(Rotation(Pi / 2, YAxis)),
+                                                 ContactSurface(ContactGeometry::HalfSpace(), material));
 
   const ContactCliqueId robot_clique = ContactSurface::createNewContactClique();
   bodies_.resize(model_.links.size());
@@ -92,9 +91,8 @@ void SimbodyRobot::add_bodies() {
     // A Pin turns about its frames' z axes; R carries z onto the URDF axis.
     const Rotation R(UnitVec3(to_vec3(j.axis)), ZAxis);
     first = contact_surfaces_.size();
-    bodies_[j.child_link] =
-        MobilizedBody::Pin(bodies_[j.parent_link], to_transform(j.origin) * Transform(R),
-                           make_body(j.child_link), Transform(R));
+    bodies_[j.child_link] = MobilizedBody::Pin(bodies_[j.parent_link], to_transform(j.origin) * Transform(R),
+                                               make_body(j.child_link), Transform(R));
     claim_surfaces(first, bodies_[j.child_link].getMobilizedBodyIndex());
   }
 }
@@ -139,8 +137,7 @@ SimTK::State SimbodyRobot::initial_state() {
   joint_forces_->bind(s);
   owner_by_index_.assign(tracker_.getNumSurfaces(), SurfaceOwner{});
   for (size_t i = 0; i < contact_surfaces_.size() && !sphere_contact_; ++i) {
-    const auto index =
-        tracker_.getContactSurfaceIndex(contact_surfaces_[i].first, contact_surfaces_[i].second);
+    const auto index = tracker_.getContactSurfaceIndex(contact_surfaces_[i].first, contact_surfaces_[i].second);
     owner_by_index_[index] = SurfaceOwner{spheres_[i].foot, spheres_[i].on_toe};
   }
   return s;

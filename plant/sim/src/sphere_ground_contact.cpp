@@ -111,9 +111,7 @@ void SphereGroundContact::update_anchors(const SimTK::State& s) {
   }
 }
 
-double SphereGroundContact::normal_damping(const SphereForce& f) const {
-  return 1.5 * options_.dissipation * f.hertz;
-}
+double SphereGroundContact::normal_damping(const SphereForce& f) const { return 1.5 * options_.dissipation * f.hertz; }
 
 double SphereGroundContact::friction_cap(int i, double normal) const {
   return (anchors_[i].sliding ? options_.dynamic_friction : options_.static_friction) * normal;
@@ -169,7 +167,8 @@ bool SphereGroundContact::add_contact_damping(const SimTK::State& s, SimTK::Mobi
     };
     add(2, normal_damping(f));
     const double tangential = std::sqrt(f.force[0] * f.force[0] + f.force[1] * f.force[1]);
-    if (tangential < friction_cap(i, f.force[2]) * (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
+    if (tangential < friction_cap(i, f.force[2]) *
+                         (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
       add(0, options_.tangential_damping);
       add(1, options_.tangential_damping);
     }

@@ -63,19 +63,31 @@ int run_add_toes(const std::vector<std::string>& args, std::ostream& out, std::o
         out << kUsage;
         return 0;
       }
-      if (i + 1 >= args.size()) throw UsageError{a.rfind("--", 0) == 0 ? a + " needs a value" : "unexpected argument \"" + a + "\""};
+      if (i + 1 >= args.size())
+        throw UsageError{a.rfind("--", 0) == 0 ? a + " needs a value" : "unexpected argument \"" + a + "\""};
       const std::string& v = args[++i];
-      if (a == "--in") in_path = v;
-      else if (a == "--out") out_path = v;
-      else if (a == "--foot") options.feet.push_back(v);
-      else if (a == "--toe-fraction") options.toe_fraction = parse_number(a, v);
-      else if (a == "--flexion-deg") options.flexion_deg = parse_number(a, v);
-      else if (a == "--extension-deg") options.extension_deg = parse_number(a, v);
-      else if (a == "--damping") options.damping = parse_number(a, v);
-      else if (a == "--robot-name") options.robot_name = v;
-      else if (a == "--effort") options.effort = parse_number(a, v);
-      else if (a == "--velocity") options.velocity = parse_number(a, v);
-      else throw UsageError{"unknown option \"" + a + "\""};
+      if (a == "--in")
+        in_path = v;
+      else if (a == "--out")
+        out_path = v;
+      else if (a == "--foot")
+        options.feet.push_back(v);
+      else if (a == "--toe-fraction")
+        options.toe_fraction = parse_number(a, v);
+      else if (a == "--flexion-deg")
+        options.flexion_deg = parse_number(a, v);
+      else if (a == "--extension-deg")
+        options.extension_deg = parse_number(a, v);
+      else if (a == "--damping")
+        options.damping = parse_number(a, v);
+      else if (a == "--robot-name")
+        options.robot_name = v;
+      else if (a == "--effort")
+        options.effort = parse_number(a, v);
+      else if (a == "--velocity")
+        options.velocity = parse_number(a, v);
+      else
+        throw UsageError{"unknown option \"" + a + "\""};
     }
     if (in_path.empty() || out_path.empty()) throw UsageError{"both --in and --out are required"};
     validate(options);
@@ -95,9 +107,8 @@ int run_add_toes(const std::vector<std::string>& args, std::ostream& out, std::o
       throw ToeError("cannot write output '" + out_path + "': check that its folder exists and is writable");
     }
     for (const FootReport& r : reports) {
-      out << r.foot << ": length " << r.foot_length << " m, split at x = " << r.split_x
-          << " m; " << r.toe.link << " " << r.toe_mass << " kg, heel " << r.heel_mass
-          << " kg (foot " << r.foot_mass << " kg); joint " << r.toe.joint;
+      out << r.foot << ": length " << r.foot_length << " m, split at x = " << r.split_x << " m; " << r.toe.link << " "
+          << r.toe_mass << " kg, heel " << r.heel_mass << " kg (foot " << r.foot_mass << " kg); joint " << r.toe.joint;
       if (r.toe_mass_scale < 1.0) {
         out << "; toe mass reduced to " << r.toe_mass_scale
             << " of the uniform share to keep the heel inertia physical";

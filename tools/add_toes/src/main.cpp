@@ -6,6 +6,5 @@
 #include "hallux/toes/cli.hpp"
 
 int main(int argc, char** argv) {
-  return hallux::toes::run_add_toes(std::vector<std::string>(argv + 1, argv + argc), std::cout,
-                                  std::cerr);
+  return hallux::toes::run_add_toes(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);
 }

@@ -1,11 +1,11 @@
 #include "hallux/toes/toe_split.hpp"
 
+#include <tinyxml2.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <string_view>
 #include <vector>
-#include <tinyxml2.h>
 
 #include "hallux/toes/mass_split.hpp"
 #include "urdf_xml.hpp"
@@ -55,9 +55,7 @@ bool has_suffix_no_case(const std::string& s, std::string_view suffix) {
   return true;
 }
 
-XMLElement* find_link(XMLElement& robot, const std::string& name) {
-  return xml::find_named_child(robot, "link", name);
-}
+XMLElement* find_link(XMLElement& robot, const std::string& name) { return xml::find_named_child(robot, "link", name); }
 
 bool is_contact_sphere(XMLElement& collision) {
   const char* name = collision.Attribute("name");
@@ -88,8 +86,7 @@ void write_box(XMLElement& el, const AlignedBox& box, const Eigen::Vector3d& fra
 // Cuts the box of `el` (foot frame) at split_x.  `el` keeps the part
 // x < split_x; the part beyond is returned as a new element in the toe frame,
 // or nullptr if there is none.  A box wholly beyond the cut moves to the toe.
-XMLElement* cut_box(XMLElement& el, double split_x, const Eigen::Vector3d& joint,
-                   const std::string& what) {
+XMLElement* cut_box(XMLElement& el, double split_x, const Eigen::Vector3d& joint, const std::string& what) {
   const AlignedBox box = read_box(el, what);
   if (box.max.x() <= split_x) return nullptr;
   auto* front = el.DeepClone(el.GetDocument())->ToElement();
@@ -111,9 +108,7 @@ XMLElement* new_sphere(XMLDocument& doc, const Eigen::Vector3d& centre, const ch
   XMLElement* origin = collision->InsertNewChildElement("origin");
   origin->SetAttribute("xyz", format_vector(centre).c_str());
   origin->SetAttribute("rpy", "0 0 0");
-  collision->InsertNewChildElement("geometry")
-      ->InsertNewChildElement("sphere")
-      ->SetAttribute("radius", radius);
+  collision->InsertNewChildElement("geometry")->InsertNewChildElement("sphere")->SetAttribute("radius", radius);
   return collision;
 }
 
@@ -122,17 +117,15 @@ XMLElement* new_sphere(XMLDocument& doc, const Eigen::Vector3d& centre, const ch
 // sole end it sits at, so both parts have a full set of corners.  Spheres are
 // then numbered per link, rear ones first (the flat model's order).
 void split_contacts(XMLElement& foot, XMLElement& toe, const AlignedBox& sole, double split_x,
-                   const Eigen::Vector3d& joint, const std::string& what) {
+                    const Eigen::Vector3d& joint, const std::string& what) {
   XMLDocument& doc = *foot.GetDocument();
   std::vector<XMLElement*> heel_spheres, toe_spheres;
-  for (XMLElement* c = foot.FirstChildElement("collision"); c != nullptr;
-       c = c->NextSiblingElement("collision")) {
+  for (XMLElement* c = foot.FirstChildElement("collision"); c != nullptr; c = c->NextSiblingElement("collision")) {
     if (!is_contact_sphere(*c)) continue;
     const double x = xml::read_origin(*c, what + " " + c->Attribute("name")).xyz.x();
     (x <= split_x ? heel_spheres : toe_spheres).push_back(c);
   }
-  XMLElement* last_heel = heel_spheres.empty() ? xml::find_named_child(foot, "collision", "sole")
-                                               : heel_spheres.back();
+  XMLElement* last_heel = heel_spheres.empty() ? xml::find_named_child(foot, "collision", "sole") : heel_spheres.back();
   std::vector<XMLElement*> heel_new;
   for (XMLElement* s : heel_spheres) {
     Eigen::Vector3d c = xml::read_origin(*s, what).xyz;
@@ -146,8 +139,7 @@ void split_contacts(XMLElement& foot, XMLElement& toe, const AlignedBox& sole, d
   for (XMLElement* s : toe_spheres) {
     Eigen::Vector3d c = xml::read_origin(*s, what).xyz;
     c.x() = split_x + (sole.max.x() - c.x());
-    toe_final.push_back(
-        new_sphere(doc, c - joint, xml::geometry_shape(*s, "sphere")->Attribute("radius")));
+    toe_final.push_back(new_sphere(doc, c - joint, xml::geometry_shape(*s, "sphere")->Attribute("radius")));
   }
   for (XMLElement* s : toe_spheres) {
     auto* moved = s->DeepClone(&doc)->ToElement();
@@ -168,8 +160,9 @@ RigidInertia read_inertial(XMLElement& link, const std::string& what) {
   XMLElement* mass = inertial ? inertial->FirstChildElement("mass") : nullptr;
   XMLElement* inertia = inertial ? inertial->FirstChildElement("inertia") : nullptr;
   if (mass == nullptr || inertia == nullptr) {
-    throw ToeError(what + " has no <inertial> with <mass> and <inertia>; the toe's share "
-                          "of the mass cannot be computed without them");
+    throw ToeError(what +
+                   " has no <inertial> with <mass> and <inertia>; the toe's share "
+                   "of the mass cannot be computed without them");
   }
   RigidInertia r;
   r.mass = xml::number_attribute(*mass, "value", what + " mass");
@@ -177,8 +170,7 @@ RigidInertia read_inertial(XMLElement& link, const std::string& what) {
   r.com = origin.xyz;
   const auto get = [&](const char* n) { return xml::number_attribute(*inertia, n, what + " inertia"); };
   Eigen::Matrix3d local;
-  local << get("ixx"), get("ixy"), get("ixz"), get("ixy"), get("iyy"), get("iyz"), get("ixz"),
-      get("iyz"), get("izz");
+  local << get("ixx"), get("ixy"), get("ixz"), get("ixy"), get("iyy"), get("iyz"), get("ixz"), get("iyz"), get("izz");
   const Eigen::Matrix3d rot = xml::rotation_from_rpy(origin.rpy);
   r.inertia = rot * local * rot.transpose();  // into the link frame's axes
   return r;
@@ -218,7 +210,7 @@ XMLElement* parent_joint_of(XMLElement& robot, const std::string& link) {
 }
 
 XMLElement* new_toe_joint(XMLDocument& doc, const std::string& foot, const ToeNames& names,
-                        const Eigen::Vector3d& joint, const ToeOptions& o) {
+                          const Eigen::Vector3d& joint, const ToeOptions& o) {
   XMLElement* j = doc.NewElement("joint");
   j->SetAttribute("name", names.joint.c_str());
   j->SetAttribute("type", "revolute");
@@ -244,7 +236,8 @@ FootReport split_foot(XMLElement& robot, const std::string& foot_name, const Toe
   XMLDocument& doc = *robot.GetDocument();
   XMLElement* foot = find_link(robot, foot_name);
   if (foot == nullptr) {
-    throw ToeError("foot link '" + foot_name + "' not found; pass --foot with the name of a "
+    throw ToeError("foot link '" + foot_name +
+                   "' not found; pass --foot with the name of a "
                    "<link> of the model (or omit --foot to use every link with a sole box)");
   }
   const std::string what = "link '" + foot_name + "'";
@@ -253,14 +246,15 @@ FootReport split_foot(XMLElement& robot, const std::string& foot_name, const Toe
   report.toe = toe_names_for(foot_name);
   if (find_link(robot, report.toe.link) != nullptr ||
       xml::find_named_child(robot, "joint", report.toe.joint) != nullptr) {
-    throw ToeError(what + ": the model already has a link '" + report.toe.link + "' or joint '" +
-                   report.toe.joint + "'; does it already have toes? Use the flat-foot model as --in");
+    throw ToeError(what + ": the model already has a link '" + report.toe.link + "' or joint '" + report.toe.joint +
+                   "'; does it already have toes? Use the flat-foot model as --in");
   }
   XMLElement* sole = xml::find_named_child(*foot, "collision", "sole");
   if (sole == nullptr || xml::geometry_shape(*sole, "box") == nullptr) {
-    throw ToeError(what + " has no <collision name=\"sole\"> with a <box>; the tool needs the "
-                          "foot's sole box (foot frame, x forward, z up, bottom face = sole) "
-                          "to know where to cut: add one or pick another --foot");
+    throw ToeError(what +
+                   " has no <collision name=\"sole\"> with a <box>; the tool needs the "
+                   "foot's sole box (foot frame, x forward, z up, bottom face = sole) "
+                   "to know where to cut: add one or pick another --foot");
   }
   const AlignedBox sole_box = read_box(*sole, what + " sole collision");
   const double length = sole_box.size().x();
@@ -294,10 +288,10 @@ FootReport split_foot(XMLElement& robot, const std::string& foot_name, const Toe
   split_contacts(*foot, *toe, sole_box, split_x, joint, what);
 
   robot.InsertAfterChild(foot, toe);
-  robot.InsertAfterChild(foot, doc.NewComment((" " + report.toe.link + ": front " +
-                                               format_number(100.0 * o.toe_fraction) + " % of " +
-                                               foot_name + ", added by hallux-add-toes ")
-                                                  .c_str()));
+  robot.InsertAfterChild(
+      foot, doc.NewComment((" " + report.toe.link + ": front " + format_number(100.0 * o.toe_fraction) + " % of " +
+                            foot_name + ", added by hallux-add-toes ")
+                               .c_str()));
   XMLElement* after = parent_joint_of(robot, foot_name);
   if (after == nullptr) after = robot.LastChildElement();
   robot.InsertAfterChild(after, new_toe_joint(doc, foot_name, report.toe, joint, o));
@@ -333,8 +327,8 @@ ToeNames toe_names_for(const std::string& foot) {
 
 void validate(const ToeOptions& o) {
   if (!(o.toe_fraction > 0.0 && o.toe_fraction < 1.0)) {
-    throw ToeError("--toe-fraction must be between 0 and 1 (exclusive), got " +
-                   format_number(o.toe_fraction) + "; the paper's value is 0.25");
+    throw ToeError("--toe-fraction must be between 0 and 1 (exclusive), got " + format_number(o.toe_fraction) +
+                   "; the paper's value is 0.25");
   }
   const auto angle = [](double v, const char* option) {
     if (!(v >= 0.0 && v <= 180.0)) {
@@ -370,8 +364,9 @@ std::vector<FootReport> add_toes(XMLDocument& doc, const ToeOptions& options) {
   XMLElement& robot = robot_of(doc);
   std::vector<std::string> feet = options.feet.empty() ? links_with_sole_box(doc) : options.feet;
   if (feet.empty()) {
-    throw ToeError("no link has a <collision name=\"sole\"> box, so there is no foot to split; "
-                   "add sole boxes or name the feet with --foot");
+    throw ToeError(
+        "no link has a <collision name=\"sole\"> box, so there is no foot to split; "
+        "add sole boxes or name the feet with --foot");
   }
   std::vector<FootReport> reports;
   for (const std::string& foot : feet) reports.push_back(split_foot(robot, foot, options));
@@ -388,8 +383,7 @@ std::string print_urdf(const XMLDocument& doc) {
   return printer.CStr();
 }
 
-std::string add_toes_to_file(const std::string& in_path, const ToeOptions& options,
-                          std::vector<FootReport>* reports) {
+std::string add_toes_to_file(const std::string& in_path, const ToeOptions& options, std::vector<FootReport>* reports) {
   XMLDocument doc;
   const tinyxml2::XMLError err = doc.LoadFile(in_path.c_str());
   if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED) {

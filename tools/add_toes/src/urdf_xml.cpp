@@ -41,8 +41,7 @@ double number_attribute(const tinyxml2::XMLElement& el, const char* name, const 
 }
 
 Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
@@ -67,10 +66,8 @@ void write_origin_xyz(tinyxml2::XMLElement& el, const Eigen::Vector3d& xyz) {
   origin->SetAttribute("xyz", format_vector(xyz).c_str());
 }
 
-tinyxml2::XMLElement* find_named_child(tinyxml2::XMLElement& parent, const char* tag,
-                                     const std::string& name) {
-  for (tinyxml2::XMLElement* c = parent.FirstChildElement(tag); c != nullptr;
-       c = c->NextSiblingElement(tag)) {
+tinyxml2::XMLElement* find_named_child(tinyxml2::XMLElement& parent, const char* tag, const std::string& name) {
+  for (tinyxml2::XMLElement* c = parent.FirstChildElement(tag); c != nullptr; c = c->NextSiblingElement(tag)) {
     const char* n = c->Attribute("name");
     if (n != nullptr && name == n) return c;
   }

@@ -1,9 +1,9 @@
 // Small URDF/XML helpers shared by the toe split (internal to the library).
 #pragma once
 
+#include <tinyxml2.h>
 #include <Eigen/Core>
 #include <string>
-#include <tinyxml2.h>
 
 namespace hallux::toes::xml {
 
@@ -29,8 +29,7 @@ Origin read_origin(const tinyxml2::XMLElement& el, const std::string& what);
 // Sets the <origin> child's xyz (creating it, rpy "0 0 0", if absent).
 void write_origin_xyz(tinyxml2::XMLElement& el, const Eigen::Vector3d& xyz);
 
-tinyxml2::XMLElement* find_named_child(tinyxml2::XMLElement& parent, const char* tag,
-                                     const std::string& name);
+tinyxml2::XMLElement* find_named_child(tinyxml2::XMLElement& parent, const char* tag, const std::string& name);
 // The <geometry><shape> grandchild of `el`, or nullptr.
 tinyxml2::XMLElement* geometry_shape(tinyxml2::XMLElement& el, const char* shape);
 

@@ -15,8 +15,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -228,15 +228,17 @@ bool measure(const std::string& self, const Options& o, int listeners, Figures& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"hallux-bench-bus: the round trip of one lockstep exchange on the LCM bus, between two\n"
-               "processes, with messages of the walk's sizes (ROBOT_STATE out, JOINT_COMMAND back), alone\n"
-               "and with passive subscribers of every channel (like the planner and the logger). A lockstep\n"
-               "tick holds at least one round trip, so 1 / round trip bounds the three-process walk's\n"
-               "ticks per second before any computation. Runs in a private network namespace\n"
-               "(tools/hallux-netns) unless --host-bus. Prints figures, asserts nothing."};
+  CLI::App app{
+      "hallux-bench-bus: the round trip of one lockstep exchange on the LCM bus, between two\n"
+      "processes, with messages of the walk's sizes (ROBOT_STATE out, JOINT_COMMAND back), alone\n"
+      "and with passive subscribers of every channel (like the planner and the logger). A lockstep\n"
+      "tick holds at least one round trip, so 1 / round trip bounds the three-process walk's\n"
+      "ticks per second before any computation. Runs in a private network namespace\n"
+      "(tools/hallux-netns) unless --host-bus. Prints figures, asserts nothing."};
   Options o;
-  app.add_option("--rounds", o.rounds, "timed round trips per configuration")->capture_default_str()->check(
-      CLI::Range(10, 10000000));
+  app.add_option("--rounds", o.rounds, "timed round trips per configuration")
+      ->capture_default_str()
+      ->check(CLI::Range(10, 10000000));
   app.add_option("--listeners", o.listeners, "passive subscribers in the second configuration")
       ->capture_default_str()
       ->check(CLI::Range(0, 16));
@@ -279,11 +281,11 @@ int main(int argc, char** argv) {
   for (int listeners : configurations) {
     Figures f;
     if (!measure(self, o, listeners, f)) return 1;
-    std::printf("  2 processes + %d listeners: round trip median %.0f us [p10 %.0f, p90 %.0f], publish call %.0f us"
-                "%s; the bus alone bounds a lockstep 1 kHz walk at %.0f ticks/s, %.1fx real time\n",
-                listeners, f.median, f.p10, f.p90, f.publish_median,
-                f.lost > 0 ? (", " + std::to_string(f.lost) + " pings lost").c_str() : "", 1e6 / f.median,
-                1e3 / f.median);
+    std::printf(
+        "  2 processes + %d listeners: round trip median %.0f us [p10 %.0f, p90 %.0f], publish call %.0f us"
+        "%s; the bus alone bounds a lockstep 1 kHz walk at %.0f ticks/s, %.1fx real time\n",
+        listeners, f.median, f.p10, f.p90, f.publish_median,
+        f.lost > 0 ? (", " + std::to_string(f.lost) + " pings lost").c_str() : "", 1e6 / f.median, 1e3 / f.median);
   }
   return 0;
 }

@@ -13,9 +13,10 @@
 namespace ft = hallux::fit_toe;
 
 int main(int argc, char** argv) {
-  CLI::App app{"hallux-bench-fit: one hallux-fit-toe fit (same defaults) timed end to end: wall time,\n"
-               "walks, seconds per walk.  GRF files as hallux-fit-toe takes them; none: the built-in reference.",
-               "hallux-bench-fit"};
+  CLI::App app{
+      "hallux-bench-fit: one hallux-fit-toe fit (same defaults) timed end to end: wall time,\n"
+      "walks, seconds per walk.  GRF files as hallux-fit-toe takes them; none: the built-in reference.",
+      "hallux-bench-fit"};
   std::vector<std::string> files;
   ft::FitOptions fo;
   int steps = 3, jobs = 0;
@@ -37,11 +38,12 @@ int main(int argc, char** argv) {
     w.gait.steps = steps;
     ft::Evaluator ev(ft::make_simulation_setup(w, 0, {}), human.profile, {}, jobs);
     const ft::FitResult r = ft::fit_toe_spring(ev, fo, &std::cout);
-    std::printf("\none fit: %.1f s wall (%.1f min) on %u cores, %d walks at once: %d walks, %.1f s wall per walk, "
-                "%zu iterations; k %.1f -> %.1f N m/rad, cost %.4g -> %.4g\n",
-                r.wall_s, r.wall_s / 60, std::thread::hardware_concurrency(), ev.jobs(), r.simulations,
-                r.simulations ? r.wall_s * ev.jobs() / r.simulations : 0.0, r.iterations.size(), r.start.stiffness,
-                r.fitted.stiffness, r.at_start.cost, r.at_fitted.cost);
+    std::printf(
+        "\none fit: %.1f s wall (%.1f min) on %u cores, %d walks at once: %d walks, %.1f s wall per walk, "
+        "%zu iterations; k %.1f -> %.1f N m/rad, cost %.4g -> %.4g\n",
+        r.wall_s, r.wall_s / 60, std::thread::hardware_concurrency(), ev.jobs(), r.simulations,
+        r.simulations ? r.wall_s * ev.jobs() / r.simulations : 0.0, r.iterations.size(), r.start.stiffness,
+        r.fitted.stiffness, r.at_start.cost, r.at_fitted.cost);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-bench-fit: %s\n", e.what());
     return 1;

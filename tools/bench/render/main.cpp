@@ -52,13 +52,18 @@ int main(int argc, char** argv) {
       }
       return static_cast<int>(n);
     };
-    if (a == "--help" || a == "-h") { usage(); return 0; }
-    else if (a == "--model") urdf = next();
+    if (a == "--help" || a == "-h") {
+      usage();
+      return 0;
+    } else if (a == "--model")
+      urdf = next();
     else if (a == "--frames")
       frames = whole(1, 1000000);
     else if (a == "--png-level")
       level = whole(0, 9);
-    else if (a == "--out") { out = next(); own_out = false;
+    else if (a == "--out") {
+      out = next();
+      own_out = false;
     } else {
       std::cerr << "unknown option " << a << "; see --help\n";
       return 1;

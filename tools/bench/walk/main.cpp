@@ -75,10 +75,22 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
       << "\nclosing_step = " << (g.closing_step ? "true" : "false") << '\n';
   }
   std::vector<std::string> args = {std::string(HALLUX_SOURCE_DIR) + "/tools/hallux",
-                                   "--bin", bin, "--model", o.model, "--duration", std::to_string(duration),
-                                   "--log-dir", dir.string(), "--log-name", "run.lcmlog",
-                                   "--plant-args", plant_args.str(), "--controller-args", "--controller-config " + controller_path,
-                                   "--planner-args", "--config " + gait_path};
+                                   "--bin",
+                                   bin,
+                                   "--model",
+                                   o.model,
+                                   "--duration",
+                                   std::to_string(duration),
+                                   "--log-dir",
+                                   dir.string(),
+                                   "--log-name",
+                                   "run.lcmlog",
+                                   "--plant-args",
+                                   plant_args.str(),
+                                   "--controller-args",
+                                   "--controller-config " + controller_path,
+                                   "--planner-args",
+                                   "--config " + gait_path};
   if (!log) args.push_back("--no-log");
   for (const char* p : {"plant", "planner", "controller"}) args.push_back(p);
 
@@ -113,8 +125,10 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
   std::stringstream text;
   text << in.rdbuf();
   const std::string output = text.str();
-  // hallux-plant's end line: "<end> at t=T s after W s wall (Rx real time; integrating I s, states S s, publishing P s)"
-  const std::regex end_line(R"(hallux-plant: (\w[\w ]*) at t=([0-9.]+) s after ([0-9.]+) s wall \(([0-9.]+)x real time; integrating ([0-9.]+) s, states ([0-9.]+) s, publishing ([0-9.]+) s\))");
+  // hallux-plant's end line: "<end> at t=T s after W s wall (Rx real time; integrating I s, states S s, publishing P
+  // s)"
+  const std::regex end_line(
+      R"(hallux-plant: (\w[\w ]*) at t=([0-9.]+) s after ([0-9.]+) s wall \(([0-9.]+)x real time; integrating ([0-9.]+) s, states ([0-9.]+) s, publishing ([0-9.]+) s\))");
   std::smatch m;
   std::printf("three processes (udpm in a private namespace, lockstep%s): exit %d\n", log ? ", lcm-logger" : "", rc);
   if (!std::regex_search(output, m, end_line)) {
@@ -127,16 +141,18 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
   const double planner = cpu.cpu_since_mark("hallux-planner"), controller = cpu.cpu_since_mark("hallux-controller");
   const double logger = cpu.cpu_since_mark("lcm-logger");
   const double w = wall > 0 ? 100.0 / wall : 0.0;
-  std::printf("  %s at t=%.3f s; %.2f s wall in the plant's loop (%.2f s with start-up): %.2fx real time, "
-              "%.0f ticks/s, %.0f us per tick\n",
-              m[1].str().c_str(), t, wall, launcher_wall, t / std::max(wall, 1e-9), t * 1000 / std::max(wall, 1e-9),
-              wall / std::max(t * 1000, 1.0) * 1e6);
-  std::printf("  plant %.1f %% (its own clock; publishing ROBOT_STATE another %.1f %%), CPU of planner %.1f %%, "
-              "controller %.1f %%%s; the rest, %.1f %% (wall - plant - controller: messaging, waking up, waiting "
-              "for the CPU; the planner runs beside the controller)\n",
-              plant * w, std::stod(m[7]) * w, planner * w, controller * w,
-              log ? (", lcm-logger " + std::to_string(static_cast<int>(logger * w + 0.5)) + " %").c_str() : "",
-              std::max(0.0, 100.0 - (plant + controller) * w));
+  std::printf(
+      "  %s at t=%.3f s; %.2f s wall in the plant's loop (%.2f s with start-up): %.2fx real time, "
+      "%.0f ticks/s, %.0f us per tick\n",
+      m[1].str().c_str(), t, wall, launcher_wall, t / std::max(wall, 1e-9), t * 1000 / std::max(wall, 1e-9),
+      wall / std::max(t * 1000, 1.0) * 1e6);
+  std::printf(
+      "  plant %.1f %% (its own clock; publishing ROBOT_STATE another %.1f %%), CPU of planner %.1f %%, "
+      "controller %.1f %%%s; the rest, %.1f %% (wall - plant - controller: messaging, waking up, waiting "
+      "for the CPU; the planner runs beside the controller)\n",
+      plant * w, std::stod(m[7]) * w, planner * w, controller * w,
+      log ? (", lcm-logger " + std::to_string(static_cast<int>(logger * w + 0.5)) + " %").c_str() : "",
+      std::max(0.0, 100.0 - (plant + controller) * w));
   fs::remove_all(dir);
   return rc;
 }
@@ -144,9 +160,10 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"hallux-bench-walk: real-time factor of the walk in one process and in three processes\n"
-               "(tools/hallux), ticks per second, and the share of plant, planner, controller and messaging.\n"
-               "Prints figures, asserts nothing. CPU shares of the processes come from /proc (10 ms resolution)."};
+  CLI::App app{
+      "hallux-bench-walk: real-time factor of the walk in one process and in three processes\n"
+      "(tools/hallux), ticks per second, and the share of plant, planner, controller and messaging.\n"
+      "Prints figures, asserts nothing. CPU shares of the processes come from /proc (10 ms resolution)."};
   walk::WalkCli cli;
   std::string bin = std::string(HALLUX_BINARY_DIR) + "/bin", plant_args;
   bool only_one = false, only_three = false, no_log = false;

@@ -11,9 +11,9 @@
 namespace hallux::bench {
 
 struct ChildCpu {
-  std::string name;      // comm: the first 15 characters of the program name
-  double cpu = 0.0;      // s, user + system, latest sample
-  double at_mark = -1;   // s, the sample taken at mark(); -1 if the child appeared after it
+  std::string name;     // comm: the first 15 characters of the program name
+  double cpu = 0.0;     // s, user + system, latest sample
+  double at_mark = -1;  // s, the sample taken at mark(); -1 if the child appeared after it
 };
 
 class ChildCpuSampler {

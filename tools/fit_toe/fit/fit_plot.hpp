@@ -10,9 +10,9 @@ namespace hallux::fit_toe {
 
 struct Curve {
   std::string title;
-  grf::Profile profile;   // must be on the human profile's grid; empty = not drawn
-  std::string colour;     // gnuplot rgb, e.g. "#d62728"
-  int dash = 1;           // gnuplot dt
+  grf::Profile profile;  // must be on the human profile's grid; empty = not drawn
+  std::string colour;    // gnuplot rgb, e.g. "#d62728"
+  int dash = 1;          // gnuplot dt
 };
 
 // Returns an empty string on success, otherwise what went wrong.

@@ -11,8 +11,9 @@ HumanReference load_human_reference(const std::vector<std::string>& files, const
   HumanReference h;
   if (files.empty()) {
     h.profile = grf::reference_normal_walking(options.samples);
-    h.description = "built-in normal walking (docs/human-grf.md, 1.0-1.5 m/s: F1 1.10 BW @ 25 %, valley 0.75 @ 48 %, "
-                    "F2 1.17 @ 78 %, braking -0.18 @ 18 %, propulsive 0.20 @ 87 %)";
+    h.description =
+        "built-in normal walking (docs/human-grf.md, 1.0-1.5 m/s: F1 1.10 BW @ 25 %, valley 0.75 @ 48 %, "
+        "F2 1.17 @ 78 %, braking -0.18 @ 18 %, propulsive 0.20 @ 87 %)";
     return h;
   }
   std::vector<grf::Stance> all;

@@ -8,13 +8,13 @@
 namespace hallux::fit_toe {
 
 struct ResidualOptions {
-  double w_vertical = 1.0;   // weight of the vertical profile (BW)
-  double w_fore_aft = 1.0;   // weight of the fore-aft profile (BW); it is ~5x smaller than the vertical
+  double w_vertical = 1.0;  // weight of the vertical profile (BW)
+  double w_fore_aft = 1.0;  // weight of the fore-aft profile (BW); it is ~5x smaller than the vertical
   // A walk that fell (or gave no stance) gets every entry = fall_penalty x
   // (1 + the share of the run it did not reach): far above any walking
   // profile's error (|error| << 1 BW), the same for every fall at the same
   // time, and continuous in the fall time, so a fall is a slope, not a cliff.
-  double fall_penalty = 2.0; // BW
+  double fall_penalty = 2.0;  // BW
 };
 
 // 2n entries (vertical, then fore-aft) of w (robot - human) / sqrt(n), so the

@@ -2,8 +2,8 @@
 
 namespace hallux::fit_toe {
 
-std::vector<grf::Stance> robot_stances(const std::vector<walk::TickRecord>& records, int side,
-                                       double body_weight_n, const RobotStanceOptions& o) {
+std::vector<grf::Stance> robot_stances(const std::vector<walk::TickRecord>& records, int side, double body_weight_n,
+                                       const RobotStanceOptions& o) {
   std::vector<double> t, fz, fx;
   t.reserve(records.size());
   for (const walk::TickRecord& r : records) {

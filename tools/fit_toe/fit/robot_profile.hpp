@@ -13,7 +13,7 @@ using RobotStanceOptions = grf::ForceStanceOptions;
 
 // Stances of foot `side` (0 left, 1 right) in the records: whole foot (sole +
 // toe link), world x fore-aft (the walk goes +x), z up, in BW.
-std::vector<grf::Stance> robot_stances(const std::vector<walk::TickRecord>& records, int side,
-                                       double body_weight_n, const RobotStanceOptions& options);
+std::vector<grf::Stance> robot_stances(const std::vector<walk::TickRecord>& records, int side, double body_weight_n,
+                                       const RobotStanceOptions& options);
 
 }  // namespace hallux::fit_toe

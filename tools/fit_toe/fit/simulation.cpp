@@ -23,9 +23,9 @@ SimulationSetup make_simulation_setup(walk::WalkOptions walk, int side, const Ro
         preview.footsteps[static_cast<std::size_t>(p.step)].foothold.side == side)
       swings.push_back(&p);
   if (swings.size() < 2)
-    throw std::invalid_argument("the gait has no complete " + std::string(side == 0 ? "left" : "right") +
-                                "-foot stance between two of its swings; use at least 3 steps (steps=" +
-                                std::to_string(walk.gait.steps) + ")");
+    throw std::invalid_argument(
+        "the gait has no complete " + std::string(side == 0 ? "left" : "right") +
+        "-foot stance between two of its swings; use at least 3 steps (steps=" + std::to_string(walk.gait.steps) + ")");
 
   SimulationSetup s;
   s.side = side;

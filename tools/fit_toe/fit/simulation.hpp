@@ -18,11 +18,11 @@ struct ToeSpring {
 // What every simulation of a fit shares: the walk (model, gait, falls), the
 // foot, the stance window and when to stop.
 struct SimulationSetup {
-  walk::WalkOptions walk;   // duration is set to stop_time
-  int side = 0;             // 0 left, 1 right
+  walk::WalkOptions walk;  // duration is set to stop_time
+  int side = 0;            // 0 left, 1 right
   RobotStanceOptions stance;
   double body_weight_n = 0.0;
-  double stop_time = 0.0;   // s: the last stance used has ended (the rest of the plan is not simulated)
+  double stop_time = 0.0;  // s: the last stance used has ended (the rest of the plan is not simulated)
   int stances_expected = 0;
 };
 
@@ -35,11 +35,11 @@ SimulationSetup make_simulation_setup(walk::WalkOptions walk, int side, const Ro
 
 struct Simulation {
   ToeSpring spring;
-  bool walked = false;        // no fall up to stop_time and at least one stance found
-  std::string message;        // how the walk ended, or why no stance was found
-  double end_time = 0.0;      // s simulated
-  double stop_time = 0.0;     // s asked for
-  grf::Profile profile;       // valid when walked
+  bool walked = false;     // no fall up to stop_time and at least one stance found
+  std::string message;     // how the walk ended, or why no stance was found
+  double end_time = 0.0;   // s simulated
+  double stop_time = 0.0;  // s asked for
+  grf::Profile profile;    // valid when walked
   double wall_s = 0.0;
 };
 

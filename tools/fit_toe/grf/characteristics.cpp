@@ -6,8 +6,7 @@ namespace hallux::grf {
 namespace {
 
 // Index of the extreme of y over samples whose percent lies in [lo, hi].
-std::size_t extreme(const std::vector<double>& pct, const std::vector<double>& y, double lo,
-                    double hi, bool want_max) {
+std::size_t extreme(const std::vector<double>& pct, const std::vector<double>& y, double lo, double hi, bool want_max) {
   std::size_t best = 0;
   bool found = false;
   for (std::size_t i = 0; i < y.size(); ++i) {

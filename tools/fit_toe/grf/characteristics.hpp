@@ -19,8 +19,7 @@ struct Characteristics {
 };
 
 // percent, vertical and fore_aft have the same size (>= 3), percent spans 0-100.
-Characteristics characteristics(const std::vector<double>& percent,
-                                const std::vector<double>& vertical,
+Characteristics characteristics(const std::vector<double>& percent, const std::vector<double>& vertical,
                                 const std::vector<double>& fore_aft);
 
 }  // namespace hallux::grf

@@ -15,8 +15,7 @@ Biquad butterworth2(double fs, double fc) {
   const double k = std::tan(M_PI * fc / fs);
   const double q = std::sqrt(2.0);
   const double norm = 1.0 / (1.0 + q * k + k * k);
-  return {k * k * norm, 2 * k * k * norm, k * k * norm, 2 * (k * k - 1) * norm,
-          (1 - q * k + k * k) * norm};
+  return {k * k * norm, 2 * k * k * norm, k * k * norm, 2 * (k * k - 1) * norm, (1 - q * k + k * k) * norm};
 }
 
 // Direct form II transposed, state started at steady state for the first sample.
@@ -35,13 +34,13 @@ void run(const Biquad& f, std::vector<double>& y) {
 
 }  // namespace
 
-std::vector<double> lowpass_zero_lag(const std::vector<double>& x, double sample_hz,
-                                     double cutoff_hz) {
+std::vector<double> lowpass_zero_lag(const std::vector<double>& x, double sample_hz, double cutoff_hz) {
   if (cutoff_hz <= 0 || cutoff_hz >= 0.5 * sample_hz || x.size() < 3) return x;
   const Biquad f = butterworth2(sample_hz, cutoff_hz);
   // Pad about three time constants of the filter (at least 6 samples).
   const auto n = x.size();
-  const std::size_t pad = std::min(n - 1, std::max<std::size_t>(6, static_cast<std::size_t>(3 * sample_hz / cutoff_hz)));
+  const std::size_t pad =
+      std::min(n - 1, std::max<std::size_t>(6, static_cast<std::size_t>(3 * sample_hz / cutoff_hz)));
   std::vector<double> y;
   y.reserve(n + 2 * pad);
   for (std::size_t i = pad; i >= 1; --i) y.push_back(2 * x.front() - x[i]);

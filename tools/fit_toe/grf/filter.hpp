@@ -9,7 +9,6 @@ namespace hallux::grf {
 // magnitude roll-off (-6 dB at cutoff_hz).  The ends are padded with an odd
 // reflection so a stance that starts near the file edge is not pulled to 0.
 // Returns x unchanged if cutoff_hz <= 0 or >= the Nyquist rate.
-std::vector<double> lowpass_zero_lag(const std::vector<double>& x, double sample_hz,
-                                     double cutoff_hz);
+std::vector<double> lowpass_zero_lag(const std::vector<double>& x, double sample_hz, double cutoff_hz);
 
 }  // namespace hallux::grf

@@ -44,8 +44,10 @@ std::vector<ForceStance> stances_from_forces(const std::vector<double>& t, const
     s.profile.fore_aft = resample_linear(t, fx_f, t_on, t_off, o.samples);
     for (double& v : s.profile.vertical) v /= body_weight_n;
     for (double& v : s.profile.fore_aft) v /= body_weight_n;
-    s.filtered_vertical_n.assign(fz_f.begin() + static_cast<long>(run.first), fz_f.begin() + static_cast<long>(run.last) + 1);
-    s.filtered_fore_aft_n.assign(fx_f.begin() + static_cast<long>(run.first), fx_f.begin() + static_cast<long>(run.last) + 1);
+    s.filtered_vertical_n.assign(fz_f.begin() + static_cast<long>(run.first),
+                                 fz_f.begin() + static_cast<long>(run.last) + 1);
+    s.filtered_fore_aft_n.assign(fx_f.begin() + static_cast<long>(run.first),
+                                 fx_f.begin() + static_cast<long>(run.last) + 1);
     out.push_back(std::move(s));
   }
   return out;

@@ -13,8 +13,8 @@ namespace hallux::grf {
 
 struct KnownTrial {
   double body_mass_kg = 0;
-  std::string mass_source;        // where the mass was stated
-  std::vector<Foot> plate_feet;   // plates 1, 2, ...; empty for per-foot layouts
+  std::string mass_source;       // where the mass was stated
+  std::vector<Foot> plate_feet;  // plates 1, 2, ...; empty for per-foot layouts
 };
 
 // Looks the trial up by file name (directory and extension ignored).  Both the

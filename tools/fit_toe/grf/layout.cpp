@@ -33,8 +33,8 @@ Channel opensim_channel(const std::string& label, Foot foot, const std::string& 
 
 void require(const Table& t, const std::string& col, const std::string& option) {
   if (t.find(col) < 0)
-    throw GrfError("GRF file '" + t.path + "' has no column '" + col + "' (found: " +
-                   t.names_joined() + "); give the right name with " + option + ".");
+    throw GrfError("GRF file '" + t.path + "' has no column '" + col + "' (found: " + t.names_joined() +
+                   "); give the right name with " + option + ".");
 }
 
 }  // namespace
@@ -46,8 +46,7 @@ void require(const Table& t, const std::string& col, const std::string& option) 
 //  - Force plates (Schreiber & Moissenet 2019 via zmp-opensim): ground_force_<i>_v*;
 //    which foot hit which plate is not in the file (known_trials.cpp, or the caller).
 //  - CSV in our own frame: time, fx, fy, fz with z up (e.g. written by the simulator).
-Layout detect_layout(const Table& t, const ColumnOptions& cols, Foot custom_foot,
-                     const std::vector<Foot>& plate_feet) {
+Layout detect_layout(const Table& t, const ColumnOptions& cols, Foot custom_foot, const std::vector<Foot>& plate_feet) {
   Layout l;
   if (cols.any()) {
     l.name = "custom";
@@ -87,8 +86,7 @@ Layout detect_layout(const Table& t, const ColumnOptions& cols, Foot custom_foot
     l.up = UpAxis::z;
     l.channels = {{"force", custom_foot, "fx", "fz", "fy"}};
   } else {
-    throw GrfError("GRF file '" + t.path + "' matches no known GRF layout (found columns: " +
-                   t.names_joined() +
+    throw GrfError("GRF file '" + t.path + "' matches no known GRF layout (found columns: " + t.names_joined() +
                    "); name its force columns with --fore-aft-col/--vertical-col/--lateral-col.");
   }
   if (cols.up) l.up = *cols.up;

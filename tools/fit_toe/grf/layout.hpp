@@ -19,15 +19,15 @@ enum class UpAxis { y, z };
 
 // One force channel (a foot, or a force plate) in the file's own frame.
 struct Channel {
-  std::string label;      // "right foot", "plate 1"
+  std::string label;  // "right foot", "plate 1"
   Foot foot = Foot::unknown;
-  std::string fore_aft;   // column along the walking direction (x in both frames)
-  std::string vertical;   // y (OpenSim) or z (ours)
-  std::string lateral;    // z (OpenSim, to the right) or y (ours, to the left)
+  std::string fore_aft;  // column along the walking direction (x in both frames)
+  std::string vertical;  // y (OpenSim) or z (ours)
+  std::string lateral;   // z (OpenSim, to the right) or y (ours, to the left)
 };
 
 struct Layout {
-  std::string name;       // "opensim-gait2354", "opensim-r-l", "opensim-plates", "csv-zup", "custom"
+  std::string name;  // "opensim-gait2354", "opensim-r-l", "opensim-plates", "csv-zup", "custom"
   std::string time = "time";
   UpAxis up = UpAxis::y;
   std::vector<Channel> channels;
@@ -44,7 +44,6 @@ struct ColumnOptions {
 // Picks a known layout from the column names (see layout.cpp for the list),
 // or builds the custom one; `plate_feet` labels force plates 1, 2, ... .
 // Throws GrfError listing the columns found when nothing fits.
-Layout detect_layout(const Table& t, const ColumnOptions& cols, Foot custom_foot,
-                     const std::vector<Foot>& plate_feet);
+Layout detect_layout(const Table& t, const ColumnOptions& cols, Foot custom_foot, const std::vector<Foot>& plate_feet);
 
 }  // namespace hallux::grf

@@ -42,8 +42,8 @@ void determine_mass(const std::string& path, const Table& t, const GrfOptions& o
                    "--body-mass KG (GrfOptions::body_mass_kg).");
   }
   if (!(out.body_mass_kg > 0 && out.body_mass_kg < 500))
-    throw GrfError("body mass " + num(out.body_mass_kg) + " kg for GRF file '" + path + "' (" +
-                   out.mass_source + ") is not a plausible human mass; give it in kg with --body-mass.");
+    throw GrfError("body mass " + num(out.body_mass_kg) + " kg for GRF file '" + path + "' (" + out.mass_source +
+                   ") is not a plausible human mass; give it in kg with --body-mass.");
 }
 
 std::vector<Channel> select_channels(const std::string& path, const Layout& l, Foot foot) {
@@ -59,8 +59,8 @@ std::vector<Channel> select_channels(const std::string& path, const Layout& l, F
     throw GrfError("GRF file '" + path + "' does not say which foot is on " + unknown +
                    "; map them with --plate-feet (e.g. left,right) or use --foot both.");
   if (out.empty())
-    throw GrfError("GRF file '" + path + "' has no " + to_string(foot) + "-foot channel (it has: " +
-                   labels + "); pick another --foot.");
+    throw GrfError("GRF file '" + path + "' has no " + to_string(foot) + "-foot channel (it has: " + labels +
+                   "); pick another --foot.");
   return out;
 }
 
@@ -80,12 +80,11 @@ void check_time(const std::string& path, const std::vector<double>& time, const 
 }
 
 // Upside-down vertical axes show as large negative "contact" forces.
-void check_vertical_sign(const std::string& path, const std::vector<double>& vz,
-                         const std::string& name) {
+void check_vertical_sign(const std::string& path, const std::vector<double>& vz, const std::string& name) {
   const auto [lo, hi] = std::minmax_element(vz.begin(), vz.end());
   if (-*lo > 100.0 && -*lo > *hi)
-    throw GrfError("vertical force in column '" + name + "' of GRF file '" + path +
-                   "' is mostly negative (min " + num(*lo) + " N, max " + num(*hi) +
+    throw GrfError("vertical force in column '" + name + "' of GRF file '" + path + "' is mostly negative (min " +
+                   num(*lo) + " N, max " + num(*hi) +
                    " N), so the up axis is wrong; check --up (OpenSim is y up) and --vertical-col.");
 }
 
@@ -160,9 +159,9 @@ GrfTrial load_grf(const std::string& path, const GrfOptions& opt) {
 
       const double peak = *std::max_element(s.vertical.begin(), s.vertical.end());
       if (peak < kMinPeakBw || peak > kMaxPeakBw)
-        throw GrfError("stance " + num(w.t_on, "%.3f") + "-" + num(w.t_off, "%.3f") + " s on " +
-                       ch.label + " of GRF file '" + path + "' peaks at " + num(peak) + " BW (BW " +
-                       num(bw, "%.1f") + " N from " + num(out.body_mass_kg) +
+        throw GrfError("stance " + num(w.t_on, "%.3f") + "-" + num(w.t_off, "%.3f") + " s on " + ch.label +
+                       " of GRF file '" + path + "' peaks at " + num(peak) + " BW (BW " + num(bw, "%.1f") + " N from " +
+                       num(out.body_mass_kg) +
                        " kg), so forces are not in N or the mass is wrong; fix --force-scale or --body-mass.");
 
       bool flip = opt.fore_aft == ForeAftSign::minus_x;
@@ -179,15 +178,12 @@ GrfTrial load_grf(const std::string& path, const GrfOptions& opt) {
     }
   }
   if (out.stances.empty())
-    throw GrfError("no stance found in GRF file '" + path + "' on " + labels +
-                   ": vertical force never stayed above " + num(opt.stance.threshold_n) + " N for " +
-                   num(opt.stance.min_duration_s) + "-" + num(opt.stance.max_duration_s) +
-                   " s inside the recording (max seen " + num(max_seen, "%.1f") + " N; " +
-                   std::to_string(partial) + " runs cut by the file edges, " +
-                   std::to_string(wrong_length) +
+    throw GrfError("no stance found in GRF file '" + path + "' on " + labels + ": vertical force never stayed above " +
+                   num(opt.stance.threshold_n) + " N for " + num(opt.stance.min_duration_s) + "-" +
+                   num(opt.stance.max_duration_s) + " s inside the recording (max seen " + num(max_seen, "%.1f") +
+                   " N; " + std::to_string(partial) + " runs cut by the file edges, " + std::to_string(wrong_length) +
                    " of wrong length); check --vertical-col, lower --threshold/--min-duration" +
-                   (max_seen <= opt.stance.threshold_n ? ", or fix the unit with --force-scale (kN: 1000)."
-                                                       : "."));
+                   (max_seen <= opt.stance.threshold_n ? ", or fix the unit with --force-scale (kN: 1000)." : "."));
   return out;
 }
 

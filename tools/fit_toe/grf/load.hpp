@@ -24,21 +24,21 @@ struct GrfOptions {
   Foot foot = Foot::both;
   std::optional<double> body_mass_kg;  // overrides header and known-trial table
   StanceOptions stance;
-  double lowpass_hz = 20.0;            // 0 = raw; 20 Hz = documented method
-  std::size_t samples = 101;           // grid points over 0-100 % stance
-  double force_scale = 1.0;            // file unit -> N (e.g. 1000 for kN)
+  double lowpass_hz = 20.0;   // 0 = raw; 20 Hz = documented method
+  std::size_t samples = 101;  // grid points over 0-100 % stance
+  double force_scale = 1.0;   // file unit -> N (e.g. 1000 for kN)
   ForeAftSign fore_aft = ForeAftSign::plus_x;
   ColumnOptions columns;
-  std::vector<Foot> plate_feet;        // feet on plates 1, 2, ...; overrides known trials
+  std::vector<Foot> plate_feet;  // feet on plates 1, 2, ...; overrides known trials
 };
 
 struct GrfTrial {
   std::string path;
-  std::string layout;            // Layout::name
+  std::string layout;  // Layout::name
   double body_mass_kg = 0;
-  std::string mass_source;       // "option", "file header", or the documented source
+  std::string mass_source;  // "option", "file header", or the documented source
   double sample_hz = 0;
-  std::vector<Stance> stances;   // in channel order, then time
+  std::vector<Stance> stances;  // in channel order, then time
 };
 
 // Throws GrfError (one sentence: file, column, fix) for a missing file,

@@ -24,8 +24,8 @@ Profile average(const std::vector<Stance>& stances) {
   const std::size_t n = stances.front().vertical.size();
   for (const auto& s : stances)
     if (s.vertical.size() != n || s.fore_aft.size() != n)
-      throw GrfError("stance from '" + s.file + "' has " + std::to_string(s.vertical.size()) +
-                     " samples, not " + std::to_string(n) + "; load all files with the same --samples.");
+      throw GrfError("stance from '" + s.file + "' has " + std::to_string(s.vertical.size()) + " samples, not " +
+                     std::to_string(n) + "; load all files with the same --samples.");
   Profile p;
   p.percent = percent_grid(n);
   p.n_stances = stances.size();

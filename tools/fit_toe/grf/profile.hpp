@@ -16,9 +16,9 @@ constexpr double kGravity = 9.81;
 struct Stance {
   std::string file, channel;
   Foot foot = Foot::unknown;
-  double t_on = 0, t_off = 0;    // s
+  double t_on = 0, t_off = 0;  // s
   double body_weight_n = 0;
-  bool fore_aft_flipped = false; // the file's +x pointed backwards (see GrfOptions)
+  bool fore_aft_flipped = false;  // the file's +x pointed backwards (see GrfOptions)
   std::vector<double> vertical, fore_aft;
   double duration() const { return t_off - t_on; }
 };

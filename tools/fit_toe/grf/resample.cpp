@@ -10,8 +10,8 @@ std::vector<double> percent_grid(std::size_t n) {
   return p;
 }
 
-std::vector<double> resample_linear(const std::vector<double>& time, const std::vector<double>& y,
-                                    double t0, double t1, std::size_t n) {
+std::vector<double> resample_linear(const std::vector<double>& time, const std::vector<double>& y, double t0, double t1,
+                                    std::size_t n) {
   std::vector<double> out;
   out.reserve(n);
   for (double p : percent_grid(n)) {

@@ -10,7 +10,7 @@ std::vector<double> percent_grid(std::size_t n);
 
 // y(t) sampled at `time` (increasing), evaluated at t0 + p/100 (t1 - t0) for
 // each p of percent_grid(n).  Points outside the samples take the end value.
-std::vector<double> resample_linear(const std::vector<double>& time, const std::vector<double>& y,
-                                    double t0, double t1, std::size_t n);
+std::vector<double> resample_linear(const std::vector<double>& time, const std::vector<double>& y, double t0, double t1,
+                                    std::size_t n);
 
 }  // namespace hallux::grf

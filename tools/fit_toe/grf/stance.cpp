@@ -6,8 +6,7 @@ namespace hallux::grf {
 namespace {
 
 // Time where the force crosses the threshold between samples a and b.
-double crossing(const std::vector<double>& t, const std::vector<double>& f, std::size_t a,
-                std::size_t b, double thr) {
+double crossing(const std::vector<double>& t, const std::vector<double>& f, std::size_t a, std::size_t b, double thr) {
   const double df = f[b] - f[a];
   if (df == 0) return t[a];
   return t[a] + (thr - f[a]) / df * (t[b] - t[a]);

@@ -60,9 +60,7 @@ std::string Table::names_joined() const {
 
 Table read_table(const std::string& path) {
   std::ifstream in(path);
-  if (!in)
-    throw GrfError("cannot open GRF file '" + path +
-                   "': it does not exist or is not readable; check the path.");
+  if (!in) throw GrfError("cannot open GRF file '" + path + "': it does not exist or is not readable; check the path.");
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
 
@@ -93,17 +91,15 @@ Table read_table(const std::string& path) {
     if (blank(lines[i])) continue;
     const auto cells = split(lines[i], ws);
     if (cells.size() < t.names.size())
-      throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " has " +
-                     std::to_string(cells.size()) + " cells for " +
-                     std::to_string(t.names.size()) + " columns; repair or truncate the file.");
+      throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " has " + std::to_string(cells.size()) +
+                     " cells for " + std::to_string(t.names.size()) + " columns; repair or truncate the file.");
     for (std::size_t c = 0; c < t.names.size(); ++c) {
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(cells[c].c_str(), &end);
       if (end == cells[c].c_str() || *end != '\0' || errno == ERANGE)
-        throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " column '" +
-                       t.names[c] + "' holds '" + cells[c] +
-                       "', not a number; only numeric rows may follow the column names.");
+        throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " column '" + t.names[c] +
+                       "' holds '" + cells[c] + "', not a number; only numeric rows may follow the column names.");
       if (!std::isfinite(v))
         throw GrfError("GRF file '" + path + "' line " + std::to_string(i + 1) + " column '" + t.names[c] +
                        "' holds '" + cells[c] +

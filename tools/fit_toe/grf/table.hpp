@@ -8,9 +8,9 @@ namespace hallux::grf {
 
 struct Table {
   std::string path;
-  bool opensim = false;              // true: had an `endheader` line
-  std::vector<std::string> header;   // .mot lines before endheader, or CSV '#' lines
-  std::vector<std::string> names;    // column labels, in file order
+  bool opensim = false;                      // true: had an `endheader` line
+  std::vector<std::string> header;           // .mot lines before endheader, or CSV '#' lines
+  std::vector<std::string> names;            // column labels, in file order
   std::vector<std::vector<double>> columns;  // column-major, columns[i].size() == rows()
 
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }

@@ -13,20 +13,29 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "hallux-view writes lit
 
 std::string base64(const void* data, std::size_t bytes) {
   if (bytes == 0) return "";
-  const std::unique_ptr<gchar, decltype(&g_free)> s(g_base64_encode(static_cast<const guchar*>(data), bytes),
-                                                     &g_free);
+  const std::unique_ptr<gchar, decltype(&g_free)> s(g_base64_encode(static_cast<const guchar*>(data), bytes), &g_free);
   return s.get();
 }
 
 template <>
-const char* blob_type<float>() { return "f4"; }
+const char* blob_type<float>() {
+  return "f4";
+}
 template <>
-const char* blob_type<double>() { return "f8"; }
+const char* blob_type<double>() {
+  return "f8";
+}
 template <>
-const char* blob_type<std::int8_t>() { return "i1"; }
+const char* blob_type<std::int8_t>() {
+  return "i1";
+}
 template <>
-const char* blob_type<std::int32_t>() { return "i4"; }
+const char* blob_type<std::int32_t>() {
+  return "i4";
+}
 template <>
-const char* blob_type<std::uint32_t>() { return "u4"; }
+const char* blob_type<std::uint32_t>() {
+  return "u4";
+}
 
 }  // namespace hallux::view

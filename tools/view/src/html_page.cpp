@@ -38,8 +38,10 @@ std::string script_safe_json(const std::string& json) {
   std::string out;
   out.reserve(json.size());
   for (char c : json) {
-    if (c == '<') out += "\\u003c";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }
@@ -50,8 +52,7 @@ std::string fill(const std::string& token, const std::string& title, const std::
   if (token == "data") return script_safe_json(data_json);
   if (token == "three")
     return "/* three.js r111 and OrbitControls (MIT licence), from Debian's libjs-three, " + three.dir + " */\n" +
-           checked_script("three.min.js", three.core) + "\n" +
-           checked_script("OrbitControls.js", three.orbit_controls);
+           checked_script("three.min.js", three.core) + "\n" + checked_script("OrbitControls.js", three.orbit_controls);
   const auto space = token.find(' ');
   const std::string kind = token.substr(0, space), name = space == std::string::npos ? "" : token.substr(space + 1);
   if (kind == "style") return web_file(name);

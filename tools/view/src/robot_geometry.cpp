@@ -106,8 +106,9 @@ void split_foot(const model::RobotModel& model, int side, std::vector<LinkGeomet
 RobotGeometry build_geometry(const model::RobotModel& model, render::MeshMode mode, render::MeshLibrary& library,
                              MeshTable& table) {
   if (mode == render::MeshMode::On && !render::MeshLibrary::loader_available())
-    throw ViewError("--meshes on: hallux was built without assimp; install libassimp-dev and rebuild, or use "
-                    "--meshes auto/off");
+    throw ViewError(
+        "--meshes on: hallux was built without assimp; install libassimp-dev and rebuild, or use "
+        "--meshes auto/off");
   const bool try_meshes = mode != render::MeshMode::Off && render::MeshLibrary::loader_available();
   RobotGeometry out;
   std::vector<LinkGeometry> links(model.links.size());

@@ -49,8 +49,7 @@ RobotEntry load_robot(const RunInput& in, const ViewOptions& o, render::MeshLibr
   {
     std::ifstream probe(in.log, std::ios::binary);
     if (!probe)
-      throw ViewError(in.option + " '" + in.log + "': cannot read it (" + std::strerror(errno) +
-                      "); check the path");
+      throw ViewError(in.option + " '" + in.log + "': cannot read it (" + std::strerror(errno) + "); check the path");
   }
   try {
     run = run_log::read_run_log(in.log, run_log::kAll);
@@ -107,8 +106,7 @@ ViewSummary write_view(const ViewOptions& o, std::ostream& log) {
     if (!labels.insert(r.label).second)
       throw ViewError("two logs are labelled '" + r.label + "'; label them with LABEL=LOG");
   for (const auto& [label, urdf] : o.models)
-    if (!labels.count(label))
-      throw ViewError("--model " + label + "=" + urdf + ": no log is labelled '" + label + "'");
+    if (!labels.count(label)) throw ViewError("--model " + label + "=" + urdf + ": no log is labelled '" + label + "'");
   if (!(o.track.rate_hz > 0)) throw ViewError("--rate must be positive");
 
   PendingFile out(o.out);
@@ -123,9 +121,9 @@ ViewSummary write_view(const ViewOptions& o, std::ostream& log) {
     const WalkTrack& t = robots.back().track;
     const RobotGeometry& g = robots.back().geometry;
     sum.frames.push_back(t.frame_t.size());
-    log << "hallux-view: " << t.label << ": " << t.frame_t.size() << " frames of " << t.log_states
-        << " states, t " << t.frame_t.front() << "-" << t.frame_t.back() << " s, " << t.outcome << "; model "
-        << t.urdf << ", " << g.links_with_meshes << " of " << g.links.size() << " drawn links with meshes\n";
+    log << "hallux-view: " << t.label << ": " << t.frame_t.size() << " frames of " << t.log_states << " states, t "
+        << t.frame_t.front() << "-" << t.frame_t.back() << " s, " << t.outcome << "; model " << t.urdf << ", "
+        << g.links_with_meshes << " of " << g.links.size() << " drawn links with meshes\n";
     for (const std::string& note : g.notes) log << "hallux-view: " << t.label << ": " << note << "\n";
     if (t.skipped_states > 0)
       log << "hallux-view: " << t.label << ": " << t.skipped_states << " states not drawable (NaN), skipped\n";
@@ -139,8 +137,8 @@ ViewSummary write_view(const ViewOptions& o, std::ostream& log) {
   sum.frame_bytes = data.frame_bytes;
   sum.series_bytes = data.series_bytes;
   sum.mesh_triangles = data.mesh_triangles;
-  log << "hallux-view: wrote " << o.out << " (" << mb(sum.bytes) << ": three.js " << mb(sum.three_bytes)
-      << ", meshes " << mb(sum.mesh_bytes) << " (" << meshes.meshes().size() << " meshes, " << sum.mesh_triangles
+  log << "hallux-view: wrote " << o.out << " (" << mb(sum.bytes) << ": three.js " << mb(sum.three_bytes) << ", meshes "
+      << mb(sum.mesh_bytes) << " (" << meshes.meshes().size() << " meshes, " << sum.mesh_triangles
       << " triangles), frames " << mb(sum.frame_bytes) << " at " << o.track.rate_hz << " Hz, plots "
       << mb(sum.series_bytes) << " at the log rate)\n";
   return sum;

@@ -23,8 +23,10 @@ std::vector<ContactEvent> contact_events(const WalkSeries& w, int side, double m
   std::vector<Run> runs;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const bool c = s[i].in_contact(side);
-    if (runs.empty() || runs.back().value != c) runs.push_back({c, i, i + 1});
-    else runs.back().end = i + 1;
+    if (runs.empty() || runs.back().value != c)
+      runs.push_back({c, i, i + 1});
+    else
+      runs.back().end = i + 1;
   }
   const double dt = s.size() > 1 ? s[1].t - s[0].t : 1e-3;
   auto duration = [&](const Run& r) { return (r.end < s.size() ? s[r.end].t : s.back().t + dt) - s[r.begin].t; };

@@ -8,7 +8,6 @@
 
 namespace hallux::walk_report {
 
-
 // gnuplot strings are single-quoted; a quote inside is doubled.
 std::string gp_quoted(const std::string& s) {
   std::string q = "'";
@@ -47,8 +46,8 @@ void draw(const std::string& out_dir, const std::string& name, const std::string
   const int status = run_capture("cd " + sh_quoted(out_dir) + " && gnuplot " + name + ".gp 2>&1", output);
   struct stat st {};
   if (status != 0 || stat(png.c_str(), &st) != 0 || st.st_size == 0)
-    throw std::runtime_error("gnuplot could not draw '" + png + "' from " + name + ".gp: " +
-                             (output.empty() ? "no output" : output.substr(0, output.find('\n'))));
+    throw std::runtime_error("gnuplot could not draw '" + png + "' from " + name +
+                             ".gp: " + (output.empty() ? "no output" : output.substr(0, output.find('\n'))));
   if (!output.empty()) result.notes.push_back(name + ".gp: gnuplot said: " + output.substr(0, output.find('\n')));
   result.figures.push_back({name + ".png", caption});
 }

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--body-mass", o.metrics.stance.body_mass_kg,
                  "kg, for forces in body weights (default: from the ground force of the standing start)")
       ->check(hallux::cli::InRange(1.0, 1000.0));
-  app.add_flag("--no-plots", [&](std::int64_t) { o.plots = false; }, "write the CSVs and the table only");
+  app.add_flag(
+      "--no-plots", [&](std::int64_t) { o.plots = false; }, "write the CSVs and the table only");
   app.footer("At least one of --toe and --flat.  Exit code 0 on success, 1 on bad input (the message names it).");
   HALLUX_CLI_PARSE(app, argc, argv);
   try {

@@ -74,8 +74,8 @@ const std::vector<Row>& rows() {
       {"toe-off GRF x peak [N]", "toe_off_fx_peak_N", [](const ModelRun& m) { return m.metrics.toe_off_fx_max; }, 1},
       {"toe-off GRF z peak [N]", "toe_off_fz_peak_N", [](const ModelRun& m) { return m.metrics.toe_off_fz_max; }, 1},
       {"positive joint work [J]", "positive_work_J", [](const ModelRun& m) { return m.metrics.positive_work; }, 1},
-      {"energy per metre [J/m]", "energy_per_m_J_per_m",
-       [](const ModelRun& m) { return m.metrics.energy_per_metre; }, 1},
+      {"energy per metre [J/m]", "energy_per_m_J_per_m", [](const ModelRun& m) { return m.metrics.energy_per_metre; },
+       1},
       {"cost of transport (mechanical)", "cost_of_transport",
        [](const ModelRun& m) { return m.metrics.cost_of_transport; }, 3},
       {"clean stances, both feet", "clean_stances",
@@ -84,12 +84,10 @@ const std::vector<Row>& rows() {
        [](const ModelRun& m) { return m.metrics.stance.max_raw_bw; }, 2},
       {"lift-off load, largest [BW]", "max_liftoff_load_bw",
        [](const ModelRun& m) { return m.metrics.stance.max_liftoff_load_bw; }, 3},
-      {"mean stance F1 [BW]", "mean_f1_bw", [](const ModelRun& m) { return m.metrics.stance.mean_points.f1.value; },
-       2},
+      {"mean stance F1 [BW]", "mean_f1_bw", [](const ModelRun& m) { return m.metrics.stance.mean_points.f1.value; }, 2},
       {"mean stance valley [BW]", "mean_valley_bw",
        [](const ModelRun& m) { return m.metrics.stance.mean_points.valley.value; }, 2},
-      {"mean stance F2 [BW]", "mean_f2_bw", [](const ModelRun& m) { return m.metrics.stance.mean_points.f2.value; },
-       2},
+      {"mean stance F2 [BW]", "mean_f2_bw", [](const ModelRun& m) { return m.metrics.stance.mean_points.f2.value; }, 2},
       {"F2, weakest stance [BW]", "min_f2_bw", [](const ModelRun& m) { return m.metrics.stance.min_f2_bw; }, 2},
       {"mean stance braking peak [BW]", "mean_braking_bw",
        [](const ModelRun& m) { return m.metrics.stance.mean_points.braking.value; }, 3},
@@ -201,7 +199,8 @@ void write_report_md(const std::string& path, const std::vector<ModelRun>& runs,
         "knee bend; this one is the leading leg's bend under load (paper, Sec. V).  Mean and max over the left "
         "heel strikes.\n"
      << "* **Toe-off GRF peak**: left-foot ground reaction force (sole + toe link, world x forward and z up, "
-        "20 Hz zero-lag low-pass); for each complete left stance (heel strike to toe-off) the maximum of x and of z over its last "
+        "20 Hz zero-lag low-pass); for each complete left stance (heel strike to toe-off) the maximum of x and of z "
+        "over its last "
      << fraction << " % of time; the table gives the maximum over the stances.\n"
      << "* **Positive joint work**: sum over actuated joints j of the integral of max(tau_j qd_j, 0) dt "
         "(ROBOT_STATE tau = applied torque), trapezoid rule, over the analysed part; toe springs are passive "

@@ -50,7 +50,8 @@ void fill_raw_numbers(const WalkSeries& w, const grf::ForceStance& fs, double bw
     const double t = m.t_on + pct / 100.0 * duration;
     double best = kNaN, dist = 1e9;
     for (std::size_t i = fs.first; i <= fs.last; ++i)
-      if (!std::isnan(s[i].cop_x[m.side]) && std::abs(s[i].t - t) < dist) best = s[i].cop_x[m.side], dist = std::abs(s[i].t - t);
+      if (!std::isnan(s[i].cop_x[m.side]) && std::abs(s[i].t - t) < dist)
+        best = s[i].cop_x[m.side], dist = std::abs(s[i].t - t);
     return best;
   };
   m.cop_travel_m = cop_at(90.0) - cop_at(10.0);
@@ -116,8 +117,8 @@ StanceSummary stance_summary(const WalkSeries& w, std::size_t end, const StanceO
       m.t_on = fs.profile.t_on;
       m.t_off = fs.profile.t_off;
       m.profile = fs.profile;
-      m.points = grf::characteristics(grf::percent_grid(m.profile.vertical.size()), m.profile.vertical,
-                                      m.profile.fore_aft);
+      m.points =
+          grf::characteristics(grf::percent_grid(m.profile.vertical.size()), m.profile.vertical, m.profile.fore_aft);
       fill_raw_numbers(w, fs, out.body_weight_n, o, m);
       out.stances.push_back(m);
     }

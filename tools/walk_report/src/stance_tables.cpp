@@ -33,9 +33,9 @@ void write_stance_section(std::ostream& md, const ModelRun& r) {
     md << "| " << (m.side == 0 ? "left" : "right") << " | " << num(m.t_on, 3) << " .. " << num(m.t_off, 3) << " | "
        << at(m.points.f1) << " | " << at(m.points.valley) << " | " << at(m.points.f2) << " | " << at(m.points.braking)
        << " | " << at(m.points.propulsive) << " | " << num(m.points.crossover_percent, 0) << " | "
-       << num(m.braking_impulse, 3) << " / " << num(m.propulsive_impulse, 3) << " | " << num(m.raw_peak_bw, 2)
-       << " @ " << num(m.raw_peak_percent, 0) << " | " << num(m.transient_bw, 2) << " | "
-       << num(m.liftoff_load_bw, 3) << " | " << num(m.cop_travel_m, 3) << " |\n";
+       << num(m.braking_impulse, 3) << " / " << num(m.propulsive_impulse, 3) << " | " << num(m.raw_peak_bw, 2) << " @ "
+       << num(m.raw_peak_percent, 0) << " | " << num(m.transient_bw, 2) << " | " << num(m.liftoff_load_bw, 3) << " | "
+       << num(m.cop_travel_m, 3) << " |\n";
   md << "\nMean stance: F1 " << at(s.mean_points.f1) << ", valley " << at(s.mean_points.valley) << ", F2 "
      << at(s.mean_points.f2) << ", braking " << at(s.mean_points.braking) << ", propulsion "
      << at(s.mean_points.propulsive) << " (BW @ % stance); RMS from the human mean " << num(s.rms_vertical_bw, 3)

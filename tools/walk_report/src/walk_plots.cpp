@@ -35,8 +35,8 @@ std::string header(const std::string& terminal, const std::string& png, const st
 std::string vline(double t, const char* colour, const char* dash) {
   std::ostringstream g;
   g.precision(9);
-  g << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead lw 2 lc rgb '" << colour << "' dt "
-    << dash << "\n";
+  g << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead lw 2 lc rgb '" << colour << "' dt " << dash
+    << "\n";
   return g.str();
 }
 
@@ -90,12 +90,13 @@ std::string fig4(const std::vector<const ModelRun*>& runs, const std::string& te
         << model_colour(r.label) << "' font ',8'\n";
     }
     if (!r.metrics.left_knee_transitions.empty())
-      key += ", keyentry with lines lw 1.2 dt 2 lc rgb '" + std::string(model_colour(r.label)) + "' title '" +
-           r.label + ": knee state change'";
+      key += ", keyentry with lines lw 1.2 dt 2 lc rgb '" + std::string(model_colour(r.label)) + "' title '" + r.label +
+             ": knee state change'";
   }
   g << outcome_marks(runs) << "set ylabel 'left knee angle [rad]'\nset xlabel 't [s]'\n"
     << curves(runs, "knee_l", "l_leg_kny") << key << "\nunset label\n"
-    << "set ylabel 'CoM height [m]'\n" << curves(runs, "com_z", "CoM z") << "\nunset multiplot\n";
+    << "set ylabel 'CoM height [m]'\n"
+    << curves(runs, "com_z", "CoM z") << "\nunset multiplot\n";
   return g.str();
 }
 
@@ -106,7 +107,8 @@ std::string fig5(const std::vector<const ModelRun*>& runs, const std::string& te
   for (const ModelRun* r : runs) g << event_marks(*r, key);
   g << outcome_marks(runs) << "set ylabel 'left toe angle [rad]'\nset xlabel 't [s]'\n"
     << curves(runs, "toe_l", "l_leg_toe") << key << '\n'
-    << "set ylabel 'left toe torque [N m]'\n" << curves(runs, "toe_tau_l", "l_leg_toe") << "\nunset multiplot\n";
+    << "set ylabel 'left toe torque [N m]'\n"
+    << curves(runs, "toe_tau_l", "l_leg_toe") << "\nunset multiplot\n";
   return g.str();
 }
 
@@ -117,7 +119,8 @@ std::string fig6(const std::vector<const ModelRun*>& runs, const std::string& te
   for (const ModelRun* r : runs) g << event_marks(*r, key);
   g << outcome_marks(runs) << "set ylabel 'left foot GRF x (forward) [N]'\nset xlabel 't [s]'\n"
     << curves(runs, "grf_l_x", "") << key << '\n'
-    << "set ylabel 'left foot GRF z (up) [N]'\n" << curves(runs, "grf_l_z", "") << "\nunset multiplot\n";
+    << "set ylabel 'left foot GRF z (up) [N]'\n"
+    << curves(runs, "grf_l_z", "") << "\nunset multiplot\n";
   return g.str();
 }
 

@@ -16,15 +16,15 @@ std::string summary(const ModelRun& r) {
   const WalkMetrics& m = r.metrics;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%zu states (%.3f s), %lld commands, %lld plans; %zu left heel strikes; %s",
-                r.series.samples.size(), r.series.samples.back().t, r.series.commands_matched,
-                r.series.plans_matched, m.knee_peaks.size(), m.outcome.text.c_str());
+                r.series.samples.size(), r.series.samples.back().t, r.series.commands_matched, r.series.plans_matched,
+                m.knee_peaks.size(), m.outcome.text.c_str());
   return buf;
 }
 
 void check_readable(const std::string& option, const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
-    throw InputError(option + ": cannot read '" + path + "': " +
-                     (std::filesystem::exists(path) ? "not a file" : "no such file"));
+    throw InputError(option + ": cannot read '" + path +
+                     "': " + (std::filesystem::exists(path) ? "not a file" : "no such file"));
 }
 
 }  // namespace
@@ -36,7 +36,8 @@ ExtraRun parse_extra_run(const std::string& text) {
   ExtraRun run{text.substr(0, eq), text.substr(eq + 1)};
   for (char c : run.label)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-')
-      throw InputError("--extra '" + text + "': the label may hold only letters, digits, '.', '_' and '-' (it names "
+      throw InputError("--extra '" + text +
+                       "': the label may hold only letters, digits, '.', '_' and '-' (it names "
                        "a file)");
   if (run.label == "toe" || run.label == "flat")
     throw InputError("--extra '" + text + "': 'toe' and 'flat' are --toe's and --flat's labels; choose another");

@@ -32,8 +32,10 @@ int main(int argc, char** argv) {
   std::string ticks_csv;
   bool plan_only = false, quiet = false;
   walk::add_walk_options(app, cli);
-  app.add_option("--log", cli.options.log_path, "write every channel to this LCM log (lcm-logplayer, hallux-render --log)");
-  app.add_option("--final-state", cli.options.final_state_path, "write the final state as text (hallux-plant's format)");
+  app.add_option("--log", cli.options.log_path,
+                 "write every channel to this LCM log (lcm-logplayer, hallux-render --log)");
+  app.add_option("--final-state", cli.options.final_state_path,
+                 "write the final state as text (hallux-plant's format)");
   app.add_option("--ticks-csv", ticks_csv, "write the per-tick records (GRF, contacts, support) as CSV");
   app.add_flag("--plan-only", plan_only, "print when the plan ends and the run's duration, run nothing");
   app.add_flag("--quiet", quiet, "no progress lines");
@@ -43,7 +45,8 @@ int main(int argc, char** argv) {
     cli.options.quiet = quiet;
     if (plan_only) {
       const model::RobotModel robot = model::load_urdf(model::resolve_model(cli.options.model));
-      const walk::WalkPreview p = walk::preview_walk(robot, model::solve_standing_pose(robot, {}).pose, cli.options.gait);
+      const walk::WalkPreview p =
+          walk::preview_walk(robot, model::solve_standing_pose(robot, {}).pose, cli.options.gait);
       std::printf("plan ends at %.3f s after %d steps; duration %.3f s\n", p.end_time, p.steps,
                   walk::walk_duration(cli.options, p));
       return 0;

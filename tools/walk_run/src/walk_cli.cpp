@@ -14,8 +14,9 @@ void add_walk_options(CLI::App& app, WalkCli& cli) {
   WalkOptions& o = cli.options;
   app.add_option("--model", o.model, "flat, toe, or a URDF path")->capture_default_str();
   app.add_option("--config", cli.config, "gait parameters, 'key = value' lines as hallux-planner --config takes them");
-  app.add_option("--gait", cli.gait, "one gait parameter KEY=VALUE (keys of the config file, e.g. steps=3, "
-                                     "start_delay=2); after --config; may be repeated");
+  app.add_option("--gait", cli.gait,
+                 "one gait parameter KEY=VALUE (keys of the config file, e.g. steps=3, "
+                 "start_delay=2); after --config; may be repeated");
   app.add_option("--duration", o.duration, "simulated s; 0 = the plan's end + --settle-time")
       ->capture_default_str()
       ->check(checks::ZeroOrInRange(1e-3, 86400.0));

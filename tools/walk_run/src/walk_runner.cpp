@@ -75,7 +75,8 @@ WalkResult run_walk(const WalkOptions& options) {
   result.duration = walk_duration(options, preview);
   result.plan_end_time = preview.end_time;
   result.planned_steps = preview.steps;
-  for (int side = 0; side < 2; ++side) result.planned_final[side] = result.replanned_final[side] = preview.final_feet[side];
+  for (int side = 0; side < 2; ++side)
+    result.planned_final[side] = result.replanned_final[side] = preview.final_feet[side];
 
   lcm::LCM lcm("memq://");
   if (!lcm.good()) throw std::runtime_error("cannot open LCM's memq:// provider");

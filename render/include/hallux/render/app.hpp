@@ -26,7 +26,6 @@ AppOptions parse_args(const std::vector<std::string>& args);
 std::string help_text();
 
 // Runs and returns the exit status (0 ok, 1 failure); messages go to `log`.
-int run_app(const AppOptions& options, std::ostream& log,
-            const volatile std::sig_atomic_t* stop = nullptr);
+int run_app(const AppOptions& options, std::ostream& log, const volatile std::sig_atomic_t* stop = nullptr);
 
 }  // namespace hallux::render

@@ -34,11 +34,9 @@ struct Camera {
   double znear = 0.05, zfar = 100.0;
 
   // Looking at `target` from the direction the view and params give.
-  static Camera looking_at(const CameraParams& p, const Eigen::Vector3d& target, int width,
-                           int height);
+  static Camera looking_at(const CameraParams& p, const Eigen::Vector3d& target, int width, int height);
   // Following a pelvis at `pelvis` (world).
-  static Camera following(const CameraParams& p, const Eigen::Vector3d& pelvis, int width,
-                          int height);
+  static Camera following(const CameraParams& p, const Eigen::Vector3d& pelvis, int width, int height);
 
   Eigen::Matrix4d view_matrix() const;        // world -> eye (OpenGL convention)
   Eigen::Matrix4d projection_matrix() const;  // eye -> clip

@@ -29,18 +29,17 @@ struct RenderOptions {
 class FrameRenderer {
  public:
   // The model must outlive the renderer.  Throws RenderError (context, meshes).
-  FrameRenderer(const model::RobotModel& model, MeshMode meshes, MeshLibrary& library,
-                int width = 640, int height = 480);
+  FrameRenderer(const model::RobotModel& model, MeshMode meshes, MeshLibrary& library, int width = 640,
+                int height = 480);
 
   // The camera that follows this pose's pelvis (the root link).
   static Camera follow_camera(const std::vector<Eigen::Isometry3d>& links, const RenderOptions& o);
 
   // One robot seen by the following camera.
-  Image render(const std::vector<Eigen::Isometry3d>& links, const OverlayData* overlays,
-               const RenderOptions& o);
+  Image render(const std::vector<Eigen::Isometry3d>& links, const OverlayData* overlays, const RenderOptions& o);
   // Any number of robots seen by a given camera (filmstrip overlay).
-  Image render_scene(const Camera& camera, const std::vector<RobotPose>& robots,
-                     const OverlayData* overlays, const RenderOptions& o);
+  Image render_scene(const Camera& camera, const std::vector<RobotPose>& robots, const OverlayData* overlays,
+                     const RenderOptions& o);
 
   const RobotDrawables& drawables() const { return *drawables_; }
   const model::RobotModel& model() const { return model_; }

@@ -30,16 +30,15 @@ void run_log(const std::string& path, const Channels& channels, Session& session
              const volatile std::sig_atomic_t* stop = nullptr);
 
 struct LiveOptions {
-  std::string url;                  // for open_bus(); empty: LCM's default
-  std::optional<double> duration;   // s of simulated time after the first state
-  double idle_timeout = 0.0;        // s of wall time without messages; 0 = wait forever
+  std::string url;                 // for open_bus(); empty: LCM's default
+  std::optional<double> duration;  // s of simulated time after the first state
+  double idle_timeout = 0.0;       // s of wall time without messages; 0 = wait forever
 };
 
 // Subscribes on `bus` and feeds `session` until a sim_control_t STOP, *stop
 // (SIGINT/SIGTERM), --duration, --end or the idle timeout; returns why it
 // ended.  The bus is the caller's (a process's UDP bus, or a test's memq).
-std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& channels,
-                     Session& session, std::ostream& log,
-                     const volatile std::sig_atomic_t* stop = nullptr);
+std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& channels, Session& session,
+                     std::ostream& log, const volatile std::sig_atomic_t* stop = nullptr);
 
 }  // namespace hallux::render

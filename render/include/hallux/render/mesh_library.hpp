@@ -13,9 +13,9 @@ namespace hallux::render {
 
 // Indexed triangles with smooth per-vertex normals, in the mesh's own frame.
 struct TriangleMesh {
-  std::vector<float> positions;      // x y z per vertex
-  std::vector<float> normals;        // x y z per vertex
-  std::vector<unsigned> indices;     // 3 per triangle
+  std::vector<float> positions;   // x y z per vertex
+  std::vector<float> normals;     // x y z per vertex
+  std::vector<unsigned> indices;  // 3 per triangle
   size_t triangles() const { return indices.size() / 3; }
 };
 

@@ -39,7 +39,7 @@ struct FootOutline {
 };
 
 struct OverlayData {
-  std::optional<Eigen::Vector2d> com;           // ground projection
+  std::optional<Eigen::Vector2d> com;  // ground projection
   std::optional<Eigen::Vector2d> icp, icp_des;
   std::optional<Eigen::Vector2d> cop, cmp_des;
   std::vector<GrfArrow> grf;
@@ -48,8 +48,7 @@ struct OverlayData {
 
 // Any of the pointers may be null.  Footsteps come from the walking plan's
 // preview, or else from the last footstep plan.
-OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan,
-                          const footstep_plan_t* steps);
+OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan, const footstep_plan_t* steps);
 
 struct OverlayStyle {
   double grf_scale = 0.0005;  // m of arrow per N
@@ -60,8 +59,7 @@ struct OverlayStyle {
 
 // Ground-level items (footsteps, markers): draw before the robot, then once
 // more with xray = true after it (faint, through the robot).
-void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s,
-                          bool xray = false);
+void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s, bool xray = false);
 // GRF arrows: draw after the robot (they start under the feet).
 void draw_grf(const OverlayData& d, const OverlayStyle& s);
 

@@ -25,12 +25,10 @@ void begin_frame(const Camera& camera);
 // Ground z = 0 around `centre` (x, y), with grid lines every `spacing` m.
 void draw_ground(const Eigen::Vector3d& centre, double half_extent = 12.0, double spacing = 0.5);
 // The robot lit, toe links (model.toe_link) in the toe colour.
-void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables,
-                const RobotPose& pose);
+void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables, const RobotPose& pose);
 // Its shadow on z = 0 from the key light; draw after the ground and before
 // ground overlays.  Uses the stencil buffer so overlapping parts darken once.
-void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables,
-                 const RobotPose& pose);
+void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables, const RobotPose& pose);
 // A short black line along each joint axis at the joint (for --joint-axes).
 void draw_joint_axes(const model::RobotModel& model, const RobotPose& pose, double length = 0.12);
 

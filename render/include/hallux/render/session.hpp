@@ -47,9 +47,9 @@ struct SessionOptions {
 };
 
 struct SessionSummary {
-  long states = 0;         // accepted states (inside start..end)
-  long states_seen = 0;    // all states on the channel
-  long skipped_bad = 0;    // NaN or broken states
+  long states = 0;       // accepted states (inside start..end)
+  long states_seen = 0;  // all states on the channel
+  long skipped_bad = 0;  // NaN or broken states
   int frames = 0;
   int video_frames = 0;
   std::string video_path;  // empty when no video was written

@@ -7,7 +7,7 @@
 
 namespace hallux::render::shapes {
 
-void box(const Eigen::Vector3d& size);                   // centred on the origin
+void box(const Eigen::Vector3d& size);  // centred on the origin
 void sphere(double radius, int slices = 16, int stacks = 10);
 void cylinder(double radius, double length, int slices = 16);  // along z, centred
 void cone(double radius, double length, int slices = 16);      // base at z=0, apex at +z

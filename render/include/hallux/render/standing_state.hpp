@@ -13,9 +13,8 @@ namespace hallux::render {
 // Joint angles by name (others 0).  The pelvis is placed over (x, y) at the
 // height that puts the lowest sole contact on z = 0; CoM from the model; the
 // body weight split evenly between the feet, each pushing at its sole centre.
-robot_state_t standing_state(const model::RobotModel& model,
-                             const std::map<std::string, double>& q = {}, double x = 0.0,
-                             double y = 0.0, double time_s = 0.0);
+robot_state_t standing_state(const model::RobotModel& model, const std::map<std::string, double>& q = {},
+                             double x = 0.0, double y = 0.0, double time_s = 0.0);
 
 // A mild bent-knee stance that keeps the soles flat (hip, knee and ankle
 // pitch of both legs; names of the Atlas v3 joints).

@@ -19,8 +19,7 @@ std::vector<std::string> model_search_dirs(const std::vector<std::string>& extra
 // `model_name` and whose joints include every name in `joint_names` (the flat
 // and toe models may share a robot name; the toe joints tell them apart).
 // Throws RenderError naming the model, the directories and --model.
-std::string find_model_urdf(const std::string& model_name,
-                            const std::vector<std::string>& joint_names,
+std::string find_model_urdf(const std::string& model_name, const std::vector<std::string>& joint_names,
                             const std::vector<std::string>& dirs);
 
 // Maps a state's joints onto a model by name (cached while the names repeat,
@@ -32,8 +31,7 @@ class StatePoser {
   // World link poses for `s`.  Throws RenderError for a joint the model does
   // not have, or for sizes that disagree; returns false (and fills *why) for
   // a state with NaN/inf or a zero quaternion, which callers skip.
-  bool link_poses(const robot_state_t& s, std::vector<Eigen::Isometry3d>& out,
-                  std::string* why = nullptr);
+  bool link_poses(const robot_state_t& s, std::vector<Eigen::Isometry3d>& out, std::string* why = nullptr);
   // Model joints the last state did not name (they are drawn at q = 0).
   const std::vector<std::string>& unnamed_joints() const { return unnamed_; }
 

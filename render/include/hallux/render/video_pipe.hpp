@@ -16,8 +16,7 @@ class VideoPipe {
  public:
   // Starts `ffmpeg` (found on PATH unless `ffmpeg` is a path) writing
   // `path`; throws RenderError if it cannot be started.
-  VideoPipe(const std::string& path, int width, int height, double fps,
-            const std::string& ffmpeg = "ffmpeg");
+  VideoPipe(const std::string& path, int width, int height, double fps, const std::string& ffmpeg = "ffmpeg");
   ~VideoPipe();  // finish()es
   VideoPipe(const VideoPipe&) = delete;
   VideoPipe& operator=(const VideoPipe&) = delete;

@@ -24,7 +24,7 @@ inline std::vector<std::filesystem::path> human_grf_files() {
 
 }  // namespace hallux::test
 
-#define HALLUX_SKIP_WITHOUT_HUMAN_GRF()                                                                  \
-  if (hallux::test::human_grf_dir().empty() || !std::filesystem::is_directory(hallux::test::human_grf_dir())) \
-  GTEST_SKIP() << "no human GRF files (configure with -DHALLUX_HUMAN_GRF_DIR=DIR, the folder of the .mot files "    \
+#define HALLUX_SKIP_WITHOUT_HUMAN_GRF()                                                                          \
+  if (hallux::test::human_grf_dir().empty() || !std::filesystem::is_directory(hallux::test::human_grf_dir()))    \
+  GTEST_SKIP() << "no human GRF files (configure with -DHALLUX_HUMAN_GRF_DIR=DIR, the folder of the .mot files " \
                   "listed in docs/human-grf.md)"

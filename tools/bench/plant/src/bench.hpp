@@ -22,10 +22,10 @@ struct Timing {
 Timing summarise(std::vector<double> us);
 
 struct InProcessResult {
-  double integrator_step = 0.0;  // s
+  double integrator_step = 0.0;                  // s
   double sim_seconds = 0.0, wall_seconds = 0.0;  // step + fill_state + hold law
   Timing step, fill_state;
-  double worst_slip = 0.0, worst_drift = 0.0;    // m, same measures as the standing test
+  double worst_slip = 0.0, worst_drift = 0.0;  // m, same measures as the standing test
 };
 
 // Plant::step under the joint hold plus one fill_state per tick, as the node does.

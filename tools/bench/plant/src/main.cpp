@@ -13,22 +13,23 @@ namespace {
 void print_in_process(const std::string& model, const hallux::bench::InProcessResult& r) {
   std::printf("%-5s in-process: %.2fx real time (%.2f sim s in %.3f wall s), substep %.3f ms\n", model.c_str(),
               r.sim_seconds / r.wall_seconds, r.sim_seconds, r.wall_seconds, r.integrator_step * 1e3);
-  std::printf("%-5s   step        us/tick p50 %7.1f  p99 %7.1f  mean %7.1f  max %7.1f\n", model.c_str(),
-              r.step.p50, r.step.p99, r.step.mean, r.step.max);
+  std::printf("%-5s   step        us/tick p50 %7.1f  p99 %7.1f  mean %7.1f  max %7.1f\n", model.c_str(), r.step.p50,
+              r.step.p99, r.step.mean, r.step.max);
   std::printf("%-5s   fill_state  us/tick p50 %7.1f  p99 %7.1f  mean %7.1f  max %7.1f\n", model.c_str(),
               r.fill_state.p50, r.fill_state.p99, r.fill_state.mean, r.fill_state.max);
-  std::printf("%-5s   standing check: foot slip %.3f mm, pelvis drift %.3f mm\n", model.c_str(),
-              r.worst_slip * 1e3, r.worst_drift * 1e3);
+  std::printf("%-5s   standing check: foot slip %.3f mm, pelvis drift %.3f mm\n", model.c_str(), r.worst_slip * 1e3,
+              r.worst_drift * 1e3);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace hallux;
-  CLI::App app{"hallux-bench-plant: runs the plant standing under the joint hold (hallux-hold's law and\n"
-               "gains) in-process without LCM and prints the real-time factor, microseconds per 1 ms tick\n"
-               "(p50/p99) of Plant::step and of fill_state, and the integrator substep. --node also runs\n"
-               "PlantNode (lockstep) + HoldNode over memq:// and prints that loop's real-time factor."};
+  CLI::App app{
+      "hallux-bench-plant: runs the plant standing under the joint hold (hallux-hold's law and\n"
+      "gains) in-process without LCM and prints the real-time factor, microseconds per 1 ms tick\n"
+      "(p50/p99) of Plant::step and of fill_state, and the integrator substep. --node also runs\n"
+      "PlantNode (lockstep) + HoldNode over memq:// and prints that loop's real-time factor."};
   std::string model = "both";
   bench::BenchOptions o;
   bool node = false, node_only = false, check = false;

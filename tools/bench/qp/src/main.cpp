@@ -116,27 +116,23 @@ struct Row {
   std::string name;
   std::vector<double> us;
   std::vector<double> iters;
-  double max_dx = 0.0;      // vs hallux_qp cold, infinity norm
-  double max_rel_obj = 0.0; // |f - f_ref| / (1 + |f_ref|)
+  double max_dx = 0.0;       // vs hallux_qp cold, infinity norm
+  double max_rel_obj = 0.0;  // |f - f_ref| / (1 + |f_ref|)
   int failures = 0;
 };
 
 void print_row(const Row& r) {
-  std::printf("%-28s %9.1f %9.1f %9.1f %8.0f %8.0f %11.2e %10.2e %5d\n", r.name.c_str(),
-              percentile(r.us, 0.5), percentile(r.us, 0.99),
-              *std::max_element(r.us.begin(), r.us.end()), percentile(r.iters, 0.5),
+  std::printf("%-28s %9.1f %9.1f %9.1f %8.0f %8.0f %11.2e %10.2e %5d\n", r.name.c_str(), percentile(r.us, 0.5),
+              percentile(r.us, 0.99), *std::max_element(r.us.begin(), r.us.end()), percentile(r.iters, 0.5),
               percentile(r.iters, 0.99), r.max_dx, r.max_rel_obj, r.failures);
 }
 
-double objective(const QpProblem& p, const Eigen::VectorXd& x) {
-  return 0.5 * x.dot(p.H * x) + p.g.dot(x);
-}
+double objective(const QpProblem& p, const Eigen::VectorXd& x) { return 0.5 * x.dot(p.H * x) + p.g.dot(x); }
 
 using Clock = std::chrono::steady_clock;
 
 Row run_ours(const char* name, bool warm, const std::vector<QpProblem>& problems, int repeats,
-             std::vector<Eigen::VectorXd>* solutions, const std::vector<Eigen::VectorXd>* ref,
-             bool verbose) {
+             std::vector<Eigen::VectorXd>* solutions, const std::vector<Eigen::VectorXd>* ref, bool verbose) {
   Row row;
   row.name = name;
   std::vector<double> best(problems.size(), 1e300);
@@ -157,12 +153,11 @@ Row run_ours(const char* name, bool warm, const std::vector<QpProblem>& problems
       if (ref) {
         row.max_dx = std::max(row.max_dx, ((*ref)[k] - r.x).lpNorm<Eigen::Infinity>());
         const double f_ref = objective(problems[k], (*ref)[k]);
-        row.max_rel_obj =
-            std::max(row.max_rel_obj, std::abs(r.objective - f_ref) / (1.0 + std::abs(f_ref)));
+        row.max_rel_obj = std::max(row.max_rel_obj, std::abs(r.objective - f_ref) / (1.0 + std::abs(f_ref)));
       }
       if (verbose && k < 20)
-        std::printf("  %s tick %3zu: %-9s iters %3d active %3zu obj %.9g\n", name, k,
-                    to_string(status), r.iterations, r.active_set.size(), r.objective);
+        std::printf("  %s tick %3zu: %-9s iters %3d active %3zu obj %.9g\n", name, k, to_string(status), r.iterations,
+                    r.active_set.size(), r.objective);
     }
   }
   // Each tick's best of `repeats` passes: the sequence is what the
@@ -225,12 +220,8 @@ Row run_alglib(const char* name, AlglibAlgo algo, const std::vector<QpProblem>& 
         if (have_prev) alglib::minqpsetstartingpoint(state, x_prev);
         alglib::minqpsetalgobleic(state, 0.0, 0.0, 0.0, 0);
         break;
-      case AlglibAlgo::DenseAul:
-        alglib::minqpsetalgodenseaul(state, 1e-9, 1e4, 10);
-        break;
-      case AlglibAlgo::DenseIpm:
-        alglib::minqpsetalgodenseipm(state, 1e-10);
-        break;
+      case AlglibAlgo::DenseAul: alglib::minqpsetalgodenseaul(state, 1e-9, 1e4, 10); break;
+      case AlglibAlgo::DenseIpm: alglib::minqpsetalgodenseipm(state, 1e-10); break;
     }
     alglib::minqpoptimize(state);
     alglib::minqpresults(state, x, rep);
@@ -247,8 +238,7 @@ Row run_alglib(const char* name, AlglibAlgo algo, const std::vector<QpProblem>& 
     for (int i = 0; i < n; ++i) xe[i] = x[i];
     row.max_dx = std::max(row.max_dx, (xe - ref[k]).lpNorm<Eigen::Infinity>());
     const double f_ref = objective(p, ref[k]);
-    row.max_rel_obj =
-        std::max(row.max_rel_obj, std::abs(objective(p, xe) - f_ref) / (1.0 + std::abs(f_ref)));
+    row.max_rel_obj = std::max(row.max_rel_obj, std::abs(objective(p, xe) - f_ref) / (1.0 + std::abs(f_ref)));
   }
   return row;
 }
@@ -264,11 +254,12 @@ int main(int argc, char** argv) {
   std::vector<QpProblem> problems(args.ticks);
   for (int k = 0; k < args.ticks; ++k) gen.problem_at(k * 1e-3, problems[k]);
   const QpProblem& p0 = problems[0];
-  std::printf("hallux-bench-qp: %d ticks, n = %ld (%d accelerations + %d contact multipliers), "
-              "%ld equalities, %ld inequalities, %d lower bounds\n",
-              args.ticks, static_cast<long>(p0.H.rows()), 6 + args.spec.n_joints,
-              args.spec.n_contacts * args.spec.basis_per_contact, static_cast<long>(p0.A_eq.rows()),
-              static_cast<long>(p0.C_ineq.rows()), args.spec.n_contacts * args.spec.basis_per_contact);
+  std::printf(
+      "hallux-bench-qp: %d ticks, n = %ld (%d accelerations + %d contact multipliers), "
+      "%ld equalities, %ld inequalities, %d lower bounds\n",
+      args.ticks, static_cast<long>(p0.H.rows()), 6 + args.spec.n_joints,
+      args.spec.n_contacts * args.spec.basis_per_contact, static_cast<long>(p0.A_eq.rows()),
+      static_cast<long>(p0.C_ineq.rows()), args.spec.n_contacts * args.spec.basis_per_contact);
 
   std::vector<Eigen::VectorXd> ref;
   std::vector<Row> rows;
@@ -283,12 +274,14 @@ int main(int argc, char** argv) {
     for (const QpProblem& p : problems) {
       solver.solve(p, r);
       for (int id : r.active_set) {
-        if (id >= p.A_eq.rows() + p.C_ineq.rows()) ++active_bounds;
-        else if (id >= p.A_eq.rows()) ++active_ineq;
+        if (id >= p.A_eq.rows() + p.C_ineq.rows())
+          ++active_bounds;
+        else if (id >= p.A_eq.rows())
+          ++active_ineq;
       }
     }
-    std::printf("mean active at the solution: %.1f bounds, %.2f inequality rows\n",
-                active_bounds / problems.size(), active_ineq / problems.size());
+    std::printf("mean active at the solution: %.1f bounds, %.2f inequality rows\n", active_bounds / problems.size(),
+                active_ineq / problems.size());
   }
 
 #ifdef HALLUX_HAVE_ALGLIB
@@ -301,12 +294,13 @@ int main(int argc, char** argv) {
   if (args.alglib) std::printf("(built without ALGLIB: install libalglib-dev and reconfigure)\n");
 #endif
 
-  std::printf("\n%-28s %9s %9s %9s %8s %8s %11s %10s %5s\n", "solver", "p50[us]", "p99[us]",
-              "max[us]", "it p50", "it p99", "max|dx|", "rel dobj", "fail");
+  std::printf("\n%-28s %9s %9s %9s %8s %8s %11s %10s %5s\n", "solver", "p50[us]", "p99[us]", "max[us]", "it p50",
+              "it p99", "max|dx|", "rel dobj", "fail");
   for (const Row& r : rows) print_row(r);
-  std::printf("\nhallux_qp times: best of %d passes per tick.  ALGLIB: one pass over the first "
-              "%d ticks, conversion from Eigen included.\nmax|dx| and rel dobj are against "
-              "hallux_qp cold.  ALGLIB iterations = inner + outer.\n",
-              args.repeats, std::min(args.alglib_ticks, args.ticks));
+  std::printf(
+      "\nhallux_qp times: best of %d passes per tick.  ALGLIB: one pass over the first "
+      "%d ticks, conversion from Eigen included.\nmax|dx| and rel dobj are against "
+      "hallux_qp cold.  ALGLIB iterations = inner + outer.\n",
+      args.repeats, std::min(args.alglib_ticks, args.ticks));
   return 0;
 }

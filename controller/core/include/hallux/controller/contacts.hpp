@@ -26,16 +26,16 @@ inline Eigen::Vector3d contact_point_position(const Eigen::Isometry3d& X, const 
 }
 
 struct ContactPointState {
-  int index = -1;                  // in RobotModel::contacts
+  int index = -1;  // in RobotModel::contacts
   int link = -1;
   int foot = 0;
   bool on_toe = false;
-  bool active = true;              // may carry force this tick
-  Eigen::Vector3d local = Eigen::Vector3d::Zero();  // sole point, link frame
+  bool active = true;                                  // may carry force this tick
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();     // sole point, link frame
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world
-  Matrix3X J;                      // 3 x nv, linear velocity of the point
-  Eigen::Vector3d bias = Eigen::Vector3d::Zero();  // Jdot v
-  Eigen::Matrix<double, 3, kBasisPerContact> Q;    // friction basis, world
+  Matrix3X J;                                          // 3 x nv, linear velocity of the point
+  Eigen::Vector3d bias = Eigen::Vector3d::Zero();      // Jdot v
+  Eigen::Matrix<double, 3, kBasisPerContact> Q;        // friction basis, world
 };
 
 class ContactSet {

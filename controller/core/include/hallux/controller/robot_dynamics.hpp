@@ -90,9 +90,8 @@ class RobotDynamics {
 
   // Base pose in world, base twist (angular, origin linear; world axes),
   // joint angles and rates in model order.  Realises the state to velocity.
-  void set_state(const Eigen::Isometry3d& base, const Eigen::Vector3d& base_omega,
-                 const Eigen::Vector3d& base_velocity, const Eigen::VectorXd& q,
-                 const Eigen::VectorXd& qd);
+  void set_state(const Eigen::Isometry3d& base, const Eigen::Vector3d& base_omega, const Eigen::Vector3d& base_velocity,
+                 const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
   // Generalised velocity of the current state (model order mapped to v).
   const Eigen::VectorXd& v() const { return v_; }
   // Joint angles and rates of the current state, model order.
@@ -136,8 +135,7 @@ class RobotDynamics {
 
   // Generalised forces that produce `vdot` with `forces` and gravity acting:
   // tau = M vdot + h - sum J' f (base entries ~0 when vdot is consistent).
-  void inverse_dynamics(const Eigen::VectorXd& vdot, const std::vector<PointForce>& forces,
-                        Eigen::VectorXd& tau) const;
+  void inverse_dynamics(const Eigen::VectorXd& vdot, const std::vector<PointForce>& forces, Eigen::VectorXd& tau) const;
 
   const SimTK::SimbodyMatterSubsystem& matter() const { return dm_->matter(); }
   const SimTK::State& state() const { return state_; }
@@ -155,7 +153,7 @@ class RobotDynamics {
   mutable SimTK::Vector zero_mobility_, udot_, residual_, unit_, column_;
   mutable SimTK::Vector_<SimTK::SpatialVec> body_forces_;
   // per-state caches, invalidated by set_state
-  mutable Eigen::MatrixXd m_rows_;          // rows of M computed so far
+  mutable Eigen::MatrixXd m_rows_;  // rows of M computed so far
   mutable std::vector<char> m_row_valid_;
   mutable std::vector<Matrix6X> link_jacobian_;  // origin frame Jacobian per link
   mutable std::vector<Vector6> link_bias_;       // origin Jdot v per link

@@ -13,10 +13,10 @@ namespace hallux::controller {
 
 struct TaskRows {
   std::string name;
-  int col = 0;          // first column of x the rows act on
-  Eigen::MatrixXd J;    // m x (block width)
-  Eigen::VectorXd b;    // m
-  Eigen::VectorXd w;    // m, >= 0
+  int col = 0;        // first column of x the rows act on
+  Eigen::MatrixXd J;  // m x (block width)
+  Eigen::VectorXd b;  // m
+  Eigen::VectorXd w;  // m, >= 0
   // J is the identity (and left empty): b and w have the block's width.  Lets
   // the formulation add w to H's diagonal instead of forming J'WJ (for the rho
   // block that product alone was a 64^3 GEMM a tick).
@@ -26,15 +26,14 @@ struct TaskRows {
 
 // Angular acceleration of `link` that drives its orientation to R_des:
 // alpha = kp log(R_des R') - kd omega;  rows J_w vdot = alpha - Jdot_w v.
-TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int link,
-                          const Eigen::Matrix3d& R_des, double kp, double kd, double weight);
+TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Matrix3d& R_des,
+                          double kp, double kd, double weight);
 
 // Spatial acceleration of `link` (origin) following X_des with feed-forward:
 // alpha = kp log(R_des R') - kd omega,  a = a_ff + kp (p_des - p) + kd (v_des - v).
 // A swing foot on its trajectory.
 TaskRows link_pose_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Isometry3d& X_des,
-                        const Eigen::Vector3d& v_des, const Eigen::Vector3d& a_ff, double kp, double kd,
-                        double weight);
+                        const Eigen::Vector3d& v_des, const Eigen::Vector3d& a_ff, double kp, double kd, double weight);
 
 // A point on `link` (link frame) held at `hold` (world) with zero linear
 // acceleration, and the link's angular acceleration held to zero about the
@@ -48,12 +47,11 @@ TaskRows pivot_task(const std::string& name, const RobotDynamics& dyn, int link,
 // foot in contact held where it landed (X_hold).  In contact the foot cannot
 // accelerate, so the position term turns into internal forces that push a
 // creeping foot back.
-TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link,
-                         const Eigen::Isometry3d& hold, double kp, double kd, double weight);
+TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Isometry3d& hold,
+                         double kp, double kd, double weight);
 
 // Centroidal momentum rate A vdot + Adot v = hdot_des (angular; linear).
-TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des,
-                            const Vector6& weights);
+TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des, const Vector6& weights);
 
 // Joint-space privileged acceleration qdd_p = kp (q_nom - q) - kd qd per
 // joint (model order), on the joints only (the base part is zero; passive toe

@@ -72,14 +72,14 @@ struct PassiveJointCommand {
 };
 
 struct WholeBodyCommand {
-  Vector6 momentum_rate = Vector6::Zero();     // desired centroidal momentum rate (angular about the CoM; linear)
-  Vector6 momentum_weight = Vector6::Zero();   // per row
-  std::vector<MotionTask> motion;              // stacked in this order; the posture acts in their null space
-  PrivilegedPosture posture;                   // joint-space objective projected into the motion tasks' null space
-  std::vector<ContactCommand> contacts;        // one per ContactSet point
-  std::vector<ContactWrenchGoal> wrench_goals; // per-foot force and CoP references (may be empty)
-  std::vector<PassiveJointCommand> passive;    // one per passive joint
-  Eigen::VectorXd vdot_weight;                 // nv, regularisation of the accelerations
+  Vector6 momentum_rate = Vector6::Zero();      // desired centroidal momentum rate (angular about the CoM; linear)
+  Vector6 momentum_weight = Vector6::Zero();    // per row
+  std::vector<MotionTask> motion;               // stacked in this order; the posture acts in their null space
+  PrivilegedPosture posture;                    // joint-space objective projected into the motion tasks' null space
+  std::vector<ContactCommand> contacts;         // one per ContactSet point
+  std::vector<ContactWrenchGoal> wrench_goals;  // per-foot force and CoP references (may be empty)
+  std::vector<PassiveJointCommand> passive;     // one per passive joint
+  Eigen::VectorXd vdot_weight;                  // nv, regularisation of the accelerations
 };
 
 }  // namespace hallux::controller

@@ -127,8 +127,7 @@ class QpSolver {
   double rhs(const QpProblem& p, int id) const;
   void project_normal(const QpProblem& p, int id, double sign);
   double householder_on_null_space();
-  void write_result(const QpProblem& p, QpResult& result, QpStatus status,
-                    const char* message);
+  void write_result(const QpProblem& p, QpResult& result, QpStatus status, const char* message);
   void fail(QpResult& result, QpStatus status, const char* message);
 
   QpOptions options_;
@@ -143,16 +142,16 @@ class QpSolver {
   // the first q_ columns span the active normals, the others the null space
   // of the active set, and J' H J = I.
   Eigen::MatrixXd J_;
-  Eigen::MatrixXd R_;        // upper-left q_ x q_ block is used
-  Eigen::MatrixXd factor_;   // permuted H of the dense variables, then U in its upper triangle
-  Eigen::MatrixXd Jc_;       // U^-T of the dense variables (compact)
-  Eigen::MatrixXd At_, Ct_;  // A_eq', C_ineq': constraint rows as columns
+  Eigen::MatrixXd R_;                  // upper-left q_ x q_ block is used
+  Eigen::MatrixXd factor_;             // permuted H of the dense variables, then U in its upper triangle
+  Eigen::MatrixXd Jc_;                 // U^-T of the dense variables (compact)
+  Eigen::MatrixXd At_, Ct_;            // A_eq', C_ineq': constraint rows as columns
   Eigen::MatrixXd D_, V_, T_, W_, Y_;  // add_equalities(): J'A_eq', reflectors, WY factor, J V, J V T
   Eigen::MatrixXd Xs_, Ys_;            // initial_J_product() scratch
   Eigen::VectorXd x_, g_, u_, d_, r_, w_, v_, tmp_;
   Eigen::VectorXd ineq_norm_, eq_norm_, ineq_res_, eq_res_;
   std::vector<int> perm_, pos_;
-  std::vector<int> dense_;   // positions of the variables with off-diagonal H entries
+  std::vector<int> dense_;  // positions of the variables with off-diagonal H entries
   // Rows 0..row0_-1 of every J column from row0_ on are zero (J starts lower
   // triangular; reflections keep it; a removal at k lowers it to k), so the
   // null-space updates skip them.

@@ -56,10 +56,10 @@ class ControllerProblems {
   Eigen::MatrixXd mass_noise_, mass_wobble_;
   Eigen::VectorXd h0_, h_wobble_;
   Eigen::MatrixXd leg_jac_, leg_wobble_;  // joint part of the contact Jacobians
-  Eigen::MatrixXd feet_jac_;               // 12 x nv
+  Eigen::MatrixXd feet_jac_;              // 12 x nv
   Eigen::VectorXd posture_phase_, posture_amp_;
-  Eigen::MatrixXd basis_;                  // 3 x basis_per_contact
-  Eigen::MatrixXd contact_offsets_;        // 3 x n_contacts, from the base
+  Eigen::MatrixXd basis_;            // 3 x basis_per_contact
+  Eigen::MatrixXd contact_offsets_;  // 3 x n_contacts, from the base
 };
 
 }  // namespace hallux::qp::synthetic

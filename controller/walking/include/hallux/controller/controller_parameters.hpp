@@ -25,11 +25,11 @@ struct TaskGains {
 // One named set of balance parameters: the controller uses `standing`
 // without a walking plan and `walking` while it follows one.
 struct BalanceSet {
-  double k_icp = 2.0;          // 1: the ICP error decays at omega (1 + k_icp)
-  double w_momentum_z = 0.1;   // N^-2: weight of the vertical linear momentum row
-  bool hold_height = true;     // PD to the reference CoM height; false: the knees set it, vertical velocity only damped
-  double kp_height = 100.0;    // 1/s^2, with hold_height
-  double kd_height = 20.0;     // 1/s
+  double k_icp = 2.0;         // 1: the ICP error decays at omega (1 + k_icp)
+  double w_momentum_z = 0.1;  // N^-2: weight of the vertical linear momentum row
+  bool hold_height = true;    // PD to the reference CoM height; false: the knees set it, vertical velocity only damped
+  double kp_height = 100.0;   // 1/s^2, with hold_height
+  double kd_height = 20.0;    // 1/s
 };
 
 struct BalanceParameters {
@@ -103,14 +103,14 @@ struct ToeOffParameters {
 // by a bound on its force that falls to zero, and a foot that has just landed
 // is ramped in (IHMC and TSID hand the load over the same way).
 struct LoadParameters {
-  bool enabled = false;  // off until the toe model's toe-off unloads too
-  double unload_start = 0.3;  // transfer phase where the unloading bound starts to fall (guess)
-  double unload_end = 0.9;    // ... and where it reaches zero: the foot leaves unloaded (guess)
-  double ramp_in_time = 0.05; // s over which a landed foot's force bound rises (guess)
-  double max_force = 2.0;     // BW: a foot's force bound when not ramped (guess)
-  double floor = 0.02;        // share of max_force an unloaded or landing foot may still carry
-  double force_weight = 1e-3; // N^-2, the per-foot force objective (guess)
-  double cop_weight = 1e-2;   // (N m)^-2, the per-foot CoP objective (guess)
+  bool enabled = false;        // off until the toe model's toe-off unloads too
+  double unload_start = 0.3;   // transfer phase where the unloading bound starts to fall (guess)
+  double unload_end = 0.9;     // ... and where it reaches zero: the foot leaves unloaded (guess)
+  double ramp_in_time = 0.05;  // s over which a landed foot's force bound rises (guess)
+  double max_force = 2.0;      // BW: a foot's force bound when not ramped (guess)
+  double floor = 0.02;         // share of max_force an unloaded or landing foot may still carry
+  double force_weight = 1e-3;  // N^-2, the per-foot force objective (guess)
+  double cop_weight = 1e-2;    // (N m)^-2, the per-foot CoP objective (guess)
 };
 
 // Joint PD that holds the robot when the QP fails (the plant tests' gains).
@@ -135,8 +135,8 @@ struct ControllerParameters {
   double w_vdot = 0.005;  // joint acceleration regularisation (IHMC)
   // A passive toe's acceleration is the dynamics', not to be regularised.
   double w_vdot_passive = 1e-8;
-  double w_rho = 1e-5;    // contact force multipliers (IHMC)
-  double rho_min = 0.0;   // N per basis vector of a contact that may push
+  double w_rho = 1e-5;   // contact force multipliers (IHMC)
+  double rho_min = 0.0;  // N per basis vector of a contact that may push
   FallbackGains fallback;
 };
 

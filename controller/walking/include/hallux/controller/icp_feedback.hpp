@@ -19,7 +19,7 @@ struct IcpGains {
 struct IcpReference {
   Eigen::Vector2d icp = Eigen::Vector2d::Zero();
   Eigen::Vector2d icp_velocity = Eigen::Vector2d::Zero();
-  double com_height = 0.0;         // CoM height above the ground, m
+  double com_height = 0.0;  // CoM height above the ground, m
 };
 
 struct IcpFeedbackResult {

@@ -20,9 +20,9 @@ const char* to_string(KneeState s);
 
 struct KneeStateParameters {
   std::array<double, 4> knee = {0.0, 0.0, 0.3, 1.5};  // rad, per KneeState (paper)
-  double straighten_to_straight = 0.2;  // fraction of swing time spent in Straighten
-  double straight_to_collapse = 0.5;    // other leg's swing phase
-  double bent_to_straight = 0.4;        // own swing phase
+  double straighten_to_straight = 0.2;                // fraction of swing time spent in Straighten
+  double straight_to_collapse = 0.5;                  // other leg's swing phase
+  double bent_to_straight = 0.4;                      // own swing phase
 };
 
 class KneeStateMachine {

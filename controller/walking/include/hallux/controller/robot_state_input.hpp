@@ -27,8 +27,10 @@ struct RobotStateInput {
   bool toe_contact[2] = {true, true};
   // Ground wrench on each foot's heel part (sole excluding the toe link):
   // fx fy fz mx my mz, world axes, moment about the world origin.
-  Eigen::Matrix<double, 6, 1> foot_wrench[2] = {Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 1>::Zero()};
-  Eigen::Matrix<double, 6, 1> toe_wrench[2] = {Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 1>::Zero()};
+  Eigen::Matrix<double, 6, 1> foot_wrench[2] = {Eigen::Matrix<double, 6, 1>::Zero(),
+                                                Eigen::Matrix<double, 6, 1>::Zero()};
+  Eigen::Matrix<double, 6, 1> toe_wrench[2] = {Eigen::Matrix<double, 6, 1>::Zero(),
+                                               Eigen::Matrix<double, 6, 1>::Zero()};
   // The plant's toe springs, tau = -toe_stiffness q - toe_damping qd.
   double toe_stiffness = 0.0;  // N m/rad
   double toe_damping = 0.0;    // N m s/rad

@@ -29,17 +29,17 @@ struct WalkingStatus {
   IcpFeedbackResult icp;
   Eigen::Vector2d icp_reference = Eigen::Vector2d::Zero();  // the ICP being tracked (planner's or standing)
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
-  bool have_measured_cmp = false;  // the heel parts carry weight
+  bool have_measured_cmp = false;                          // the heel parts carry weight
   Eigen::Vector2d measured_cmp = Eigen::Vector2d::Zero();  // from the heel-part wrenches (toe links excluded)
-  double load_share[2] = {0.0, 0.0};  // each foot's wanted share of the net contact force
+  double load_share[2] = {0.0, 0.0};                       // each foot's wanted share of the net contact force
 };
 
 class WalkingLayer {
  public:
   // `nominal`: the standing posture (privileged joints, pelvis and chest
   // orientation, CoM height).
-  WalkingLayer(const model::RobotModel& model, const ControllerParameters& parameters,
-               const model::RobotPose& nominal, double mass);
+  WalkingLayer(const model::RobotModel& model, const ControllerParameters& parameters, const model::RobotPose& nominal,
+               double mass);
 
   void set_walking_command(const WalkingCommand& cmd) {
     command_ = cmd;
@@ -82,11 +82,11 @@ class WalkingLayer {
   int chest_link_ = -1;
   double nominal_com_height_ = 0.0;
   int knee_joint_[2] = {-1, -1}, hip_pitch_joint_[2] = {-1, -1}, ankle_pitch_joint_[2] = {-1, -1};
-  Eigen::Vector3d front_edge_[2];  // centre of the sole's front edge, foot link frame
-  double pivot_x_[2] = {0.0, 0.0};  // foot frame x of the toe-off pivot line
+  Eigen::Vector3d front_edge_[2];     // centre of the sole's front edge, foot link frame
+  double pivot_x_[2] = {0.0, 0.0};    // foot frame x of the toe-off pivot line
   double toe_lever_[2] = {0.0, 0.0};  // mean distance of the toe link's sole points ahead of its joint
-  Eigen::Vector3d heel_centre_[2];  // centre of the heel part's sole points, foot link frame
-  Eigen::Vector3d toe_centre_[2];   // centre of the toe link's sole points, toe link frame
+  Eigen::Vector3d heel_centre_[2];    // centre of the heel part's sole points, foot link frame
+  Eigen::Vector3d toe_centre_[2];     // centre of the toe link's sole points, toe link frame
 
   WalkingCommand command_;
   bool have_command_ = false;
@@ -95,9 +95,9 @@ class WalkingLayer {
   Eigen::Isometry3d foot_hold_[2], toe_hold_[2];  // where the feet landed
   bool have_holds_ = false;
   Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];  // actual minus planned foot pose at lift-off
-  double knee_target_[2] = {0.0, 0.0};  // rate-limited privileged knee angle
+  double knee_target_[2] = {0.0, 0.0};               // rate-limited privileged knee angle
   long long last_tick_ = -1;
-  double touchdown_time_[2] = {-1e9, -1e9};  // s, when each foot last landed
+  double touchdown_time_[2] = {-1e9, -1e9};             // s, when each foot last landed
   Eigen::Vector2d last_cmp_ = Eigen::Vector2d::Zero();  // last tick's desired CMP (toe-off readiness)
   WalkingStatus status_;
 };

@@ -19,26 +19,26 @@ inline int other(int side) { return 1 - side; }
 const char* side_name(int side);
 
 struct GaitParameters {
-  int steps = 5;                    // forward steps, not counting the closing step
-  double step_length = 0.5;         // m, between successive footholds of opposite feet
-  double step_width = 0.0;          // m between the sole centres; 0 = keep the initial stance
-  double swing_height = 0.15;       // m, apex above the straight lift-off -> foothold line
-  double swing_time = 0.70;         // s
+  int steps = 5;               // forward steps, not counting the closing step
+  double step_length = 0.5;    // m, between successive footholds of opposite feet
+  double step_width = 0.0;     // m between the sole centres; 0 = keep the initial stance
+  double swing_height = 0.15;  // m, apex above the straight lift-off -> foothold line
+  double swing_time = 0.70;    // s
   // The swing's end: straight down from touchdown_height at touchdown_speed
   // (0 = the bump lands at rest, SwingTrajectory).
-  double touchdown_speed = 0.0;     // m/s
-  double touchdown_height = 0.01;   // m
-  double transfer_time = 0.25;      // s, double support before each step
+  double touchdown_speed = 0.0;    // m/s
+  double touchdown_height = 0.01;  // m
+  double transfer_time = 0.25;     // s, double support before each step
   // The first transfer starts from rest, where the ICP must leave the CMP; a
   // longer one keeps the CMP that does this inside the feet.
   double initial_transfer_time = 0.8;
-  double final_transfer_time = 1.0; // s, ICP into the rest point after the last step
+  double final_transfer_time = 1.0;  // s, ICP into the rest point after the last step
   int first_side = kLeft;
   bool closing_step = true;
-  int preview_steps = 4;            // CMP way-points planned this many steps ahead (0 = all)
-  double start_delay = 1.0;         // s of standing before the first step (node)
-  double com_height = 0.0;          // m for omega = sqrt(g / z); 0 = from the standing CoM
-  double gravity = 9.81;            // m/s^2
+  int preview_steps = 4;     // CMP way-points planned this many steps ahead (0 = all)
+  double start_delay = 1.0;  // s of standing before the first step (node)
+  double com_height = 0.0;   // m for omega = sqrt(g / z); 0 = from the standing CoM
+  double gravity = 9.81;     // m/s^2
   // Flat foot only: fraction of the sole length treated as "toe" when placing
   // the CMPs, so both models get their CMPs at the same place (the toe model's
   // split is the same 25 % of the foot; see plant/models/README.md).

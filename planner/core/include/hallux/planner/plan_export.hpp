@@ -19,8 +19,7 @@ void write_footholds_csv(std::ostream& out, const WalkingPlan& plan);
 // Sole outlines (contact polygon) as closed polylines separated by blank lines.
 void write_outlines_csv(std::ostream& out, const WalkingPlan& plan);
 // Script plotting the three files above (names as given) into `png`.
-std::string gnuplot_script(const std::string& png, const std::string& plan_csv,
-                           const std::string& footholds_csv, const std::string& outlines_csv,
-                           const std::string& title);
+std::string gnuplot_script(const std::string& png, const std::string& plan_csv, const std::string& footholds_csv,
+                           const std::string& outlines_csv, const std::string& title);
 
 }  // namespace hallux::planner

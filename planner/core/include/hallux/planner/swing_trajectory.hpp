@@ -29,8 +29,8 @@ struct SwingSample {
 };
 
 struct SwingLanding {
-  double speed = 0.0;    // m/s downward at the end of the swing; 0 = land at rest
-  double height = 0.0;   // m above the foothold where the straight descent starts
+  double speed = 0.0;   // m/s downward at the end of the swing; 0 = land at rest
+  double height = 0.0;  // m above the foothold where the straight descent starts
 };
 
 class SwingTrajectory {

@@ -31,17 +31,17 @@ namespace hallux::planner {
 
 // What a WalkingPlan needs besides the footsteps.
 struct PlannerSetup {
-  double omega = 3.0;                    // 1/s, sqrt(g / z)
-  double com_height = 1.0;               // m, the z in omega
-  FootCmpOffsets cmp[2];                 // per side, sole frame
-  int preview_steps = 4;                 // 0 = all steps
-  double final_transfer_time = 1.0;      // s
-  double min_initial_transfer = 0.8;     // s, shortest transfer when leaving rest
-  double min_connector_time = 0.1;       // s, shortest join after a replan
+  double omega = 3.0;                 // 1/s, sqrt(g / z)
+  double com_height = 1.0;            // m, the z in omega
+  FootCmpOffsets cmp[2];              // per side, sole frame
+  int preview_steps = 4;              // 0 = all steps
+  double final_transfer_time = 1.0;   // s
+  double min_initial_transfer = 0.8;  // s, shortest transfer when leaving rest
+  double min_connector_time = 0.1;    // s, shortest join after a replan
   // Toe-off hints for the trailing foot in transfer (the toe model rolls onto
   // its toe link, the flat foot onto the front edge of its sole).
   bool toe_off_hints = true;
-  SwingLanding landing;                  // every swing's end
+  SwingLanding landing;  // every swing's end
 };
 
 // Builds the setup for a model and parameters (omega from com_height).
@@ -52,7 +52,7 @@ enum class PhaseType { Transfer, Swing, FinalTransfer };
 struct Phase {
   PhaseType type = PhaseType::Transfer;
   double t0 = 0.0, t1 = 0.0;
-  int step = 0;                          // the step it belongs to; steps().size() for the final transfer
+  int step = 0;  // the step it belongs to; steps().size() for the final transfer
   Eigen::Vector2d r0 = Eigen::Vector2d::Zero(), r1 = Eigen::Vector2d::Zero();  // CMP way-points at its ends
 };
 
@@ -63,17 +63,17 @@ struct PlanSample {
   double t = 0.0;
   IcpSample icp;
   int support = kStanding;
-  int swing_side = -1;                   // -1 when no foot swings
-  double swing_phase = -1.0;             // 0..1, -1 when no foot swings
+  int swing_side = -1;        // -1 when no foot swings
+  double swing_phase = -1.0;  // 0..1, -1 when no foot swings
   // In a transfer, its progress 0..1 (-1 otherwise) and the foot it unloads:
   // the one to swing next (-1 in the final transfer, which ends standing).
   double transfer_phase = -1.0;
   int unloading_side = -1;
-  SwingSample swing;                     // zero when no foot swings
+  SwingSample swing;  // zero when no foot swings
   bool toe_off[2] = {false, false};
-  int step = -1;                         // current step index (-1 before the walk)
-  const Phase* phase = nullptr;          // null while standing
-  Foothold feet[2];                      // where each foot stands (a swing foot: where it lifted off)
+  int step = -1;                 // current step index (-1 before the walk)
+  const Phase* phase = nullptr;  // null while standing
+  Foothold feet[2];              // where each foot stands (a swing foot: where it lifted off)
 };
 
 class WalkingPlan {

@@ -39,7 +39,6 @@ model::RobotPose pose_from_state(const robot_state_t& msg, const model::RobotMod
 
 // The plan at `sample` for tick/utime, with up to `preview` upcoming
 // footsteps (0 = all).
-walking_plan_t to_message(const WalkingPlan& plan, const PlanSample& sample, int64_t tick, int64_t utime,
-                          int preview);
+walking_plan_t to_message(const WalkingPlan& plan, const PlanSample& sample, int64_t tick, int64_t utime, int preview);
 
 }  // namespace hallux::planner

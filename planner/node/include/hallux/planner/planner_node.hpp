@@ -71,8 +71,8 @@ class PlannerNode {
   std::optional<footstep_plan_t> pending_;  // a plan that came before the first state
   std::deque<walking_plan_t> recent_;       // the last plans sent, oldest first
   int64_t last_tick_ = -1, last_utime_ = 0;
-  double plan_start_ = 0.0;   // to notice a new walk (step indices restart)
-  int touchdowns_ = 0;        // steps whose landing has been handled
+  double plan_start_ = 0.0;  // to notice a new walk (step indices restart)
+  int touchdowns_ = 0;       // steps whose landing has been handled
   bool lifted_[2] = {false, false};
   long long sent_ = 0, resent_ = 0;
   int replans_ = 0, rejected_ = 0;

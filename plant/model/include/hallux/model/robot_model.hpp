@@ -18,8 +18,8 @@ struct ModelError : std::runtime_error {
 
 struct Inertial {
   double mass = 0.0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();           // link frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // about com, link axes
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // link frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about com, link axes
 };
 
 enum class GeometryType { Box, Sphere, Cylinder, Mesh };
@@ -57,9 +57,9 @@ struct Joint {
 // A sole contact point: a collision sphere named "sole_contact_*".
 struct ContactPoint {
   int link = -1;
-  int foot = 0;                                        // 0 left, 1 right
-  bool on_toe = false;                                 // on the toe link
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();    // sphere centre, link frame
+  int foot = 0;                                      // 0 left, 1 right
+  bool on_toe = false;                               // on the toe link
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // sphere centre, link frame
   double radius = 0.0;
   // The point where the sphere touches a flat floor when the sole is flat.
   Eigen::Vector3d sole_point() const { return centre - radius * Eigen::Vector3d::UnitZ(); }
@@ -67,12 +67,12 @@ struct ContactPoint {
 
 struct RobotModel {
   std::string name;
-  std::string source;          // file it came from
-  std::vector<Link> links;     // links[0] is the root (floating base)
-  std::vector<Joint> joints;   // revolute joints, parents before children
+  std::string source;         // file it came from
+  std::vector<Link> links;    // links[0] is the root (floating base)
+  std::vector<Joint> joints;  // revolute joints, parents before children
   std::vector<ContactPoint> contacts;
-  int foot_link[2] = {-1, -1}; // heel part (or whole foot) per side
-  int toe_link[2] = {-1, -1};  // -1 on a flat-foot model
+  int foot_link[2] = {-1, -1};  // heel part (or whole foot) per side
+  int toe_link[2] = {-1, -1};   // -1 on a flat-foot model
   int toe_joint[2] = {-1, -1};
 
   bool has_toes() const { return toe_joint[0] >= 0 && toe_joint[1] >= 0; }

@@ -13,13 +13,12 @@
 namespace hallux::model {
 
 struct StandingPoseOptions {
-  double stance_width = 0.20;   // m, between the sole centres (wider splays the legs and the PD hold creeps sideways)
-  double root_height = 0.88;    // m, pelvis origin above the ground
-  double tolerance = 1e-9;      // on the constraint residuals (m, rad)
+  double stance_width = 0.20;  // m, between the sole centres (wider splays the legs and the PD hold creeps sideways)
+  double root_height = 0.88;   // m, pelvis origin above the ground
+  double tolerance = 1e-9;     // on the constraint residuals (m, rad)
   // Angles for joints outside the legs (upper body); unnamed ones stay at 0.
-  std::map<std::string, double> upper_body = {
-      {"l_arm_shx", -1.3}, {"r_arm_shx", 1.3}, {"l_arm_ely", 1.8}, {"r_arm_ely", 1.8},
-      {"l_arm_elx", 0.5},  {"r_arm_elx", -0.5}};
+  std::map<std::string, double> upper_body = {{"l_arm_shx", -1.3}, {"r_arm_shx", 1.3}, {"l_arm_ely", 1.8},
+                                              {"r_arm_ely", 1.8},  {"l_arm_elx", 0.5}, {"r_arm_elx", -0.5}};
 };
 
 struct StandingPoseResult {

@@ -12,7 +12,6 @@ namespace hallux::model {
 
 // The weight m*g is shared between the two sole centres so that the CoM is
 // balanced (the CoM must lie between them, as the standing IK makes it).
-Eigen::VectorXd static_standing_torques(const RobotModel& model, const RobotPose& pose,
-                                        double gravity);
+Eigen::VectorXd static_standing_torques(const RobotModel& model, const RobotPose& pose, double gravity);
 
 }  // namespace hallux::model

@@ -36,44 +36,44 @@ namespace hallux::plant {
 // A push the plant applies by itself at a given time (deterministic, unlike
 // a SIM_CONTROL push whose arrival tick depends on the sender).
 struct ScheduledPush {
-  double time = 0.0;                  // s of simulated time; applied before the tick that starts there
-  std::string body;                   // URDF link; empty = the root (pelvis)
+  double time = 0.0;                                // s of simulated time; applied before the tick that starts there
+  std::string body;                                 // URDF link; empty = the root (pelvis)
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N, world axes
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // m, body frame
-  double duration = 0.1;              // s
+  double duration = 0.1;                            // s
 };
 
 struct PlantNodeOptions {
-  bool realtime = false;            // false: lockstep (deterministic)
-  double duration = 10.0;           // s of simulated time; <= 0 runs until stopped
-  double resend_after = 0.05;       // s of wall time before ROBOT_STATE is re-published
-  double peer_timeout = 5.0;        // s of wall time without a command before giving up
+  bool realtime = false;       // false: lockstep (deterministic)
+  double duration = 10.0;      // s of simulated time; <= 0 runs until stopped
+  double resend_after = 0.05;  // s of wall time before ROBOT_STATE is re-published
+  double peer_timeout = 5.0;   // s of wall time without a command before giving up
   // m, root below this ends the run ("fell").  Standing, the pelvis is at
   // 0.88 m and walking above 0.84; a robot gone limp passes 0.5 m 20 ms
   // before its collapse (only the feet touch the ground) breaks the
   // integrator, which it did at 0.45 m.
   double fall_height = 0.5;
-  int state_every = 1;              // publish every n-th tick in realtime mode
+  int state_every = 1;  // publish every n-th tick in realtime mode
   std::string state_channel = "ROBOT_STATE";
   std::string command_channel = "JOINT_COMMAND";
   std::string control_channel = "SIM_CONTROL";
   std::string status_channel = "STATUS";
   std::string plan_channel = "WALKING_PLAN";
-  bool wait_for_plan = false;       // lockstep: step tick k only after WALKING_PLAN(k) too (see above)
-  double slide_limit = 0.05;        // m a foot in planned support may slide before the run ends as a fall; <= 0 off
-  double airborne_limit = 0.5;      // s with no foot on the ground (thrown) before the run ends as a fall
+  bool wait_for_plan = false;   // lockstep: step tick k only after WALKING_PLAN(k) too (see above)
+  double slide_limit = 0.05;    // m a foot in planned support may slide before the run ends as a fall; <= 0 off
+  double airborne_limit = 0.5;  // s with no foot on the ground (thrown) before the run ends as a fall
   std::vector<ScheduledPush> pushes;
-  bool quiet = false;               // no progress lines on stderr
-  int64_t run_id = 0;               // this run's id in every message; 0: a fresh random one
-  TorqueLimits torque_limits;       // see command_check.hpp
+  bool quiet = false;          // no progress lines on stderr
+  int64_t run_id = 0;          // this run's id in every message; 0: a fresh random one
+  TorqueLimits torque_limits;  // see command_check.hpp
 };
 
 // Wall time spent by the node, for benchmarks and the walk runner.
 struct PlantNodeTiming {
-  double step_seconds = 0.0;        // integrating (Plant::step)
-  double state_seconds = 0.0;       // building ROBOT_STATE
-  double publish_seconds = 0.0;     // publishing it (over udpm this includes waking the receivers)
-  long long states_resent = 0;      // lockstep: states published again after resend_after
+  double step_seconds = 0.0;     // integrating (Plant::step)
+  double state_seconds = 0.0;    // building ROBOT_STATE
+  double publish_seconds = 0.0;  // publishing it (over udpm this includes waking the receivers)
+  long long states_resent = 0;   // lockstep: states published again after resend_after
 };
 
 // Why a run ended; the process exit code is the enum value.
@@ -127,18 +127,18 @@ class PlantNode {
   PlantNodeOptions options_;
   CommandChecker checker_;
   int64_t run_id_;
-  joint_command_t command_;        // latest valid command
-  bool have_command_ = false;      // a valid command for the current tick (lockstep) / ever (realtime)
+  joint_command_t command_;    // latest valid command
+  bool have_command_ = false;  // a valid command for the current tick (lockstep) / ever (realtime)
   long long rejected_ = 0;
   long long deadline_misses_ = 0;
   bool paused_ = false;
   bool stop_from_bus_ = false;
   std::string last_error_;
   std::string end_message_;
-  std::string slide_message_;      // set when a support foot slid too far
-  std::vector<int> push_links_;    // per scheduled push
+  std::string slide_message_;    // set when a support foot slid too far
+  std::vector<int> push_links_;  // per scheduled push
   SlideWatch slide_;
-  int64_t plan_tick_ = -1;         // tick of the newest WALKING_PLAN
+  int64_t plan_tick_ = -1;          // tick of the newest WALKING_PLAN
   double last_contact_time_ = 0.0;  // s, when a foot last touched the ground (from the states published)
   int plan_support_ = -1;
   PlantNodeTiming timing_;

@@ -32,10 +32,10 @@ class SlideWatch {
 
  private:
   struct Foot {
-    std::vector<int> points;                // indices into model.contacts
+    std::vector<int> points;  // indices into model.contacts
     bool anchored = false;
-    std::vector<Eigen::Vector2d> anchor;    // per point, world xy
-    double since = 0.0;                     // s, anchored at
+    std::vector<Eigen::Vector2d> anchor;  // per point, world xy
+    double since = 0.0;                   // s, anchored at
   };
   Eigen::Vector2d point_xy(const Plant& plant, int contact) const;
 

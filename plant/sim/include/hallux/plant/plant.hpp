@@ -67,7 +67,7 @@ class Plant {
   void add_toe_column(ToeJoint& toe, double slope);
   void add_contact_body_columns(SimTK::MobilizedBodyIndex body);
   void store_implicit_column();
-  double default_step() const;  // see PlantOptions::integrator_step
+  double default_step() const;                                                   // see PlantOptions::integrator_step
   void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null
 
   SimbodyRobot robot_;
@@ -75,10 +75,10 @@ class Plant {
   // Euler, see substep()); SimTK::Integrator's bookkeeping cost more than the
   // method it wraps here.
   SimTK::State state_;
-  SimTK::Vector qdot_;  // scratch for N(q) u
-  std::vector<ContactAnchor> anchors_before_;    // stiction anchors at the start of a step
+  SimTK::Vector qdot_;                              // scratch for N(q) u
+  std::vector<ContactAnchor> anchors_before_;       // stiction anchors at the start of a step
   mutable std::vector<SphereForce> sphere_forces_;  // scratch for foot_wrenches()
-  int substeps_ = 1;    // per tick
+  int substeps_ = 1;                                // per tick
   // The toe joints and foot bodies the substep treats linearly implicitly
   // (see implicit_damping_correction()).
   struct ToeJoint {
@@ -90,10 +90,10 @@ class Plant {
   };
   std::vector<ToeJoint> toes_;
   std::vector<SimTK::MobilizedBodyIndex> damped_bodies_;  // bodies with contact spheres, toe links excepted
-  struct ImplicitColumns {   // C ~ P Q^T, W = M^-1 P (n x count); storage reused across ticks
+  struct ImplicitColumns {  // C ~ P Q^T, W = M^-1 P (n x count); storage reused across ticks
     int count = 0;
     Eigen::MatrixXd w, q;
-    Eigen::MatrixXd a;                  // I + h Q^T W
+    Eigen::MatrixXd a;  // I + h Q^T W
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
     Eigen::VectorXd b, y;
   } implicit_;

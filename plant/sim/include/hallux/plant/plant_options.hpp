@@ -16,12 +16,12 @@ enum class FrictionModel {
 
 struct ContactOptions {
   FrictionModel friction = FrictionModel::Stiction;
-  double stiffness = 1e8;              // Pa, plane-strain modulus (Hertz sphere on plane)
-  double dissipation = 1.0;            // s/m, Hunt-Crossley
+  double stiffness = 1e8;    // Pa, plane-strain modulus (Hertz sphere on plane)
+  double dissipation = 1.0;  // s/m, Hunt-Crossley
   double static_friction = 0.9;
-  double dynamic_friction = 0.8;       // the plant uses at most static_friction
+  double dynamic_friction = 0.8;  // the plant uses at most static_friction
   double viscous_friction = 0.0;
-  double transition_velocity = 0.1;    // m/s, Stribeck regularisation; lower = stiffer, slower
+  double transition_velocity = 0.1;  // m/s, Stribeck regularisation; lower = stiffer, slower
   // Stiction law, per sphere.  Guesses: 0.5 mm of elastic pre-slide at 250 N
   // tangential; the damper stays inside explicit Euler's limit for the 0.3 kg
   // toe link at 0.25 ms (d h / m_eff < 2 with m_eff ~ 0.8 kg at its spheres).
@@ -31,8 +31,8 @@ struct ContactOptions {
 };
 
 struct PlantOptions {
-  std::string model_path;              // URDF
-  double gravity = 9.81;               // m/s^2
+  std::string model_path;  // URDF
+  double gravity = 9.81;   // m/s^2
   // s, fixed-step semi-explicit Euler; 0 = automatic: a third of a tick with
   // the implicit toe step and stiction friction, else 0.25 ms.  A third of a
   // tick is the longest step at which the impacts are resolved (the same
@@ -52,14 +52,14 @@ struct PlantOptions {
   // the default step and this costs ~46 us a tick; it keeps the feet from
   // chattering at 0.5 ms.
   bool implicit_contact = false;
-  double tick = 1e-3;                  // s, one control tick
+  double tick = 1e-3;  // s, one control tick
   // The toe springs, tau = -k q - b qd, published in ROBOT_STATE (the
   // controller plans with them).
-  double toe_stiffness = 300.0;        // N m/rad (a guess)
-  double toe_damping = 0.5;            // N m s/rad (a guess)
-  double limit_stiffness = 2000.0;     // N m/rad, joint-limit stop
-  double limit_dissipation = 1.0;      // s/rad, joint-limit stop (Hunt-Crossley)
-  bool joint_damping_from_urdf = true; // viscous damping of the URDF <dynamics> tags
+  double toe_stiffness = 300.0;         // N m/rad (a guess)
+  double toe_damping = 0.5;             // N m s/rad (a guess)
+  double limit_stiffness = 2000.0;      // N m/rad, joint-limit stop
+  double limit_dissipation = 1.0;       // s/rad, joint-limit stop (Hunt-Crossley)
+  bool joint_damping_from_urdf = true;  // viscous damping of the URDF <dynamics> tags
   ContactOptions contact;
 };
 

@@ -19,7 +19,7 @@ class JointForces;
 
 // Which foot part a contact surface belongs to.
 struct SurfaceOwner {
-  int foot = -1;       // 0 left, 1 right, -1 ground
+  int foot = -1;  // 0 left, 1 right, -1 ground
   bool on_toe = false;
 };
 
@@ -42,9 +42,7 @@ class SimbodyRobot {
   // Mobilized body of model link i (links[0] is the free root).
   const SimTK::MobilizedBody& body(int link) const { return bodies_[link]; }
   // Mobilized body whose pin is model joint j.
-  const SimTK::MobilizedBody& joint_body(int joint) const {
-    return bodies_[model_.joints[joint].child_link];
-  }
+  const SimTK::MobilizedBody& joint_body(int joint) const { return bodies_[model_.joints[joint].child_link]; }
   SurfaceOwner surface_owner(SimTK::ContactSurfaceIndex index) const;
   // The stiction contact element (FrictionModel::Stiction), else null.
   SphereGroundContact* sphere_contact() const { return sphere_contact_; }
@@ -67,12 +65,12 @@ class SimbodyRobot {
   SimTK::ContactTrackerSubsystem tracker_;
   SimTK::CompliantContactSubsystem contact_;
   SimTK::Force::DiscreteForces discrete_;
-  JointForces* joint_forces_ = nullptr;  // owned by its Force::Custom in forces_
+  JointForces* joint_forces_ = nullptr;            // owned by its Force::Custom in forces_
   SphereGroundContact* sphere_contact_ = nullptr;  // likewise; null under Stribeck friction
   std::vector<SimTK::MobilizedBody> bodies_;
   // (mobilized body, ordinal on that body) of each foot contact sphere
   std::vector<std::pair<SimTK::MobilizedBodyIndex, int>> contact_surfaces_;
-  std::vector<ContactSphere> spheres_;  // the same spheres: geometry, body and owning foot part
+  std::vector<ContactSphere> spheres_;                // the same spheres: geometry, body and owning foot part
   mutable std::vector<SurfaceOwner> owner_by_index_;  // filled lazily after topology
 };
 

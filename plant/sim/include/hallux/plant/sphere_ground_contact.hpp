@@ -19,8 +19,8 @@
 // steps with its own fixed-step loop, see Plant::substep); the plant saves and
 // restores them with its q and u.
 
-#include <Eigen/Core>
 #include <Simbody.h>
+#include <Eigen/Core>
 
 #include <vector>
 
@@ -32,7 +32,7 @@ struct ContactSphere {
   SimTK::MobilizedBodyIndex body;
   SimTK::Vec3 centre;  // body frame
   double radius = 0.0;
-  int foot = 0;        // 0 left, 1 right
+  int foot = 0;  // 0 left, 1 right
   bool on_toe = false;
 };
 
@@ -45,8 +45,8 @@ struct SphereForce {
 };
 
 struct ContactAnchor {
-  bool engaged = false;   // touching at the end of the last step
-  bool sliding = false;   // the friction cap bound at the end of the last step
+  bool engaged = false;     // touching at the end of the last step
+  bool sliding = false;     // the friction cap bound at the end of the last step
   double x = 0.0, y = 0.0;  // ground anchor
 };
 

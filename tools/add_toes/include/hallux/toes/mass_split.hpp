@@ -71,6 +71,6 @@ RigidInertia combine(const RigidInertia& a, const RigidInertia& b);
 //     toe's own inertia cannot help when, as for Atlas v3, the parallel-axis
 //     terms of a 25 % toe alone exceed the foot's pitch inertia.
 MassSplit split_mass(const RigidInertia& foot, const AlignedBox& sole, double split_x,
-                    double min_heel_spread = kMinHeelSpread);
+                     double min_heel_spread = kMinHeelSpread);
 
 }  // namespace hallux::toes

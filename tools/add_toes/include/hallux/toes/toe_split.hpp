@@ -69,6 +69,6 @@ std::string print_urdf(const tinyxml2::XMLDocument& doc);
 
 // Reads `in_path`, adds toes, returns the output text; throws ToeError.
 std::string add_toes_to_file(const std::string& in_path, const ToeOptions& options,
-                          std::vector<FootReport>* reports = nullptr);
+                             std::vector<FootReport>* reports = nullptr);
 
 }  // namespace hallux::toes

@@ -33,27 +33,27 @@ class MeshTable {
 };
 
 struct Part {
-  int mesh = -1;  // into the MeshTable; -1: the primitive below
-  model::Geometry primitive;  // box, sphere or cylinder (when mesh < 0)
+  int mesh = -1;                                             // into the MeshTable; -1: the primitive below
+  model::Geometry primitive;                                 // box, sphere or cylinder (when mesh < 0)
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
 };
 
 struct LinkGeometry {
-  int link = -1;       // model link index
+  int link = -1;  // model link index
   std::string name;
-  bool toe = false;    // a toe link: drawn in the toe colour
+  bool toe = false;  // a toe link: drawn in the toe colour
   std::vector<Part> parts;
 };
 
 struct RobotGeometry {
   std::vector<LinkGeometry> links;  // the root, then the links that draw something; model order
   int links_with_meshes = 0;
-  std::vector<std::string> notes;   // why a link fell back to primitives
+  std::vector<std::string> notes;  // why a link fell back to primitives
 };
 
 // Throws ViewError for --meshes on when a mesh is missing or unreadable.
-RobotGeometry build_geometry(const model::RobotModel& model, render::MeshMode mode,
-                             render::MeshLibrary& library, MeshTable& table);
+RobotGeometry build_geometry(const model::RobotModel& model, render::MeshMode mode, render::MeshLibrary& library,
+                             MeshTable& table);
 
 }  // namespace hallux::view

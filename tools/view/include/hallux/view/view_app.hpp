@@ -25,15 +25,15 @@ RunInput parse_run(const std::string& arg);
 
 struct ViewOptions {
   std::vector<RunInput> runs;
-  std::string out;                           // the HTML file
+  std::string out;  // the HTML file
   TrackOptions track;
-  std::vector<std::string> model_dirs;       // searched before $HALLUX_MODEL_PATH and plant/models
-  std::map<std::string, std::string> models; // label -> URDF, instead of the search
+  std::vector<std::string> model_dirs;        // searched before $HALLUX_MODEL_PATH and plant/models
+  std::map<std::string, std::string> models;  // label -> URDF, instead of the search
   std::vector<std::string> mesh_dirs;
   render::MeshMode meshes = render::MeshMode::Auto;
   std::string three_dir = kThreeJsDir;
-  std::vector<std::string> human_grf;        // human GRF files; none: the built-in reference
-  std::string title;                         // default: "hallux walks: LABEL vs LABEL"
+  std::vector<std::string> human_grf;  // human GRF files; none: the built-in reference
+  std::string title;                   // default: "hallux walks: LABEL vs LABEL"
 };
 
 struct ViewSummary {

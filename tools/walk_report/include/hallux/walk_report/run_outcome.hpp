@@ -18,8 +18,8 @@ enum class Outcome {
 
 struct RunOutcome {
   Outcome kind = Outcome::Completed;
-  std::string text;   // one line for the table, e.g. "fell at t=3.352 s"
-  double t = 0.0;     // when it happened (s), or the last sample's time
+  std::string text;  // one line for the table, e.g. "fell at t=3.352 s"
+  double t = 0.0;    // when it happened (s), or the last sample's time
 };
 
 const char* to_string(Outcome o);

@@ -23,9 +23,9 @@ struct MetricOptions {
 // analysed part, whichever comes first).
 struct KneePeak {
   double t_strike = 0.0;
-  double t = 0.0;        // when the maximum occurs
-  double angle = 0.0;    // rad
-  bool closed = false;   // the window ended at a right toe-off
+  double t = 0.0;       // when the maximum occurs
+  double angle = 0.0;   // rad
+  bool closed = false;  // the window ended at a right toe-off
 };
 
 // Toe-off GRF of one complete left stance: maxima of the left-foot GRF
@@ -53,9 +53,9 @@ struct WalkMetrics {
   double com_z_mean = 0.0, com_z_min = 0.0, com_z_max = 0.0, com_z_range = 0.0;
   std::vector<ContactEvent> left_events, right_events;  // of the whole log (figures)
   std::vector<KneeTransition> left_knee_transitions;    // of the whole log (figures)
-  std::vector<KneePeak> knee_peaks;    // one per left heel strike in the analysed part
+  std::vector<KneePeak> knee_peaks;                     // one per left heel strike in the analysed part
   double knee_peak_mean = kNaN, knee_peak_max = kNaN;
-  std::vector<ToeOffGrf> toe_off;      // one per complete left stance in the analysed part
+  std::vector<ToeOffGrf> toe_off;  // one per complete left stance in the analysed part
   double toe_off_fx_max = kNaN, toe_off_fz_max = kNaN;
   // Sum over actuated joints of the integral of max(tau qd, 0) dt over the
   // analysed part (trapezoid rule), J; and that per metre of distance.
@@ -63,7 +63,7 @@ struct WalkMetrics {
   double energy_per_metre = kNaN;  // J/m; NaN when the distance is under 1 cm
   // Mechanical cost of transport: positive work / (body weight * distance).
   double cost_of_transport = kNaN;
-  StanceSummary stance;            // gait-lab numbers of both feet's clean stances
+  StanceSummary stance;  // gait-lab numbers of both feet's clean stances
   // N m/rad: the toe spring, -tau/theta of the toe joints by least squares
   // over the log; NaN without toes (or toes that never moved).
   double toe_stiffness = kNaN;

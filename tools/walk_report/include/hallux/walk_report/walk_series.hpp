@@ -25,7 +25,7 @@ struct Sample {
   double t = 0.0;  // s
   double com[3] = {0, 0, 0};
   double pelvis_x = 0.0, pelvis_z = 0.0;
-  double knee[2] = {0, 0};     // l_leg_kny, r_leg_kny, rad
+  double knee[2] = {0, 0};           // l_leg_kny, r_leg_kny, rad
   double toe[2] = {kNaN, kNaN};      // l_leg_toe, r_leg_toe angle, rad; NaN without toes
   double toe_tau[2] = {kNaN, kNaN};  // their (spring) torque, N m
   // Ground force on each foot (sole + toe link), world x (forward) and z, N;
@@ -35,10 +35,10 @@ struct Sample {
   double cop_x[2] = {kNaN, kNaN};
   bool foot_contact[2] = {false, false};
   bool toe_contact[2] = {false, false};
-  bool has_command = false;   // a JOINT_COMMAND of this tick is in the log
+  bool has_command = false;  // a JOINT_COMMAND of this tick is in the log
   int knee_state[2] = {-1, -1};
-  bool has_plan = false;      // a WALKING_PLAN of this tick is in the log
-  int support = -1;           // walking_plan_t::support
+  bool has_plan = false;  // a WALKING_PLAN of this tick is in the log
+  int support = -1;       // walking_plan_t::support
   bool plan_toe_off[2] = {false, false};
   double positive_power = 0.0;  // sum over actuated joints of max(tau qd, 0), W
 

@@ -31,8 +31,7 @@ class HandlerMark {
 // Sums the time between two marks per message (`after` subscribed after the node).
 class HandlerClock {
  public:
-  HandlerClock(lcm::LCM& lcm, const std::string& channel, const HandlerMark& before)
-      : lcm_(lcm), before_(before) {
+  HandlerClock(lcm::LCM& lcm, const std::string& channel, const HandlerMark& before) : lcm_(lcm), before_(before) {
     sub_ = lcm_.subscribe(channel, &HandlerClock::on_message, this);
   }
   ~HandlerClock() { lcm_.unsubscribe(sub_); }

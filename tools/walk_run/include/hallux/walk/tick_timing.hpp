@@ -14,13 +14,14 @@ class TickTiming {
   void add(const controller::WalkingController& c) {
     const controller::ControllerOutput& out = c.output();
     const controller::WholeBodyDiagnostics& d = c.diagnostics();
-    const double parts[kParts] = {out.dynamics_us, out.walking_us, d.kinematics_us, d.qp_build_us, d.qp_us,
-                                  d.id_us,         out.total_us,   static_cast<double>(d.qp_iterations)};
+    const double parts[kParts] = {
+        out.dynamics_us, out.walking_us, d.kinematics_us, d.qp_build_us,
+        d.qp_us,         d.id_us,        out.total_us,    static_cast<double>(d.qp_iterations)};
     for (int i = 0; i < kParts; ++i) part_[i].push_back(parts[i]);
   }
   void print(const char* title) const {
-    static const char* names[kParts] = {"dynamics",  "walking layer",    "kinematics",      "qp build",
-                                        "qp solve",  "inverse dynamics", "controller tick", "qp iterations"};
+    static const char* names[kParts] = {"dynamics", "walking layer",    "kinematics",      "qp build",
+                                        "qp solve", "inverse dynamics", "controller tick", "qp iterations"};
     std::printf("%s (%zu ticks)\n%-20s %10s %10s\n", title, part_[0].size(), "us", "p50", "p99");
     for (int i = 0; i < kParts; ++i)
       std::printf("%-20s %10.1f %10.1f\n", names[i], percentile(part_[i], 0.5), percentile(part_[i], 0.99));

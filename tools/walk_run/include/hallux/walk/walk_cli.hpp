@@ -15,9 +15,9 @@ namespace hallux::walk {
 
 struct WalkCli {
   WalkOptions options;
-  std::string config;                 // gait config file
-  std::vector<std::string> gait;      // KEY=VALUE
-  std::vector<std::string> pushes;    // T:FX,FY,FZ:DURATION[:BODY]
+  std::string config;               // gait config file
+  std::vector<std::string> gait;    // KEY=VALUE
+  std::vector<std::string> pushes;  // T:FX,FY,FZ:DURATION[:BODY]
   controller::ControllerCli controller;
 };
 

@@ -8,8 +8,8 @@
 
 #include "hallux/controller/controller_parameters.hpp"
 #include "hallux/controller/walking_controller.hpp"
-#include "hallux/plant/plant.hpp"
 #include "hallux/planner/gait_parameters.hpp"
+#include "hallux/plant/plant.hpp"
 #include "hallux/plant/plant_node.hpp"
 #include "hallux/plant/plant_options.hpp"
 
@@ -27,20 +27,20 @@ struct TickView {
 using TickObserver = std::function<void(const TickView&)>;
 
 struct WalkOptions {
-  std::string model = "toe";       // flat, toe, or a URDF path
-  planner::GaitParameters gait;    // the paper's by default (planner/README.md)
-  double duration = 0.0;           // s of simulated time; 0: the plan's end + settle_time
-  double settle_time = 1.5;        // s of standing after the plan's end
+  std::string model = "toe";     // flat, toe, or a URDF path
+  planner::GaitParameters gait;  // the paper's by default (planner/README.md)
+  double duration = 0.0;         // s of simulated time; 0: the plan's end + settle_time
+  double settle_time = 1.5;      // s of standing after the plan's end
   // Fall detection (the plant's): pelvis below fall_height, or a foot the plan
   // has in support sliding more than slide_limit.
-  double fall_height = 0.5;        // m (standing: 0.88 m)
-  double slide_limit = 0.05;       // m; <= 0 off
+  double fall_height = 0.5;   // m (standing: 0.88 m)
+  double slide_limit = 0.05;  // m; <= 0 off
   std::vector<plant::ScheduledPush> pushes;
-  std::string log_path;            // LCM log of every channel; empty: none
-  std::string final_state_path;    // plant::write_final_state file; empty: none
-  bool quiet = true;               // false: a progress line every simulated second on stderr
-  bool record_ticks = true;        // fill WalkResult::records
-  double peer_timeout = 5.0;       // wall s; a node that stops answering ends the run ("error")
+  std::string log_path;          // LCM log of every channel; empty: none
+  std::string final_state_path;  // plant::write_final_state file; empty: none
+  bool quiet = true;             // false: a progress line every simulated second on stderr
+  bool record_ticks = true;      // fill WalkResult::records
+  double peer_timeout = 5.0;     // wall s; a node that stops answering ends the run ("error")
   // The plant (its model path is set from `model`; the toe spring is
   // plant.toe_stiffness / plant.toe_damping, which the controller reads from
   // ROBOT_STATE) and the controller, as hallux-plant and hallux-controller

@@ -18,8 +18,8 @@ namespace hallux::walk {
 // The plan the planner will make from the standing posture, without running
 // anything: when it ends and where the feet end up.
 struct WalkPreview {
-  double end_time = 0.0;           // s
-  int steps = 0;                   // closing step included
+  double end_time = 0.0;  // s
+  int steps = 0;          // closing step included
   planner::Foothold final_feet[2];
   std::vector<planner::Footstep> footsteps;  // closing step included
   std::vector<planner::Phase> phases;  // transfers and swings with their times (the toe fit picks stances from them)
