@@ -101,6 +101,10 @@ int main(int argc, char** argv) {
   number("--step-width", &planner::GaitParameters::step_width, "m between sole centres; 0 keeps the stance");
   number("--swing-height", &planner::GaitParameters::swing_height, "m, apex above the straight line");
   number("--swing-time", &planner::GaitParameters::swing_time, "s");
+  number("--touchdown-speed", &planner::GaitParameters::touchdown_speed,
+         "m/s, the swing's end straight down at this speed (0 = land at rest)");
+  number("--touchdown-height", &planner::GaitParameters::touchdown_height,
+         "m above the foothold where that descent starts");
   number("--transfer-time", &planner::GaitParameters::transfer_time, "s, double support before a step");
   number("--initial-transfer-time", &planner::GaitParameters::initial_transfer_time, "s, first transfer from rest");
   number("--final-transfer-time", &planner::GaitParameters::final_transfer_time, "s, into the rest point");

@@ -153,6 +153,10 @@ void add_load(Builder& b, LoadParameters& l) {
   b.real("load.floor", l.floor, 0, 1, "", "share of load.max_force an unloaded or landing foot may still carry");
   b.real("load.force_weight", l.force_weight, 0, kInf, "N^-2", "weight of each foot's force objective");
   b.real("load.cop_weight", l.cop_weight, 0, kInf, "(N m)^-2", "weight of each foot's CoP objective");
+  b.boolean("load.toe_tip", l.toe_tip,
+            "an unloading toe link too lightly pressed to hold its spring flat pivots on its tip");
+  b.real("load.toe_tip_margin", l.toe_tip_margin, 0, 10, "",
+         "share of the holdable toe torque (force bound x lever) past which the toe link pivots on its tip");
 }
 
 void add_toe_off(Builder& b, ToeOffParameters& t) {

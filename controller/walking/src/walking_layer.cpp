@@ -9,16 +9,16 @@
 namespace hallux::controller {
 namespace {
 
-// Centre of the heel part's front sole edge (foot link frame): the flat foot's
-// terminal-stance pivot.
-Eigen::Vector3d front_edge(const model::RobotModel& model, int side) {
+// Centre of the front sole edge of the heel part (toe = false: the flat
+// foot's terminal-stance pivot) or of the toe link, in that link's frame.
+Eigen::Vector3d front_edge(const model::RobotModel& model, int side, bool toe = false) {
   double front = -1e9;
   for (const model::ContactPoint& c : model.contacts)
-    if (c.foot == side && !c.on_toe) front = std::max(front, c.sole_point().x());
+    if (c.foot == side && c.on_toe == toe) front = std::max(front, c.sole_point().x());
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int n = 0;
   for (const model::ContactPoint& c : model.contacts)
-    if (c.foot == side && !c.on_toe && c.sole_point().x() > front - 1e-6) sum += c.sole_point(), ++n;
+    if (c.foot == side && c.on_toe == toe && c.sole_point().x() > front - 1e-6) sum += c.sole_point(), ++n;
   return sum / std::max(n, 1);
 }
 
@@ -64,6 +64,7 @@ WalkingLayer::WalkingLayer(const model::RobotModel& model, const ControllerParam
     front_edge_[side] = front_edge(model_, side);
     heel_centre_[side] = sole_centre(model_, side, false);
     toe_centre_[side] = sole_centre(model_, side, true);
+    toe_tip_[side] = front_edge(model_, side, true);
     pivot_x_[side] = front_edge_[side].x();
     if (model_.toe_joint[side] >= 0) {
       pivot_x_[side] = model_.joints[model_.toe_joint[side]].origin.translation().x();
@@ -75,6 +76,7 @@ WalkingLayer::WalkingLayer(const model::RobotModel& model, const ControllerParam
 void WalkingLayer::update(const RobotStateInput& state, const RobotDynamics& dyn, WholeBodyCommand& out) {
   if (!have_holds_) latch_holds(state, dyn);
   update_modes(state, dyn);
+  update_toe_tips(state, dyn);
   set_contacts(out);
   bound_foot_forces(out);
   balance(state, dyn, out);
@@ -150,7 +152,12 @@ void WalkingLayer::set_contacts(WholeBodyCommand& out) const {
     switch (feet_[c.foot].mode()) {
       case FootMode::Support: cc.active = true; break;
       case FootMode::ToeOff:
-        cc.active = model_.has_toes() ? c.on_toe : c.sole_point().x() > front_edge_[c.foot].x() - 1e-6;
+        if (!model_.has_toes())
+          cc.active = c.sole_point().x() > front_edge_[c.foot].x() - 1e-6;
+        else if (on_toe_tip_[c.foot])
+          cc.active = c.on_toe && c.sole_point().x() > toe_tip_[c.foot].x() - 1e-6;
+        else
+          cc.active = c.on_toe;
         break;
       case FootMode::Swing:
       case FootMode::Landing: cc.active = false; break;

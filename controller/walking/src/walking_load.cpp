@@ -4,6 +4,7 @@
 // the desired CMP asks.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "hallux/controller/walking_layer.hpp"
 
@@ -35,23 +36,49 @@ double WalkingLayer::ramp_in_fraction(int side, double t) const {
   return smoothstep((t - touchdown_time_[side]) / p_.load.ramp_in_time);
 }
 
+// The normal force `side` may carry now, N (infinite when not unloading).
+// Only the unloading is a bound: a landing foot bounded below what the
+// ground already pushed on it made the QP plan with forces the plant did not
+// have, and the touchdown diverged.  A floor keeps the unloaded foot's
+// contact in the QP's model until it lifts: with none, its toe link's
+// dynamics looked free and the QP's answer flung the foot.
+double WalkingLayer::foot_force_bound(int side) const {
+  const double scale = std::max(1.0 - unload_fraction(side), p_.load.floor);
+  if (!p_.load.enabled || scale >= 1.0) return std::numeric_limits<double>::infinity();
+  return scale * p_.load.max_force * mass_ * p_.gravity;
+}
+
+// A toe link whose bounded force, pressing at its lever, cannot hold the
+// spring's torque flat (N lever < k |theta|) pivots on its tip instead: the
+// spring then returns the toe while the foot rolls over the tip.
+void WalkingLayer::update_toe_tips(const RobotStateInput& state, const RobotDynamics& dyn) {
+  for (int side = 0; side < 2; ++side) {
+    const int joint = model_.toe_joint[side];
+    if (joint < 0 || feet_[side].mode() != FootMode::ToeOff) {
+      on_toe_tip_[side] = false;
+      continue;
+    }
+    if (on_toe_tip_[side] || !p_.load.toe_tip) continue;
+    const double held = foot_force_bound(side) * toe_lever_[side];
+    if (state.toe_stiffness * std::abs(state.q[joint]) > p_.load.toe_tip_margin * held) {
+      on_toe_tip_[side] = true;
+      toe_tip_hold_[side] = dyn.link_pose(model_.toe_link[side]);
+    }
+  }
+}
+
 // Each active point of a foot may carry its share of the foot's bound: a
 // basis vector's normal component is 1/sqrt(1 + mu^2).
 void WalkingLayer::bound_foot_forces(WholeBodyCommand& out) const {
   if (!p_.load.enabled) return;
-  const double weight = mass_ * p_.gravity, per_basis = std::sqrt(1.0 + p_.core.mu * p_.core.mu);
+  const double per_basis = std::sqrt(1.0 + p_.core.mu * p_.core.mu);
   for (int side = 0; side < 2; ++side) {
-    // Only the unloading is a bound: a landing foot bounded below what the
-    // ground already pushed on it made the QP plan with forces the plant did
-    // not have, and the touchdown diverged.  A floor keeps the unloaded
-    // foot's contact in the QP's model until it lifts: with none, its toe
-    // link's dynamics looked free and the QP's answer flung the foot.
-    const double scale = std::max(1.0 - unload_fraction(side), p_.load.floor);
+    const double force = foot_force_bound(side);
     int active = 0;
     for (size_t i = 0; i < model_.contacts.size(); ++i)
       active += model_.contacts[i].foot == side && out.contacts[i].active;
-    if (active == 0 || scale >= 1.0) continue;
-    const double bound = scale * p_.load.max_force * weight * per_basis / (kBasisPerContact * active);
+    if (active == 0 || !std::isfinite(force)) continue;
+    const double bound = force * per_basis / (kBasisPerContact * active);
     for (size_t i = 0; i < model_.contacts.size(); ++i)
       if (model_.contacts[i].foot == side && out.contacts[i].active) out.contacts[i].rho_max = bound;
   }
@@ -64,7 +91,7 @@ Eigen::Vector3d WalkingLayer::cop_reference(int side, bool exit, const RobotDyna
   const Eigen::Isometry3d foot = dyn.link_pose(model_.foot_link[side]);
   if (!exit) return foot * heel_centre_[side];
   if (feet_[side].mode() == FootMode::ToeOff && model_.toe_link[side] >= 0)
-    return dyn.link_pose(model_.toe_link[side]) * toe_centre_[side];
+    return dyn.link_pose(model_.toe_link[side]) * (on_toe_tip_[side] ? toe_tip_[side] : toe_centre_[side]);
   return foot * Eigen::Vector3d(pivot_x_[side], heel_centre_[side].y(), heel_centre_[side].z());
 }
 

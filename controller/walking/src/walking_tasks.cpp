@@ -26,7 +26,17 @@ void WalkingLayer::add_foot_tasks(double t, WholeBodyCommand& out) const {
         // Toe model: the toe link stays flat where it is, so the point on the
         // toe axis keeps its place, roll and yaw, and the foot's pitch about
         // the axis is free.  Flat foot: the same about the sole's front edge.
-        if (toe >= 0) {
+        if (toe >= 0 && on_toe_tip_[s]) {
+          // ... or, unloading, the toe link pivots on its tip.
+          MotionTask pivot;
+          pivot.kind = MotionTask::Kind::Pivot;
+          pivot.name = toe_names[s];
+          pivot.link = toe;
+          pivot.point = toe_tip_[s];
+          pivot.hold = toe_tip_hold_[s] * toe_tip_[s];
+          pivot.kp = c.kp, pivot.kd = c.kd, pivot.weight = c.weight;
+          out.motion.push_back(pivot);
+        } else if (toe >= 0) {
           out.motion.push_back(still_goal(toe_names[s], toe, toe_hold_[s], 0.0, c.kd, c.weight));
         } else {
           MotionTask pivot;
@@ -84,7 +94,7 @@ void WalkingLayer::add_toe_limit_tasks(const RobotStateInput& state, WholeBodyCo
   const TaskGains& g = p_.toe_off.limit;
   for (int s = 0; s < 2; ++s) {
     const int toe = model_.toe_joint[s];
-    if (toe < 0 || feet_[s].mode() != FootMode::ToeOff || !(g.weight > 0.0)) continue;
+    if (toe < 0 || feet_[s].mode() != FootMode::ToeOff || on_toe_tip_[s] || !(g.weight > 0.0)) continue;
     const double cap =
         toe_angle_bound(s, p_.toe_off.load_share * std::max(0.0, state.vertical_load(s)), state.toe_stiffness);
     const double q = state.q[toe], qd = state.qd[toe];
@@ -112,7 +122,8 @@ void WalkingLayer::set_passive_toes(const RobotStateInput& state, WholeBodyComma
     p.joint = j;
     p.torque = -state.toe_stiffness * state.q[j] - state.toe_damping * state.qd[j];
     const FootMode mode = feet_[s].mode();
-    p.hold_still = mode == FootMode::Swing || mode == FootMode::Landing;
+    // On its tip the toe link springs back as fast as in the air.
+    p.hold_still = mode == FootMode::Swing || mode == FootMode::Landing || on_toe_tip_[s];
     out.passive.push_back(p);
   }
 }

@@ -111,6 +111,10 @@ struct LoadParameters {
   double floor = 0.02;         // share of max_force an unloaded or landing foot may still carry
   double force_weight = 1e-3;  // N^-2, the per-foot force objective (guess)
   double cop_weight = 1e-2;    // (N m)^-2, the per-foot CoP objective (guess)
+  // An unloading toe link pivots on its tip once its spring's torque passes
+  // this share of what its force bound can hold at its lever (guess).
+  bool toe_tip = true;
+  double toe_tip_margin = 0.8;
 };
 
 // Joint PD that holds the robot when the QP fails (the plant tests' gains).

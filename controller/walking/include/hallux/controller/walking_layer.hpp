@@ -73,6 +73,8 @@ class WalkingLayer {
   int trailing_foot() const;
   Eigen::Vector3d cop_reference(int side, bool exit, const RobotDynamics& dyn) const;
   void distribute_load(double t, const RobotDynamics& dyn, WholeBodyCommand& out);
+  void update_toe_tips(const RobotStateInput& state, const RobotDynamics& dyn);
+  double foot_force_bound(int side) const;
 
   const model::RobotModel& model_;
   ControllerParameters p_;
@@ -87,12 +89,17 @@ class WalkingLayer {
   double toe_lever_[2] = {0.0, 0.0};  // mean distance of the toe link's sole points ahead of its joint
   Eigen::Vector3d heel_centre_[2];    // centre of the heel part's sole points, foot link frame
   Eigen::Vector3d toe_centre_[2];     // centre of the toe link's sole points, toe link frame
+  Eigen::Vector3d toe_tip_[2];        // centre of the toe link's front sole edge, toe link frame
 
   WalkingCommand command_;
   bool have_command_ = false;
   FootModeTracker feet_[2];
   KneeStateMachine knees_[2];
   Eigen::Isometry3d foot_hold_[2], toe_hold_[2];  // where the feet landed
+  // An unloading toe link too lightly pressed to hold its spring flat pivots
+  // on its tip (latched until lift-off), held where the pivot started.
+  bool on_toe_tip_[2] = {false, false};
+  Eigen::Isometry3d toe_tip_hold_[2];
   bool have_holds_ = false;
   Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];  // actual minus planned foot pose at lift-off
   double knee_target_[2] = {0.0, 0.0};               // rate-limited privileged knee angle
