@@ -59,7 +59,7 @@ struct FootParameters {
   // Towards touchdown the swing foot is held to its plan harder, so the
   // pelvis's descent over the straight stance leg does not carry it into
   // the ground (guess).
-  double landing_weight_scale = 1.0;
+  double landing_weight_scale = 30.0;
   double landing_phase = 0.7;
 };
 
@@ -103,7 +103,7 @@ struct ToeOffParameters {
 // by a bound on its force that falls to zero, and a foot that has just landed
 // is ramped in (IHMC and TSID hand the load over the same way).
 struct LoadParameters {
-  bool enabled = false;        // off until the toe model's toe-off unloads too
+  bool enabled = true;         // hand the load over between the feet in double support
   double unload_start = 0.3;   // transfer phase where the unloading bound starts to fall (guess)
   double unload_end = 0.9;     // ... and where it reaches zero: the foot leaves unloaded (guess)
   double ramp_in_time = 0.05;  // s over which a landed foot's force bound rises (guess)

@@ -23,7 +23,7 @@ struct FootEvents {
 
 struct FootModeParameters {
   double earliest_touchdown_phase = 0.7;  // swing phase after which contact ends the swing (a guess)
-  double landing_speed = 0.15;            // m/s down while Landing (a guess)
+  double landing_speed = 0.1;             // m/s down while Landing: the swing's touchdown speed (a guess)
 };
 
 class FootModeTracker {

@@ -26,7 +26,7 @@ struct GaitParameters {
   double swing_time = 0.70;    // s
   // The swing's end: straight down from touchdown_height at touchdown_speed
   // (0 = the bump lands at rest, SwingTrajectory).
-  double touchdown_speed = 0.0;    // m/s
+  double touchdown_speed = 0.1;    // m/s (guess; the bump alone met the ground at ~0.4 m/s: 2.5 BW impacts)
   double touchdown_height = 0.01;  // m
   double transfer_time = 0.25;     // s, double support before each step
   // The first transfer starts from rest, where the ICP must leave the CMP; a
