@@ -18,6 +18,7 @@ include(cmake/HalluxDependencies.cmake)
 include(cmake/HalluxHelpers.cmake)
 
 add_subdirectory(lcmtypes)
+add_subdirectory(terrain)
 add_subdirectory(plant)
 foreach(component planner controller render tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt AND NOT component IN_LIST HALLUX_SKIP)

@@ -9,6 +9,7 @@
 #include "hallux/make_status.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/status_t.hpp"
+#include "hallux/terrain/terrain_message.hpp"
 
 namespace hallux::plant {
 namespace {
@@ -166,23 +167,33 @@ bool PlantNode::step_with_command() {
   return true;
 }
 
+double PlantNode::pelvis_height() const {
+  const Eigen::Vector3d p = plant_.link_pose(0).translation();
+  return p.z() - plant_.options().terrain.height(p.x(), p.y());
+}
+
 RunEnd PlantNode::check_end() const {
   if (stop_requested_ || stop_from_bus_) return RunEnd::Stopped;
-  if (plant_.link_pose(0).translation().z() < options_.fall_height || !slide_message_.empty()) return RunEnd::Fell;
+  if (pelvis_height() < options_.fall_height || !slide_message_.empty()) return RunEnd::Fell;
   if (options_.duration > 0 && plant_.time() >= options_.duration - 1e-9) return RunEnd::Finished;
   return RunEnd::Error;  // "not ended"
 }
 
 RunEnd PlantNode::run() {
   const auto wall_start = Clock::now();
+  // The ground goes out before the first state, so the log carries it.
+  if (!plant_.options().terrain.flat()) {
+    const terrain_t msg = terrain::to_message(plant_.options().terrain, 0);
+    lcm_.publish(options_.terrain_channel, &msg);
+  }
   const RunEnd end = options_.realtime ? run_realtime() : run_lockstep();
   const double wall = seconds_since(wall_start);
   char line[320];
   if (end == RunEnd::Fell) {
-    const double z = plant_.link_pose(0).translation().z();
+    const double z = pelvis_height();
     if (z < options_.fall_height)
-      std::snprintf(line, sizeof line, "fell at t=%.3f s (pelvis z %.3f m, below %.2f m)", plant_.time(), z,
-                    options_.fall_height);
+      std::snprintf(line, sizeof line, "fell at t=%.3f s (pelvis z %.3f m, below %.2f m%s)", plant_.time(), z,
+                    options_.fall_height, plant_.options().terrain.flat() ? "" : " above the ground under it");
     else
       std::snprintf(line, sizeof line, "fell at t=%.3f s: %s", plant_.time(), slide_message_.c_str());
     end_message_ = line;

@@ -1,6 +1,7 @@
 #include "hallux/plant/simbody_robot.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "joint_forces.hpp"
 #include "hallux/plant/sphere_ground_contact.hpp"
@@ -51,6 +52,10 @@ SimbodyRobot::SimbodyRobot(const model::RobotModel& model, const PlantOptions& o
       tracker_(system_),
       contact_(system_, tracker_),
       discrete_(forces_, matter_) {
+  if (!options_.terrain.flat() && options_.contact.friction != FrictionModel::Stiction)
+    throw std::invalid_argument("terrain '" + options_.terrain.source() +
+                                "' needs the stiction contact (--friction-model stiction): the stribeck contact "
+                                "knows only the flat ground");
   add_bodies();
   add_forces();
 }
@@ -128,7 +133,7 @@ void SimbodyRobot::add_forces() {
   joint_forces_ = new JointForces(std::move(elements));
   Force::Custom(forces_, joint_forces_);
   if (options_.contact.friction == FrictionModel::Stiction) {
-    sphere_contact_ = new SphereGroundContact(matter_, spheres_, options_.contact);
+    sphere_contact_ = new SphereGroundContact(matter_, spheres_, options_.contact, options_.terrain);
     Force::Custom(forces_, sphere_contact_);
   }
 }

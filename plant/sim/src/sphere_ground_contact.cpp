@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "hallux/terrain/sphere_contact.hpp"
+
 namespace hallux::plant {
 namespace {
 
@@ -10,13 +12,35 @@ namespace {
 // k = E^(2/3) / 2, f = (4/3) k^(3/2) sqrt(R x) x.
 double hertz_constant(double modulus) { return (4.0 / 3.0) * std::pow(0.5, 1.5) * modulus; }
 
+// Written out, term by term in axis order, so that with n = +z they reduce
+// to exactly the plane z = 0's expressions (a * 0 adds nothing).
+double dot(const SimTK::Vec3& a, const SimTK::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+SimTK::Vec3 in_plane(const SimTK::Vec3& v, const SimTK::Vec3& n) {
+  const double along = dot(v, n);
+  return SimTK::Vec3(v[0] - n[0] * along, v[1] - n[1] * along, v[2] - n[2] * along);
+}
+double length(const SimTK::Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+// Two unit tangents of the plane normal to n: x and y on a top face.
+void tangents(const SimTK::Vec3& n, SimTK::Vec3& t1, SimTK::Vec3& t2) {
+  if (n[0] == 0.0 && n[1] == 0.0) {
+    t1 = SimTK::Vec3(1, 0, 0);
+    t2 = SimTK::Vec3(0, 1, 0);
+    return;
+  }
+  t1 = n % SimTK::Vec3(0, 0, 1);
+  t1 /= length(t1);
+  t2 = n % t1;
+}
+
 }  // namespace
 
 SphereGroundContact::SphereGroundContact(const SimTK::SimbodyMatterSubsystem& matter,
-                                         std::vector<ContactSphere> spheres, const ContactOptions& options)
+                                         std::vector<ContactSphere> spheres, const ContactOptions& options,
+                                         terrain::Terrain terrain)
     : matter_(matter),
       spheres_(std::move(spheres)),
       options_(options),
+      terrain_(std::move(terrain)),
       hertz_(hertz_constant(options.stiffness)),
       anchors_(spheres_.size()) {}
 
@@ -25,27 +49,33 @@ SphereForce SphereGroundContact::sphere_force(const SimTK::State& s, int i, SimT
   const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(sp.body);
   const SimTK::Transform& X = mb.getBodyTransform(s);
   const SimTK::Vec3 centre = X * sp.centre;
-  const double depth = sp.radius - centre[2];
+  const terrain::SphereContact c =
+      terrain::sphere_contact(terrain_, Eigen::Vector3d(centre[0], centre[1], centre[2]), sp.radius);
   SphereForce out;
   *spring = SimTK::Vec3(0);
-  if (!(depth > 0.0)) return out;
+  if (!c.touching) return out;
+  const double depth = c.depth;
   out.touching = true;
-  out.point = SimTK::Vec3(centre[0], centre[1], -0.5 * depth);
+  out.point = SimTK::Vec3(c.point.x(), c.point.y(), c.point.z());
+  out.normal = SimTK::Vec3(c.normal.x(), c.normal.y(), c.normal.z());
+  out.feature = c.feature;
+  const SimTK::Vec3& n = out.normal;
   const SimTK::SpatialVec& V = mb.getBodyVelocity(s);
   const SimTK::Vec3 v = V[1] + V[0] % (out.point - X.p());
   out.hertz = hertz_ * std::sqrt(sp.radius * depth) * depth;
-  const double normal = out.hertz * (1.0 + 1.5 * options_.dissipation * -v[2]);
+  const double normal = out.hertz * (1.0 + 1.5 * options_.dissipation * -dot(v, n));
   if (!(normal > 0.0)) return out;  // pulling away faster than the material recovers
   const ContactAnchor& a = anchors_[i];
-  if (a.engaged) {
-    (*spring)[0] = options_.tangential_stiffness * (a.x - out.point[0]);
-    (*spring)[1] = options_.tangential_stiffness * (a.y - out.point[1]);
+  if (a.engaged && a.feature == c.feature) {
+    const double k = options_.tangential_stiffness;
+    *spring = in_plane(SimTK::Vec3(k * (a.x - out.point[0]), k * (a.y - out.point[1]), k * (a.z - out.point[2])), n);
   }
-  SimTK::Vec3 tangent(*spring - options_.tangential_damping * SimTK::Vec3(v[0], v[1], 0.0));
+  SimTK::Vec3 tangent(*spring - options_.tangential_damping * in_plane(v, n));
   const double cap = friction_cap(i, normal);
   const double size = tangent.norm();
   if (size > cap) tangent *= cap / size;
-  out.force = SimTK::Vec3(tangent[0], tangent[1], normal);
+  out.force = tangent + normal * n;
+  out.normal_force = normal;
   return out;
 }
 
@@ -65,13 +95,16 @@ SimTK::Real SphereGroundContact::calcPotentialEnergy(const SimTK::State& s) cons
   for (int i = 0; i < static_cast<int>(spheres_.size()); ++i) {
     const ContactSphere& sp = spheres_[i];
     const SimTK::Vec3 centre = matter_.getMobilizedBody(sp.body).getBodyTransform(s) * sp.centre;
-    const double depth = sp.radius - centre[2];
-    if (!(depth > 0.0)) continue;
+    const terrain::SphereContact c =
+        terrain::sphere_contact(terrain_, Eigen::Vector3d(centre[0], centre[1], centre[2]), sp.radius);
+    if (!c.touching) continue;
+    const double depth = c.depth;
     energy += 0.4 * hertz_ * std::sqrt(sp.radius * depth) * depth * depth;
     const ContactAnchor& a = anchors_[i];
-    if (a.engaged) {
-      const double dx = a.x - centre[0], dy = a.y - centre[1];
-      energy += 0.5 * options_.tangential_stiffness * (dx * dx + dy * dy);
+    if (a.engaged && a.feature == c.feature) {
+      const SimTK::Vec3 n(c.normal.x(), c.normal.y(), c.normal.z());
+      const SimTK::Vec3 d = in_plane(SimTK::Vec3(a.x - centre[0], a.y - centre[1], a.z - centre[2]), n);
+      energy += 0.5 * options_.tangential_stiffness * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     }
   }
   return energy;
@@ -92,9 +125,10 @@ void SphereGroundContact::update_anchors(const SimTK::State& s) {
       a = ContactAnchor{};
       continue;
     }
-    const double normal = f.force[2];
-    if (!a.engaged || !(normal > 0.0)) {  // new contact, or no load: anchor where it is
-      a = ContactAnchor{true, false, f.point[0], f.point[1]};
+    const double normal = f.normal_force;
+    if (!a.engaged || a.feature != f.feature || !(normal > 0.0)) {
+      // New contact (or on another face), or no load: anchor where it is.
+      a = ContactAnchor{true, false, f.feature, f.point[0], f.point[1], f.point[2]};
       continue;
     }
     const double stretch = spring.norm();
@@ -107,6 +141,7 @@ void SphereGroundContact::update_anchors(const SimTK::State& s) {
       const double keep = cap_dynamic / stretch;
       a.x = f.point[0] + keep * spring[0] / options_.tangential_stiffness;
       a.y = f.point[1] + keep * spring[1] / options_.tangential_stiffness;
+      a.z = f.point[2] + keep * spring[2] / options_.tangential_stiffness;
     }
   }
 }
@@ -127,21 +162,22 @@ bool SphereGroundContact::add_toe_rate_damping(const SimTK::State& s, int foot, 
     const ContactSphere& sp = spheres_[i];
     if (sp.foot != foot || !sp.on_toe) continue;
     const SphereForce f = sphere_force(s, i, &spring);
-    if (!f.touching || !(f.force[2] > 0.0)) continue;
+    if (!f.touching || !(f.normal_force > 0.0)) continue;
+    const SimTK::Vec3& n = f.normal;
     const SimTK::Vec3 r = f.point - origin;
     const SimTK::Vec3 je = axis % r;  // contact point velocity per unit toe rate
+    const double je_n = dot(je, n);
     const double normal_slope = normal_damping(f);
-    SimTK::Vec3 d(0.0, 0.0, normal_slope * je[2]);
-    const double tangential = std::sqrt(f.force[0] * f.force[0] + f.force[1] * f.force[1]);
-    const double cap = friction_cap(i, f.force[2]);
+    SimTK::Vec3 d = (normal_slope * je_n) * n;
+    const SimTK::Vec3 friction = in_plane(f.force, n);
+    const double tangential = length(friction);
+    const double cap = friction_cap(i, f.normal_force);
     if (tangential < cap * (1.0 - 1e-12)) {  // stuck: the damper acts
-      d[0] = options_.tangential_damping * je[0];
-      d[1] = options_.tangential_damping * je[1];
+      d += options_.tangential_damping * in_plane(je, n);
     } else if (tangential > 0.0) {
       // Capped: the tangential force follows the normal one along its direction.
-      const double share = cap / f.force[2] * normal_slope * je[2] / tangential;
-      d[0] = share * f.force[0];
-      d[1] = share * f.force[1];
+      const double share = cap / f.normal_force * normal_slope * je_n / tangential;
+      d += share * friction;
     }
     body_force += SimTK::SpatialVec(r % d, d);
     loaded = true;
@@ -156,22 +192,22 @@ bool SphereGroundContact::add_contact_damping(const SimTK::State& s, SimTK::Mobi
   for (int i = 0; i < static_cast<int>(spheres_.size()); ++i) {
     if (spheres_[i].body != body) continue;
     const SphereForce f = sphere_force(s, i, &spring);
-    if (!f.touching || !(f.force[2] > 0.0)) continue;
+    if (!f.touching || !(f.normal_force > 0.0)) continue;
     const SimTK::Vec3 r = f.point - origin;
-    // The spatial direction (r x e; e) of a force along world axis e at r.
-    auto add = [&](int axis, double d) {
-      SimTK::Vec3 e(0);
-      e[axis] = 1.0;
+    // The spatial direction (r x e; e) of a force along world direction e at r.
+    auto add = [&](const SimTK::Vec3& e, double d) {
       const SimTK::Vec3 m = r % e;
       Eigen::Matrix<double, 6, 1> a;
       a << m[0], m[1], m[2], e[0], e[1], e[2];
       D.selfadjointView<Eigen::Lower>().rankUpdate(a, d);
     };
-    add(2, normal_damping(f));
-    const double tangential = std::sqrt(f.force[0] * f.force[0] + f.force[1] * f.force[1]);
-    if (tangential < friction_cap(i, f.force[2]) * (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
-      add(0, options_.tangential_damping);
-      add(1, options_.tangential_damping);
+    SimTK::Vec3 t1, t2;
+    tangents(f.normal, t1, t2);
+    add(f.normal, normal_damping(f));
+    const double tangential = length(in_plane(f.force, f.normal));
+    if (tangential < friction_cap(i, f.normal_force) * (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
+      add(t1, options_.tangential_damping);
+      add(t2, options_.tangential_damping);
     }
     loaded = true;
   }

@@ -42,13 +42,14 @@ struct PlantNodeOptions {
   double duration = 10.0;           // s of simulated time; <= 0 runs until stopped
   double resend_after = 0.05;       // s of wall time before ROBOT_STATE is re-published
   double peer_timeout = 5.0;        // s of wall time without a command before giving up
-  double fall_height = 0.3;         // m, root below this ends the run ("fell")
+  double fall_height = 0.3;         // m, root below this above the ground under it ends the run ("fell")
   int state_every = 1;              // publish every n-th tick in realtime mode
   std::string state_channel = "ROBOT_STATE";
   std::string command_channel = "JOINT_COMMAND";
   std::string control_channel = "SIM_CONTROL";
   std::string status_channel = "STATUS";
   std::string plan_channel = "WALKING_PLAN";
+  std::string terrain_channel = "TERRAIN";  // the plant's terrain, sent once before tick 0 unless flat
   bool wait_for_plan = false;       // lockstep: step tick k only after WALKING_PLAN(k) too (see above)
   double slide_limit = 0.05;        // m a foot in planned support may slide before the run ends as a fall; <= 0 off
   std::vector<ScheduledPush> pushes;
@@ -96,6 +97,7 @@ class PlantNode {
   void publish_status(int8_t level, const std::string& code, const std::string& message);
   bool step_with_command();
   RunEnd check_end() const;
+  double pelvis_height() const;  // m above the terrain under the pelvis
   RunEnd run_lockstep();
   RunEnd run_realtime();
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hallux/plant/plant_options.hpp"
+#include "hallux/terrain/terrain_spec.hpp"
 
 namespace hallux::plant {
 
@@ -45,6 +46,17 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
   app.add_option("--transition-velocity", c.transition_velocity, "stribeck: regularisation, m/s")
       ->capture_default_str();
   app.add_option("--contact-dissipation", c.dissipation, "Hunt-Crossley dissipation, s/m")->capture_default_str();
+  app.add_option_function<std::string>(
+      "--terrain",
+      [&p](const std::string& spec) {
+        try {
+          p.terrain = terrain::parse_terrain(spec);
+        } catch (const terrain::TerrainError& e) {
+          throw CLI::ValidationError("--terrain", e.what());
+        }
+      },
+      "the ground: flat (default), step:X:H (a block of height H m, negative: a drop, from x = X m on) or a "
+      "file of boxes 'x0 x1 y0 y1 z_top' per line ('#' comments)");
 }
 
 }  // namespace hallux::plant

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "hallux/terrain/terrain.hpp"
+
 namespace hallux::plant {
 
 // How the foot spheres' friction is modelled (see sphere_ground_contact.hpp).
@@ -61,6 +63,9 @@ struct PlantOptions {
   double limit_dissipation = 1.0;      // s/rad, joint-limit stop (Hunt-Crossley)
   bool joint_damping_from_urdf = true; // viscous damping of the URDF <dynamics> tags
   ContactOptions contact;
+  // The ground the feet touch (flat: the plane z = 0); boxes need the
+  // stiction contact (Simbody's Stribeck contact has only the half-space).
+  terrain::Terrain terrain;
 };
 
 }  // namespace hallux::plant

@@ -1,7 +1,8 @@
 #pragma once
 // A RobotModel turned into a Simbody MultibodySystem: free-floating root,
 // pin joints about the URDF axes, joint-limit stops, toe springs, sphere
-// contacts at the sole points against a z-up ground half-space.
+// contacts at the sole points against the terrain (a z-up ground half-space
+// when flat).
 // Holds only the (immutable after build) system; the State lives in Plant.
 
 #include <Simbody.h>

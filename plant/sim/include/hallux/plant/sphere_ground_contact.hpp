@@ -1,6 +1,7 @@
 #pragma once
-// The foot spheres against the ground plane z = 0 as one Simbody force
-// element, with a friction law that can hold a loaded foot still.
+// The foot spheres against the terrain (the ground plane z = 0 and any boxes
+// set into it, terrain/) as one Simbody force element, with a friction law
+// that can hold a loaded foot still.
 //
 // Why not Simbody's CompliantContactSubsystem: its dry friction is
 // regularised in the slip velocity (Stribeck, zero at zero slip), so any
@@ -13,7 +14,10 @@
 // stiction ("bristle") law: each touching sphere has a ground anchor; the
 // tangential force is a spring-damper to the anchor, capped at mu_s N while
 // stuck and mu_d N while sliding; when the cap binds, the anchor is dragged
-// along (update_anchors(), called by the plant after every step).
+// along (update_anchors(), called by the plant after every step).  Normal
+// and tangent are those of the face a sphere touches (terrain::sphere_contact:
+// a box's top, its side or edge); on the top faces the arithmetic is the one
+// of the plane z = 0, term for term, so flat ground gives the same run.
 //
 // The anchors are the element's own state outside SimTK::State (the plant
 // steps with its own fixed-step loop, see Plant::substep); the plant saves and
@@ -25,6 +29,7 @@
 #include <vector>
 
 #include "hallux/plant/plant_options.hpp"
+#include "hallux/terrain/terrain.hpp"
 
 namespace hallux::plant {
 
@@ -40,20 +45,24 @@ struct ContactSphere {
 struct SphereForce {
   bool touching = false;
   SimTK::Vec3 point{0};  // world, middle of the overlap
+  SimTK::Vec3 normal{0, 0, 1};  // of the face touched, out of the terrain
+  int feature = -1;      // which face (terrain::SphereContact::feature)
   SimTK::Vec3 force{0};  // on the sphere, world
+  double normal_force = 0.0;  // its component along `normal`, N
   double hertz = 0.0;    // the normal force's elastic part f_H, N
 };
 
 struct ContactAnchor {
   bool engaged = false;   // touching at the end of the last step
   bool sliding = false;   // the friction cap bound at the end of the last step
-  double x = 0.0, y = 0.0;  // ground anchor
+  int feature = -1;       // the face it is anchored on
+  double x = 0.0, y = 0.0, z = 0.0;  // anchor on that face, world
 };
 
 class SphereGroundContact : public SimTK::Force::Custom::Implementation {
  public:
   SphereGroundContact(const SimTK::SimbodyMatterSubsystem& matter, std::vector<ContactSphere> spheres,
-                      const ContactOptions& options);
+                      const ContactOptions& options, terrain::Terrain terrain = {});
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
@@ -71,7 +80,8 @@ class SphereGroundContact : public SimTK::Force::Custom::Implementation {
   // axis `axis` through the toe body origin `origin`), as the positive
   // "damping" force D (J e) the step subtracts: the Hunt-Crossley normal
   // term and the tangential damper while stuck (the friction cap's share of
-  // the normal term while sliding).  Adds r x f, f to body_force[toe body];
+  // the normal term while sliding), along the touched face's normal and
+  // tangent plane.  Adds r x f, f to body_force[toe body];
   // returns false if no toe sphere of that foot is loaded.
   bool add_toe_rate_damping(const SimTK::State& s, int foot, const SimTK::Vec3& axis, const SimTK::Vec3& origin,
                             SimTK::SpatialVec& body_force) const;
@@ -79,7 +89,8 @@ class SphereGroundContact : public SimTK::Force::Custom::Implementation {
   // For the plant's implicit contact damping: the damping of `body`'s
   // touching, loaded spheres as a 6x6 spatial matrix D about `origin` (world
   // axes, Simbody's (moment; force) order): the Hunt-Crossley normal term
-  // 1.5 c f_H per sphere, and the stiction damper while a sphere is stuck.
+  // 1.5 c f_H per sphere along its face's normal, and the stiction damper in
+  // the face's plane while a sphere is stuck.
   // The force change for a body velocity change dV is -D dV.  D is
   // symmetric; the caller zeroes it.  Returns false if no sphere is loaded.
   bool add_contact_damping(const SimTK::State& s, SimTK::MobilizedBodyIndex body, const SimTK::Vec3& origin,
@@ -101,6 +112,7 @@ class SphereGroundContact : public SimTK::Force::Custom::Implementation {
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<ContactSphere> spheres_;
   ContactOptions options_;
+  terrain::Terrain terrain_;
   double hertz_ = 0.0;  // f_H = hertz_ sqrt(R x) x for a sphere of radius R at depth x
   std::vector<ContactAnchor> anchors_;
 };

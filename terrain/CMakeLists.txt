@@ -1,0 +1,7 @@
+# hallux_terrain: the ground (the plane z = 0 with boxes set into it), its
+# --terrain parser, sphere contact geometry and the terrain_t message; shared
+# by the plant, the planner and the renderers.
+add_library(hallux_terrain STATIC src/terrain.cpp src/terrain_spec.cpp src/sphere_contact.cpp src/terrain_message.cpp)
+target_include_directories(hallux_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hallux_terrain PUBLIC Eigen3::Eigen hallux_lcmtypes)
+hallux_warnings(hallux_terrain)

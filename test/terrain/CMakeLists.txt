@@ -1,0 +1,2 @@
+hallux_gtest(terrain_tests SOURCES terrain_spec_test.cpp sphere_contact_test.cpp
+             LIBS hallux_terrain LABELS terrain)
