@@ -18,6 +18,7 @@
 #include "hallux/planner/plan_export.hpp"
 #include "hallux/planner/planner_node.hpp"
 #include "hallux/serve_until_plant_ends.hpp"
+#include "hallux/terrain/terrain_spec.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -27,16 +28,18 @@ using namespace hallux;
 
 // Plans from the standing posture and writes plan.csv, footholds.csv,
 // outlines.csv, plan.gp and (gnuplot) plan.png into `dir`.
-int write_plan(const model::RobotModel& robot, const planner::GaitParameters& gait, const std::string& dir) {
+int write_plan(const model::RobotModel& robot, const planner::GaitParameters& gait, const terrain::Terrain& ground,
+               const std::string& dir) {
   namespace fs = std::filesystem;
   fs::create_directories(dir);
   const auto standing = model::solve_standing_pose(robot, {});
   const auto feet = planner::footholds_from_pose(robot, standing.pose);
   const Eigen::Vector3d com =
       model::centre_of_mass(robot, model::forward_kinematics(robot, standing.pose.base, standing.pose.q));
-  planner::WalkingPlan plan(planner::make_setup(robot, gait, com.z()), feet, com.head<2>());
+  planner::WalkingPlan plan(planner::make_setup(robot, gait, com.z(), ground), feet, com.head<2>());
   const planner::Foothold initial[2] = {feet[0], feet[1]};
   plan.start(gait.start_delay, planner::make_footsteps(initial, gait));
+  for (const std::string& note : plan.terrain_notes()) std::fprintf(stderr, "hallux-planner: terrain: %s\n", note.c_str());
 
   const std::string base = fs::absolute(dir).string() + "/";
   std::ofstream(base + "plan.csv") << [&] {
@@ -68,7 +71,7 @@ int main(int argc, char** argv) {
   CLI::App app{"hallux-planner: ICP walking planner. Answers each ROBOT_STATE with a WALKING_PLAN for the same\n"
                "tick; walks the default footsteps (or the latest FOOTSTEP_PLAN) after --start-delay s of standing.\n"
                "Gait values: defaults < --config FILE < command-line options."};
-  std::string model_name = "toe", lcm_url, config, write_dir, first_foot;
+  std::string model_name = "toe", lcm_url, config, write_dir, first_foot, terrain_spec;
   double idle_timeout = 10.0;
   bool no_closing = false, no_replan = false;
   planner::GaitParameters cli;  // what the command line says
@@ -95,6 +98,9 @@ int main(int argc, char** argv) {
   CLI::Option* first = app.add_option("--first-foot", first_foot, "left or right")->check(CLI::IsMember({"left", "right"}));
   CLI::Option* closing = app.add_flag("--no-closing-step", no_closing, "end with the feet apart");
   CLI::Option* replan = app.add_flag("--no-replan", no_replan, "do not follow measured footholds");
+  app.add_option("--terrain", terrain_spec,
+                 "the plant's ground: flat (default), step:X:H or a file of boxes 'x0 x1 y0 y1 z_top' (footholds "
+                 "on it, swings over it)");
   app.add_option("--idle-timeout", idle_timeout, "s without ROBOT_STATE before exiting")->capture_default_str();
   app.add_option("--write-plan", write_dir, "plan from the model's standing posture, write CSV + PNG into DIR, exit");
   CLI11_PARSE(app, argc, argv);
@@ -108,8 +114,9 @@ int main(int argc, char** argv) {
     if (replan->count() > 0) gait.replan_at_touchdown = false;
     gait.validate();
 
+    const terrain::Terrain ground = terrain::parse_terrain(terrain_spec);
     const model::RobotModel robot = model::load_urdf(model::resolve_model(model_name));
-    if (!write_dir.empty()) return write_plan(robot, gait, write_dir);
+    if (!write_dir.empty()) return write_plan(robot, gait, ground, write_dir);
 
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {
@@ -118,12 +125,13 @@ int main(int argc, char** argv) {
     }
     planner::PlannerNodeOptions options;
     options.gait = gait;
+    options.terrain = ground;
     planner::PlannerNode node(lcm, robot, options);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     serve_until_plant_ends(lcm, node, [&node] { return node.plans_sent(); }, g_stop, idle_timeout);
-    std::fprintf(stderr, "hallux-planner: %lld plans sent, %d replans, %d inputs rejected\n", node.plans_sent(),
-                 node.replans(), node.rejected());
+    std::fprintf(stderr, "hallux-planner: %lld plans sent, %d replans, %zu step adjustments, %d inputs rejected\n",
+                 node.plans_sent(), node.replans(), node.adjustments().size(), node.rejected());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-planner: %s\n", e.what());

@@ -13,6 +13,7 @@
 #include "hallux/plant/final_state.hpp"
 #include "hallux/plant/plant_node.hpp"
 #include "hallux/plant/push_spec.hpp"
+#include "hallux/plant/terrain_start.hpp"
 
 namespace {
 hallux::plant::PlantNode* g_node = nullptr;
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--pelvis-height", pose_opt.root_height, "initial pelvis height, m")->capture_default_str();
   app.add_option("--peer-timeout", nopt.peer_timeout, "wall s without a command before ending the run")
       ->capture_default_str();
-  app.add_option("--fall-height", nopt.fall_height, "pelvis height, m, below which the robot has fallen")
+  app.add_option("--fall-height", nopt.fall_height, "pelvis height above the ground under it, m, below which the robot has fallen")
       ->capture_default_str();
   app.add_option("--slide-limit", nopt.slide_limit,
                  "m a foot the plan has in support may slide before the run ends as a fall (0 = off)")
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
                            "(see README, 'Multicast troubleshooting')\n", lcm_url.c_str());
       return 1;
     }
-    plant::PlantNode node(lcm, plant, standing.pose, nopt);
+    plant::PlantNode node(lcm, plant, plant::standing_on_terrain(robot, standing.pose, popt.terrain), nopt);
     g_node = &node;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);

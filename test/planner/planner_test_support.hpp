@@ -33,10 +33,11 @@ inline const Standing& standing(const std::string& which) {
   return cache.emplace(which, std::move(s)).first->second;
 }
 
-// The default walk (paper's gait), starting at t = 1 s.
-inline WalkingPlan default_plan(const std::string& which, const GaitParameters& gait = {}) {
+// The default walk (paper's gait), starting at t = 1 s, on flat ground or `terrain`.
+inline WalkingPlan default_plan(const std::string& which, const GaitParameters& gait = {},
+                                const terrain::Terrain& terrain = {}) {
   const Standing& s = standing(which);
-  WalkingPlan plan(make_setup(s.model, gait, s.com.z()), s.feet, s.com.head<2>());
+  WalkingPlan plan(make_setup(s.model, gait, s.com.z(), terrain), s.feet, s.com.head<2>());
   const Foothold initial[2] = {s.feet[0], s.feet[1]};
   plan.start(1.0, make_footsteps(initial, gait));
   return plan;

@@ -73,6 +73,14 @@ const std::map<std::string, Setter>& setters() {
       {"gravity", dbl(&GaitParameters::gravity)},
       {"toe_fraction", dbl(&GaitParameters::toe_fraction)},
       {"replan_at_touchdown", boolean(&GaitParameters::replan_at_touchdown)},
+      {"turn_deg", dbl(&GaitParameters::turn_deg)},
+      {"swing_clearance", dbl(&GaitParameters::swing_clearance)},
+      {"step_adjust", boolean(&GaitParameters::step_adjust)},
+      {"step_adjust_threshold", dbl(&GaitParameters::step_adjust_threshold)},
+      {"step_adjust_gain", dbl(&GaitParameters::step_adjust_gain)},
+      {"step_adjust_max", dbl(&GaitParameters::step_adjust_max)},
+      {"step_adjust_min_width", dbl(&GaitParameters::step_adjust_min_width)},
+      {"step_adjust_min_time", dbl(&GaitParameters::step_adjust_min_time)},
   };
   return table;
 }

@@ -36,6 +36,20 @@ void GaitParameters::validate() const {
   require(finite(gravity) && gravity > 0.0, "gravity: must be > 0");
   require(finite(toe_fraction) && toe_fraction > 0.0 && toe_fraction < 0.6,
           "toe_fraction: must be in (0, 0.6)");
+  require(finite(turn_deg) && std::abs(turn_deg) <= 45.0,
+          "turn_deg = " + std::to_string(turn_deg) + ": must be within +-45 deg per step");
+  require(finite(swing_clearance) && swing_clearance >= 0.0 && swing_clearance <= 0.3,
+          "swing_clearance = " + std::to_string(swing_clearance) + ": must be 0..0.3 m");
+  require(finite(step_adjust_threshold) && step_adjust_threshold > 0.0 && step_adjust_threshold <= 1.0,
+          "step_adjust_threshold = " + std::to_string(step_adjust_threshold) + ": must be in (0, 1] m");
+  require(finite(step_adjust_gain) && step_adjust_gain >= 0.0 && step_adjust_gain <= 5.0,
+          "step_adjust_gain = " + std::to_string(step_adjust_gain) + ": must be 0..5");
+  require(finite(step_adjust_max) && step_adjust_max >= 0.0 && step_adjust_max <= 1.0,
+          "step_adjust_max = " + std::to_string(step_adjust_max) + ": must be 0..1 m");
+  require(finite(step_adjust_min_width) && step_adjust_min_width >= 0.0 && step_adjust_min_width <= 0.5,
+          "step_adjust_min_width = " + std::to_string(step_adjust_min_width) + ": must be 0..0.5 m");
+  require(finite(step_adjust_min_time) && step_adjust_min_time >= 0.0 && step_adjust_min_time <= 5.0,
+          "step_adjust_min_time = " + std::to_string(step_adjust_min_time) + ": must be 0..5 s");
 }
 
 }  // namespace hallux::planner

@@ -123,7 +123,8 @@ walking_plan_t to_message(const WalkingPlan& plan, const PlanSample& s, int64_t 
     m.cmp_des[i] = s.icp.cmp[i];
     m.toe_off[i] = s.toe_off[i];
   }
-  m.com_height_des = plan.setup().com_height;
+  // Over terrain the CoM height follows the ground under the feet.
+  m.com_height_des = plan.setup().com_height + s.ground_height;
   m.omega = plan.setup().omega;
   m.support = static_cast<int8_t>(s.support);
   m.swing_side = static_cast<int8_t>(s.swing_side);

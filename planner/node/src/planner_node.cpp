@@ -33,7 +33,9 @@ void PlannerNode::on_status(const lcm::ReceiveBuffer*, const std::string&, const
 
 void PlannerNode::start(const robot_state_t& msg) {
   const std::vector<Foothold> feet = footholds_from_pose(model_, pose_from_state(msg, model_));
-  const PlannerSetup setup = make_setup(model_, options_.gait, msg.com[2]);
+  // omega from the CoM's height above the ground the robot stands on.
+  const double ground = options_.terrain.flat() ? 0.0 : options_.terrain.height(msg.com[0], msg.com[1]);
+  const PlannerSetup setup = make_setup(model_, options_.gait, msg.com[2] - ground, options_.terrain);
   // The ICP of the first state: CoM plus its velocity over omega.
   const Eigen::Vector2d xi(msg.com[0] + msg.com_velocity[0] / setup.omega,
                            msg.com[1] + msg.com_velocity[1] / setup.omega);
@@ -49,6 +51,29 @@ void PlannerNode::start(const robot_state_t& msg) {
     plan_->start(t0, make_footsteps(initial, options_.gait));
   }
   plan_start_ = plan_->start_time();
+  report_terrain_notes();
+}
+
+void PlannerNode::report_terrain_notes() {
+  const std::vector<std::string>& notes = plan_->terrain_notes();
+  for (; notes_reported_ < notes.size(); ++notes_reported_)
+    publish_status(status_t::WARN, "terrain", notes[notes_reported_]);
+}
+
+void PlannerNode::watch_icp(const robot_state_t& msg, double t) {
+  const double omega = plan_->setup().omega;
+  const Eigen::Vector2d xi(msg.com[0] + msg.com_velocity[0] / omega, msg.com[1] + msg.com_velocity[1] / omega);
+  const std::optional<StepAdjustment> a = plan_->adjust_to_icp(t, xi);
+  if (!a) return;
+  adjustments_.push_back(*a);
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "t=%.3f s: ICP %.3f m off the reference (%+.3f, %+.3f): step %d moved by (%+.3f, %+.3f) m, "
+                "%.3f m in all",
+                t, a->icp_error.norm(), a->icp_error.x(), a->icp_error.y(), a->step, a->shift.x(), a->shift.y(),
+                a->total.norm());
+  publish_status(status_t::OK, "step_adjusted", line);
+  report_terrain_notes();
 }
 
 void PlannerNode::watch_touchdown(const robot_state_t& msg, double t) {
@@ -81,6 +106,7 @@ void PlannerNode::watch_touchdown(const robot_state_t& msg, double t) {
   if ((measured.xy() - planned.xy()).norm() < 1e-4 && std::abs(measured.yaw - planned.yaw) < 1e-3) return;
   plan_->touchdown(landed, measured, t);
   ++replans_;
+  report_terrain_notes();
 }
 
 void PlannerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
@@ -96,8 +122,12 @@ void PlannerNode::on_state(const lcm::ReceiveBuffer*, const std::string&, const 
     last_tick_ = msg->tick;
     last_utime_ = msg->utime;
     try {
-      if (!plan_) start(*msg);
-      else watch_touchdown(*msg, t);
+      if (!plan_) {
+        start(*msg);
+      } else {
+        watch_touchdown(*msg, t);
+        if (options_.gait.step_adjust) watch_icp(*msg, t);
+      }
     } catch (const std::exception& e) {
       ++rejected_;
       publish_status(status_t::ERROR, "plan_failed", e.what());

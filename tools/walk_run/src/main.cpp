@@ -7,6 +7,7 @@
 
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
+#include "hallux/plant/terrain_start.hpp"
 #include "hallux/walk/records_csv.hpp"
 #include "hallux/walk/walk_cli.hpp"
 #include "hallux/walk/walk_runner.hpp"
@@ -42,7 +43,10 @@ int main(int argc, char** argv) {
     cli.options.quiet = quiet;
     if (plan_only) {
       const model::RobotModel robot = model::load_urdf(model::resolve_model(cli.options.model));
-      const walk::WalkPreview p = walk::preview_walk(robot, model::solve_standing_pose(robot, {}).pose, cli.options.gait);
+      const walk::WalkPreview p = walk::preview_walk(
+          robot, plant::standing_on_terrain(robot, model::solve_standing_pose(robot, {}).pose, cli.options.plant.terrain),
+          cli.options.gait, cli.options.plant.terrain);
+      for (const std::string& note : p.terrain_notes) std::printf("terrain: %s\n", note.c_str());
       std::printf("plan ends at %.3f s after %d steps; duration %.3f s\n", p.end_time, p.steps,
                   walk::walk_duration(cli.options, p));
       return 0;
@@ -64,11 +68,16 @@ int main(int argc, char** argv) {
                  "%lld QP fallbacks, largest support-foot slide %.4f m\n",
                  t.simulated, t.wall, t.real_time_factor(), t.ticks_per_second(), t.plant * w, t.planner * w,
                  t.controller * w, t.messaging * w, t.recording * w, r.replans, r.controller_fallbacks, r.max_slide);
+    for (const planner::StepAdjustment& a : r.step_adjustments)
+      std::fprintf(stderr, "hallux-walk: step adjusted at t=%.3f s: ICP %.3f m off, step %d moved (%+.3f, %+.3f) m\n",
+                   a.t, a.icp_error.norm(), a.step, a.shift.x(), a.shift.y());
     const Eigen::Vector3d p = r.base.translation();
     std::printf("end %s\nt %.3f\npelvis %.4f %.4f %.4f\n", walk::to_string(r.end), r.end_time, p.x(), p.y(), p.z());
     for (int side = 0; side < 2; ++side)
-      std::printf("%s_foot %.4f %.4f planned %.4f %.4f\n", side == 0 ? "left" : "right", r.feet[side].position.x(),
-                  r.feet[side].position.y(), r.planned_final[side].position.x(), r.planned_final[side].position.y());
+      std::printf("%s_foot %.4f %.4f %.4f planned %.4f %.4f %.4f\n", side == 0 ? "left" : "right",
+                  r.feet[side].position.x(), r.feet[side].position.y(), r.feet[side].position.z(),
+                  r.planned_final[side].position.x(), r.planned_final[side].position.y(),
+                  r.planned_final[side].position.z());
     return walk::exit_code(r);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-walk: %s\n", e.what());

@@ -15,6 +15,7 @@
 #include "hallux/planner/walking_plan.hpp"
 #include "hallux/plant/final_state.hpp"
 #include "hallux/plant/plant_node.hpp"
+#include "hallux/plant/terrain_start.hpp"
 #include "hallux/walk/bus_log_writer.hpp"
 #include "hallux/walk/handler_clock.hpp"
 #include "hallux/walk/tick_recorder.hpp"
@@ -22,11 +23,12 @@
 namespace hallux::walk {
 
 WalkPreview preview_walk(const model::RobotModel& robot, const model::RobotPose& start,
-                         const planner::GaitParameters& gait) {
+                         const planner::GaitParameters& gait, const terrain::Terrain& terrain) {
   // As PlannerNode::start does it from the first state (at rest: ICP = CoM).
   const std::vector<planner::Foothold> feet = planner::footholds_from_pose(robot, start);
   const Eigen::Vector3d com = model::centre_of_mass(robot, model::forward_kinematics(robot, start.base, start.q));
-  planner::WalkingPlan plan(planner::make_setup(robot, gait, com.z()), feet, com.head<2>());
+  const double ground = terrain.flat() ? 0.0 : terrain.height(com.x(), com.y());
+  planner::WalkingPlan plan(planner::make_setup(robot, gait, com.z() - ground, terrain), feet, com.head<2>());
   const planner::Foothold initial[2] = {feet[0], feet[1]};
   plan.start(gait.start_delay, planner::make_footsteps(initial, gait));
   WalkPreview p;
@@ -34,6 +36,7 @@ WalkPreview preview_walk(const model::RobotModel& robot, const model::RobotPose&
   p.steps = static_cast<int>(plan.steps().size());
   p.footsteps = plan.steps();
   p.phases = plan.phases();
+  p.terrain_notes = plan.terrain_notes();
   const std::vector<planner::Foothold>& last = plan.feet_before(p.steps);
   for (const planner::Foothold& f : last) p.final_feet[f.side] = f;
   return p;
@@ -61,8 +64,9 @@ void copy_footholds(const std::vector<planner::Foothold>& from, planner::Foothol
 WalkResult run_walk(const WalkOptions& options) {
   options.gait.validate();
   const model::RobotModel robot = model::load_urdf(model::resolve_model(options.model));
-  const model::StandingPoseResult standing = model::solve_standing_pose(robot, {});
-  const WalkPreview preview = preview_walk(robot, standing.pose, options.gait);
+  const model::RobotPose start =
+      plant::standing_on_terrain(robot, model::solve_standing_pose(robot, {}).pose, options.plant.terrain);
+  const WalkPreview preview = preview_walk(robot, start, options.gait, options.plant.terrain);
 
   WalkResult result;
   result.duration = walk_duration(options, preview);
@@ -84,6 +88,7 @@ WalkResult run_walk(const WalkOptions& options) {
   HandlerMark before_planner(lcm, "ROBOT_STATE");
   planner::PlannerNodeOptions planner_options;
   planner_options.gait = options.gait;
+  planner_options.terrain = options.plant.terrain;
   planner_options.quiet = options.quiet;
   planner::PlannerNode planner_node(lcm, robot, planner_options);
   HandlerMark before_controller(lcm, "ROBOT_STATE");
@@ -106,7 +111,7 @@ WalkResult run_walk(const WalkOptions& options) {
   node_options.pushes = options.pushes;
   node_options.peer_timeout = options.peer_timeout;
   node_options.quiet = true;  // the recorder prints the progress lines
-  plant::PlantNode plant_node(lcm, plant, standing.pose, node_options);
+  plant::PlantNode plant_node(lcm, plant, start, node_options);
 
   const auto wall_start = std::chrono::steady_clock::now();
   if (options.on_running) options.on_running(&plant_node);
@@ -123,6 +128,7 @@ WalkResult run_walk(const WalkOptions& options) {
   if (const planner::WalkingPlan* plan = planner_node.plan())
     copy_footholds(plan->feet_before(static_cast<int>(plan->steps().size())), result.replanned_final);
   result.replans = planner_node.replans();
+  result.step_adjustments = planner_node.adjustments();
   result.controller_fallbacks = controller_node.fallbacks();
   result.max_slide = plant_node.max_slide();
   result.records = std::move(recorder.records());

@@ -35,7 +35,9 @@ std::vector<Foothold> footholds_from_pose(const model::RobotModel& model, const 
 // The default plan: `steps` alternating steps of step_length along the
 // initial heading from the mean of the two feet, starting with first_side,
 // then (closing_step) the other foot beside the last one.  The first step's
-// transfer is initial_transfer_time.
+// transfer is initial_transfer_time.  With turn_deg the heading turns by that
+// much at each step: the point between the feet moves step_length along
+// chords of an arc and each foot is turned to the new heading.
 std::vector<Footstep> make_footsteps(const Foothold initial[2], const GaitParameters& params);
 
 // The rigid ground motion (yaw about z, then a shift) that takes `from` onto

@@ -40,6 +40,27 @@ struct GaitParameters {
   // split is the same 25 % of the foot; see plant/models/README.md).
   double toe_fraction = 0.25;
   bool replan_at_touchdown = true;  // node: shift the plan to measured footholds
+  // Turning: the heading changes by this much at every forward step (deg,
+  // + to the left), the walk following an arc; the closing step keeps the
+  // last heading.
+  double turn_deg = 0.0;
+  // Terrain: a swing apex is raised until the sole clears every edge between
+  // lift-off and touchdown by this much (m).
+  double swing_clearance = 0.05;
+  // Step adjustment (node): when the measured ICP leaves the reference by more
+  // than step_adjust_threshold, the next foothold moves by the ICP error
+  // carried to the end of the current phase, e^(omega (t_end - t)) times
+  // step_adjust_gain, at most step_adjust_max in all per step, no closer than
+  // step_adjust_min_width to the stance foot's centre line; the ICP reference
+  // restarts from the measured one.  A step that would move by less than
+  // half the threshold stays (at its limit, say).  A swing with less than
+  // step_adjust_min_time left keeps its target and the step after it moves.
+  bool step_adjust = false;
+  double step_adjust_threshold = 0.06;  // m (the default walks stray up to ~5 cm)
+  double step_adjust_gain = 1.0;
+  double step_adjust_max = 0.3;         // m
+  double step_adjust_min_width = 0.15;  // m
+  double step_adjust_min_time = 0.2;    // s
 
   // Throws ConfigError naming the first bad value.
   void validate() const;

@@ -19,13 +19,23 @@
 // solution the same way over the rest of the current phase.  A replan rewrites
 // the reference before its time too: sample() describes the plan from the
 // last replan on.
+//
+// On a terrain that is not flat every foothold stands on the ground under its
+// sole and each swing apex clears the ground on the way (terrain_fit.hpp).
+// With step adjustment (step_adjustment.hpp) adjust_to_icp() moves the next
+// foothold when the measured ICP has left the reference, and a foot already
+// swinging is re-aimed smoothly from where its trajectory is.
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "hallux/planner/cmp_waypoints.hpp"
 #include "hallux/planner/footsteps.hpp"
 #include "hallux/planner/icp_segments.hpp"
+#include "hallux/planner/step_adjustment.hpp"
 #include "hallux/planner/swing_trajectory.hpp"
+#include "hallux/terrain/terrain.hpp"
 
 namespace hallux::planner {
 
@@ -41,10 +51,23 @@ struct PlannerSetup {
   // Toe-off hints for the trailing foot in transfer (the toe model rolls onto
   // its toe link, the flat foot onto the front edge of its sole).
   bool toe_off_hints = true;
+  terrain::Terrain terrain;              // flat: footholds as given
+  double swing_clearance = 0.05;         // m at mid-swing over the terrain
+  StepAdjustOptions adjust;
 };
 
 // Builds the setup for a model and parameters (omega from com_height).
-PlannerSetup make_setup(const model::RobotModel& model, const GaitParameters& params, double com_height);
+PlannerSetup make_setup(const model::RobotModel& model, const GaitParameters& params, double com_height,
+                        const terrain::Terrain& terrain = {});
+
+// A step moved by adjust_to_icp().
+struct StepAdjustment {
+  double t = 0.0;
+  int step = 0;
+  Eigen::Vector2d icp_error = Eigen::Vector2d::Zero();  // measured - reference, m
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();      // this time, m
+  Eigen::Vector2d total = Eigen::Vector2d::Zero();      // of the step so far, m
+};
 
 enum class PhaseType { Transfer, Swing, FinalTransfer };
 
@@ -69,6 +92,9 @@ struct PlanSample {
   int step = -1;                         // current step index (-1 before the walk)
   const Phase* phase = nullptr;          // null while standing
   Foothold feet[2];                      // where each foot stands (a swing foot: where it lifted off)
+  // m, the terrain's height under the feet (their mean; during a swing the
+  // stance foot's and the target's); 0 on flat terrain.
+  double ground_height = 0.0;
 };
 
 class WalkingPlan {
@@ -87,6 +113,14 @@ class WalkingPlan {
   // `replace` drops the queued ones, else the new ones are appended.  After the
   // walk has ended it starts a new walk at t_now.
   void set_steps(double t_now, std::vector<Footstep> steps, bool replace);
+  // The measured ICP at t_now: if it is further than the threshold from the
+  // reference, moves the next foothold (and the rest of the plan with it)
+  // and restarts the reference from the measured ICP.  Nothing when step
+  // adjustment is off, outside the steps, or when the error is small.
+  std::optional<StepAdjustment> adjust_to_icp(double t_now, const Eigen::Vector2d& xi_measured);
+  // Where the terrain made the plan differ from the footsteps asked for, or
+  // could not be met (a sole across an edge, an apex at its limit); each once.
+  const std::vector<std::string>& terrain_notes() const { return notes_; }
 
   const std::vector<Footstep>& steps() const { return steps_; }
   const std::vector<Phase>& phases() const { return phases_; }
@@ -104,6 +138,12 @@ class WalkingPlan {
   int phase_index(double t) const;  // -1 before, phases_.size() after
   void rebuild();
   void connect(double t_from, const IcpSample& from);
+  // Footholds onto the terrain; swing apexes of steps from `first_swing` on
+  // raised to clear it.
+  void fit_terrain(int first_swing);
+  void note(const std::string& text);
+  SwingSample swing_sample(int step, const Foothold& from, double t) const;
+  double ground_offset(const Foothold& f) const;  // the terrain's height under f's sole
 
   PlannerSetup setup_;
   Foothold initial_[2];
@@ -115,6 +155,18 @@ class WalkingPlan {
   std::vector<IcpBackward> windows_;  // per step, and one for the final transfer
   std::vector<IcpConnector> seams_;   // per step: window k-1 onto window k in transfer k
   IcpConnector connector_;            // the join after leaving rest or a replan
+  // Terrain: each foot's sole-frame height above the ground it started on.
+  double sole_offset_[2] = {0.0, 0.0};
+  int fit_swing_from_ = 0;            // steps before it keep their apex (already swinging)
+  std::vector<std::string> notes_;
+  // Step adjustment: the total shift of each step, and the re-aimings of a
+  // swing under way (from time t, the target moved by delta).
+  struct Retarget {
+    double t = 0.0;
+    Eigen::Vector3d delta = Eigen::Vector3d::Zero();
+  };
+  std::vector<Eigen::Vector2d> shifted_;
+  std::vector<std::vector<Retarget>> retargets_;
 };
 
 }  // namespace hallux::planner

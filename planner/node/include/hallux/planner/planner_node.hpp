@@ -4,7 +4,9 @@
 // (omega) and the rest ICP; walking starts start_delay s later on the default
 // footsteps or the latest FOOTSTEP_PLAN.  When a swing foot is seen back on the
 // ground after having left it, the plan follows the measured foothold
-// (replan_at_touchdown).  Bad input is reported on STATUS and ignored.
+// (replan_at_touchdown).  With step_adjust every state's ICP is checked
+// against the reference and the next foothold moves when it has strayed
+// (WalkingPlan::adjust_to_icp).  Bad input is reported on STATUS and ignored.
 
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
@@ -16,11 +18,13 @@
 #include "hallux/planner/walking_plan.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/status_t.hpp"
+#include "hallux/terrain/terrain.hpp"
 
 namespace hallux::planner {
 
 struct PlannerNodeOptions {
   GaitParameters gait;
+  terrain::Terrain terrain;  // the plant's: footholds on it, swings over it
   std::string state_channel = "ROBOT_STATE";
   std::string plan_channel = "WALKING_PLAN";
   std::string footstep_channel = "FOOTSTEP_PLAN";
@@ -38,6 +42,8 @@ class PlannerNode {
   long long plans_sent() const { return sent_; }
   int replans() const { return replans_; }
   int rejected() const { return rejected_; }
+  // Steps moved by step adjustment, in order.
+  const std::vector<StepAdjustment>& adjustments() const { return adjustments_; }
   bool plant_ended() const { return plant_ended_; }
   // Null until the first ROBOT_STATE.
   const WalkingPlan* plan() const { return plan_.get(); }
@@ -49,6 +55,8 @@ class PlannerNode {
   void publish_status(int8_t level, const std::string& code, const std::string& message);
   void start(const robot_state_t& msg);
   void watch_touchdown(const robot_state_t& msg, double t);
+  void watch_icp(const robot_state_t& msg, double t);
+  void report_terrain_notes();
 
   lcm::LCM& lcm_;
   const model::RobotModel& model_;
@@ -62,6 +70,8 @@ class PlannerNode {
   bool lifted_[2] = {false, false};
   long long sent_ = 0;
   int replans_ = 0, rejected_ = 0;
+  std::vector<StepAdjustment> adjustments_;
+  size_t notes_reported_ = 0;
   bool plant_ended_ = false;
 };
 

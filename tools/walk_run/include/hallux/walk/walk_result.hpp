@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hallux/planner/footsteps.hpp"
+#include "hallux/planner/walking_plan.hpp"
 #include "hallux/plant/plant.hpp"
 #include "hallux/plant/plant_node.hpp"
 
@@ -59,6 +60,7 @@ struct WalkResult {
   planner::Foothold planned_final[2];    // the plan's final footholds before any replanning
   planner::Foothold replanned_final[2];  // ... as the planner had them at the end (after touchdown replans)
   int replans = 0;
+  std::vector<planner::StepAdjustment> step_adjustments;  // the planner's, in order
   long long controller_fallbacks = 0;
   double max_slide = 0.0;          // m, largest slide of a support foot (plant::SlideWatch)
   std::vector<TickRecord> records;

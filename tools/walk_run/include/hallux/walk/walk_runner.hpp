@@ -10,6 +10,7 @@
 #include "hallux/model/robot_model.hpp"
 #include "hallux/model/robot_pose.hpp"
 #include "hallux/planner/walking_plan.hpp"
+#include "hallux/terrain/terrain.hpp"
 #include "hallux/walk/walk_options.hpp"
 #include "hallux/walk/walk_result.hpp"
 
@@ -23,9 +24,10 @@ struct WalkPreview {
   planner::Foothold final_feet[2];
   std::vector<planner::Footstep> footsteps;  // closing step included
   std::vector<planner::Phase> phases;  // transfers and swings with their times (the toe fit picks stances from them)
+  std::vector<std::string> terrain_notes;  // planner::WalkingPlan::terrain_notes()
 };
 WalkPreview preview_walk(const model::RobotModel& robot, const model::RobotPose& start,
-                         const planner::GaitParameters& gait);
+                         const planner::GaitParameters& gait, const terrain::Terrain& terrain = {});
 
 // Runs the walk.  Bad options (unknown model, bad gait, a push on an unknown
 // body, an unwritable log) throw std::exception naming the problem; a walk that
