@@ -25,7 +25,7 @@ add_library(hallux_render STATIC
   src/standing_state.cpp)
 target_include_directories(hallux_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hallux_render
-  PUBLIC hallux_model hallux_lcmtypes Eigen3::Eigen
+  PUBLIC hallux_model hallux_lcmtypes hallux_terrain_message Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
 # Where the default models live (model_name -> URDF lookup); HALLUX_MODEL_PATH adds more.
 target_compile_definitions(hallux_render PRIVATE

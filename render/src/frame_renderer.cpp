@@ -27,9 +27,12 @@ Image FrameRenderer::render_scene(const Camera& camera, const std::vector<RobotP
     context_.resize(camera.width, camera.height);
   context_.make_current();
   begin_frame(camera);
-  draw_ground(camera.target);
+  draw_ground(camera.target, terrain_);
   if (o.robot && o.shadow)
-    for (const RobotPose& r : robots) draw_shadow(model_, *drawables_, r);
+    for (const RobotPose& r : robots) {
+      const Eigen::Vector3d p = r.links.at(0).translation();
+      draw_shadow(model_, *drawables_, r, terrain_.height(p.x(), p.y()));
+    }
   if (o.overlays && overlays) draw_ground_overlays(*overlays, foot_, o.overlay);
   if (o.robot)
     for (const RobotPose& r : robots) draw_robot(model_, *drawables_, r);

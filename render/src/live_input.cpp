@@ -36,6 +36,10 @@ struct Handlers {
     touch();
     session.on_footsteps(*m);
   }
+  void terrain(const lcm::ReceiveBuffer*, const std::string&, const terrain_t* m) {
+    touch();
+    session.on_terrain(*m);
+  }
   void control(const lcm::ReceiveBuffer*, const std::string&, const sim_control_t* m) {
     touch();
     if (m->command == sim_control_t::STOP) stop_requested = true;
@@ -50,12 +54,13 @@ std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& cha
   lcm::Subscription* subs[] = {bus.subscribe(channels.state, &Handlers::state, &h),
                                bus.subscribe(channels.plan, &Handlers::plan, &h),
                                bus.subscribe(channels.footsteps, &Handlers::steps, &h),
-                               bus.subscribe(channels.control, &Handlers::control, &h)};
+                               bus.subscribe(channels.control, &Handlers::control, &h),
+                               bus.subscribe(channels.terrain, &Handlers::terrain, &h)};
   struct Unsubscribe {
     lcm::LCM& bus;
     lcm::Subscription** subs;
     ~Unsubscribe() {
-      for (int i = 0; i < 4; ++i) bus.unsubscribe(subs[i]);
+      for (lcm::Subscription* s : {subs[0], subs[1], subs[2], subs[3], subs[4]}) bus.unsubscribe(s);
     }
   } unsubscribe{bus, subs};
   log << "hallux-render: listening on " << (live.url.empty() ? "the default LCM URL" : live.url)

@@ -40,6 +40,7 @@ void run_log(const std::string& path, const Channels& channels, Session& session
   robot_state_t state;
   walking_plan_t plan;
   footstep_plan_t steps;
+  terrain_t ground;
   while (const lcm::LogEvent* ev = file.readNextEvent()) {
     if (stop && *stop) {
       log << "hallux-render: interrupted; finishing the outputs\n";
@@ -56,6 +57,8 @@ void run_log(const std::string& path, const Channels& channels, Session& session
       if (decode(*ev, plan, bad, log)) session.on_plan(plan);
     } else if (ev->channel == channels.footsteps) {
       if (decode(*ev, steps, bad, log)) session.on_footsteps(steps);
+    } else if (ev->channel == channels.terrain) {
+      if (decode(*ev, ground, bad, log)) session.on_terrain(ground);
     }
   }
   if (events == 0)

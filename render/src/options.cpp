@@ -6,6 +6,7 @@
 
 #include "hallux/render/app.hpp"
 #include "hallux/render/colors.hpp"
+#include "hallux/terrain/terrain_spec.hpp"
 
 namespace hallux::render {
 
@@ -29,6 +30,7 @@ std::string help_text() {
        "  --plan-channel NAME    walking_plan_t channel (WALKING_PLAN)\n"
        "  --footstep-channel NAME  footstep_plan_t channel (FOOTSTEP_PLAN)\n"
        "  --control-channel NAME sim_control_t channel; STOP ends a live run (SIM_CONTROL)\n"
+       "  --terrain-channel NAME terrain_t channel, the ground the plant simulated (TERRAIN)\n"
        "  Live runs also end on SIGINT/SIGTERM; the video and filmstrip are finished first.\n"
        "\n"
        "Model:\n"
@@ -41,6 +43,10 @@ std::string help_text() {
        "                         /usr/share/doc/dart/data/sdf/atlas)\n"
        "  --mesh-dir DIR         another mesh directory, searched first (repeatable; also\n"
        "                         $HALLUX_MESH_PATH)\n"
+       "\n"
+       "Terrain:\n"
+       "  --terrain SPEC         the ground to draw: flat, step:X:H or a file of boxes 'x0 x1 y0 y1 z_top'\n"
+       "                         (default: the run's TERRAIN message, else flat)\n"
        "\n"
        "Output:\n"
        "  --out DIR              output directory, created if needed (render-out)\n"
@@ -129,6 +135,14 @@ AppOptions parse_args(const std::vector<std::string>& args) {
     else if (flag == "--plan-channel") a.channels.plan = val();
     else if (flag == "--footstep-channel") a.channels.footsteps = val();
     else if (flag == "--control-channel") a.channels.control = val();
+    else if (flag == "--terrain-channel") a.channels.terrain = val();
+    else if (flag == "--terrain") {
+      try {
+        s.terrain = terrain::parse_terrain(val());
+      } catch (const terrain::TerrainError& e) {
+        throw RenderError(std::string("--terrain: ") + e.what());
+      }
+    }
     else if (flag == "--model") s.model_path = val();
     else if (flag == "--model-dir") s.model_dirs.push_back(val());
     else if (flag == "--meshes") s.meshes = parse_mesh_mode(val());

@@ -11,9 +11,9 @@
 
 namespace hallux::render {
 
-std::optional<Eigen::Vector2d> centre_of_pressure(const double w[6], double min_fz) {
+std::optional<Eigen::Vector2d> centre_of_pressure(const double w[6], double min_fz, double h) {
   if (!(w[2] > min_fz)) return std::nullopt;  // also rejects NaN
-  return Eigen::Vector2d(-w[4] / w[2], w[3] / w[2]);
+  return Eigen::Vector2d((h * w[0] - w[4]) / w[2], (w[3] + h * w[1]) / w[2]);
 }
 
 std::optional<Eigen::Vector2d> measured_icp(const robot_state_t& s, double g) {
@@ -54,8 +54,9 @@ FootOutline FootOutline::from_model(const model::RobotModel& model) {
 }
 
 OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan,
-                          const footstep_plan_t* steps) {
+                          const footstep_plan_t* steps, const terrain::Terrain& ground) {
   OverlayData d;
+  d.ground = ground;
   if (state) {
     if (std::isfinite(state->com[0]) && std::isfinite(state->com[1]))
       d.com = Eigen::Vector2d(state->com[0], state->com[1]);
@@ -64,9 +65,12 @@ OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan
     for (int side = 0; side < 2; ++side) {
       for (int toe = 0; toe < 2; ++toe) {
         const double* w = toe ? state->toe_wrench[side] : state->foot_wrench[side];
-        const auto p = centre_of_pressure(w);
+        auto p = centre_of_pressure(w);
         if (!p) continue;
-        d.grf.push_back(GrfArrow{Eigen::Vector3d(p->x(), p->y(), 0.0),
+        // On terrain: the CoP on the plane of the ground under it.
+        const double h = ground.height(p->x(), p->y());
+        if (h != 0.0) p = centre_of_pressure(w, 10.0, h);
+        d.grf.push_back(GrfArrow{Eigen::Vector3d(p->x(), p->y(), h),
                                  Eigen::Vector3d(w[0], w[1], w[2]), toe == 1});
       }
     }
@@ -84,11 +88,11 @@ namespace {
 float g_alpha = 1.0f;  // set per pass by draw_ground_overlays
 void colour(const Rgb& c) { glColor4f(c.r, c.g, c.b, g_alpha); }
 
-// Flat marker on the ground at height z (a hair above the grid).
-void marker(const Eigen::Vector2d& p, const Rgb& c, bool filled, double z) {
+// Flat marker on the ground, z above it (a hair above the grid).
+void marker(const Eigen::Vector2d& p, const Rgb& c, bool filled, double z, const terrain::Terrain& ground) {
   colour(c);
   glPushMatrix();
-  glTranslated(p.x(), p.y(), z);
+  glTranslated(p.x(), p.y(), ground.height(p.x(), p.y()) + z);
   if (filled) shapes::disc(0.04);
   else shapes::ring(0.055, 0.08);
   glPopMatrix();
@@ -128,11 +132,11 @@ void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const O
   if (s.markers) {
     // Stacked a millimetre apart so coincident markers still all show, the
     // measured (filled) ones on top of the desired rings.
-    if (d.cmp_des) marker(*d.cmp_des, palette::kCmp, false, 0.004);
-    if (d.icp_des) marker(*d.icp_des, palette::kIcp, false, 0.005);
-    if (d.com) marker(*d.com, palette::kCom, true, 0.006);
-    if (d.cop) marker(*d.cop, palette::kCmp, true, 0.007);
-    if (d.icp) marker(*d.icp, palette::kIcp, true, 0.008);
+    if (d.cmp_des) marker(*d.cmp_des, palette::kCmp, false, 0.004, d.ground);
+    if (d.icp_des) marker(*d.icp_des, palette::kIcp, false, 0.005, d.ground);
+    if (d.com) marker(*d.com, palette::kCom, true, 0.006, d.ground);
+    if (d.cop) marker(*d.cop, palette::kCmp, true, 0.007, d.ground);
+    if (d.icp) marker(*d.icp, palette::kIcp, true, 0.008, d.ground);
   }
   if (xray) {
     glDisable(GL_BLEND);

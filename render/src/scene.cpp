@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "hallux/terrain/terrain_cells.hpp"
+
 namespace hallux::render {
 namespace {
 // Key light direction (towards the light), world: high, in front and to the
@@ -67,37 +69,50 @@ void begin_frame(const Camera& camera) {
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 24.0f);
 }
 
-void draw_ground(const Eigen::Vector3d& centre, double half_extent, double spacing) {
+void draw_ground(const Eigen::Vector3d& centre, const terrain::Terrain& terrain, double half_extent,
+                 double spacing) {
   // Snap to the grid so lines stay fixed in the world as the camera follows.
   const double cx = std::round(centre.x() / spacing) * spacing;
   const double cy = std::round(centre.y() / spacing) * spacing;
-  const double x0 = cx - half_extent, x1 = cx + half_extent;
-  const double y0 = cy - half_extent, y1 = cy + half_extent;
+  const terrain::CellMap map =
+      terrain::terrain_cells(terrain, cx - half_extent, cx + half_extent, cy - half_extent, cy + half_extent);
 
   glDisable(GL_LIGHTING);
   // Push the floor back a little in depth so lines, shadow and markers drawn
-  // on z = 0 win the depth test without z-fighting.
+  // on it win the depth test without z-fighting.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(2.0f, 2.0f);
-  set_colour(palette::kGround);
   glBegin(GL_QUADS);
-  glVertex3d(x0, y0, 0);
-  glVertex3d(x1, y0, 0);
-  glVertex3d(x1, y1, 0);
-  glVertex3d(x0, y1, 0);
+  for (const terrain::Cell& c : map.cells) {
+    set_colour(c.box < 0 ? palette::kGround : palette::kBlock);
+    glVertex3d(c.x0, c.y0, c.height);
+    glVertex3d(c.x1, c.y0, c.height);
+    glVertex3d(c.x1, c.y1, c.height);
+    glVertex3d(c.x0, c.y1, c.height);
+  }
+  set_colour(palette::kBlockSide);
+  for (const terrain::Wall& w : map.walls) {
+    glVertex3d(w.x0, w.y0, w.low);
+    glVertex3d(w.x1, w.y1, w.low);
+    glVertex3d(w.x1, w.y1, w.high);
+    glVertex3d(w.x0, w.y0, w.high);
+  }
   glEnd();
   glDisable(GL_POLYGON_OFFSET_FILL);
 
+  // World-fixed grid lines on every cell's top.
   set_colour(palette::kGrid);
   glLineWidth(1.0f);
   glBegin(GL_LINES);
-  const int n = static_cast<int>(std::round(2.0 * half_extent / spacing));
-  for (int i = 0; i <= n; ++i) {
-    const double x = x0 + i * spacing, y = y0 + i * spacing;
-    glVertex3d(x, y0, 0);
-    glVertex3d(x, y1, 0);
-    glVertex3d(x0, y, 0);
-    glVertex3d(x1, y, 0);
+  for (const terrain::Cell& c : map.cells) {
+    for (double x = std::ceil(c.x0 / spacing - 1e-9) * spacing; x <= c.x1 + 1e-9; x += spacing) {
+      glVertex3d(x, c.y0, c.height);
+      glVertex3d(x, c.y1, c.height);
+    }
+    for (double y = std::ceil(c.y0 / spacing - 1e-9) * spacing; y <= c.y1 + 1e-9; y += spacing) {
+      glVertex3d(c.x0, y, c.height);
+      glVertex3d(c.x1, y, c.height);
+    }
   }
   glEnd();
   glEnable(GL_LIGHTING);
@@ -115,13 +130,16 @@ void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables,
 }
 
 void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables,
-                 const RobotPose& pose) {
-  // Projection onto the plane z = 0 along the key light: p' = p - (p_z / l_z) l.
+                 const RobotPose& pose, double ground) {
+  // Projection onto the plane z = g along the key light: p' = p - ((p_z - g) / l_z) l.
   const Eigen::Vector3d& l = kKeyLight;
   Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
   S(0, 2) = -l.x() / l.z();
   S(1, 2) = -l.y() / l.z();
   S(2, 2) = 0.0;
+  S(0, 3) = ground * l.x() / l.z();
+  S(1, 3) = ground * l.y() / l.z();
+  S(2, 3) = ground;
   glDisable(GL_LIGHTING);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

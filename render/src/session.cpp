@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "hallux/render/png_writer.hpp"
+#include "hallux/terrain/terrain_message.hpp"
 
 namespace hallux::render {
 namespace fs = std::filesystem;
@@ -36,6 +37,7 @@ FilmstripSpec FilmstripSpec::parse(const std::string& text) {
 }
 
 Session::Session(SessionOptions options, std::ostream& log) : o_(std::move(options)), log_(log) {
+  if (o_.terrain) terrain_ = *o_.terrain;
   if (!(o_.fps > 0.0) || o_.fps > 1000.0)
     throw RenderError("--fps " + std::to_string(o_.fps) + " is out of range; give 0 < fps <= 1000");
   if (o_.start && o_.end && !(*o_.end > *o_.start))
@@ -55,6 +57,18 @@ Session::Session(SessionOptions options, std::ostream& log) : o_(std::move(optio
 
 Session::~Session() = default;
 
+void Session::on_terrain(const terrain_t& t) {
+  if (o_.terrain) return;
+  try {
+    terrain_ = terrain::from_message(t);
+  } catch (const terrain::TerrainError& e) {
+    log_ << "hallux-render: ignoring a bad TERRAIN message: " << e.what() << "\n";
+    return;
+  }
+  log_ << "hallux-render: terrain '" << terrain_.source() << "' (" << terrain_.boxes().size() << " boxes)\n";
+  if (renderer_) renderer_->set_terrain(terrain_);
+}
+
 void Session::ensure_renderer(const robot_state_t& s) {
   if (renderer_) return;
   std::string path = o_.model_path;
@@ -72,6 +86,7 @@ void Session::ensure_renderer(const robot_state_t& s) {
   renderer_ = std::make_unique<FrameRenderer>(model_, o_.meshes, *meshes_, o_.render.width,
                                               o_.render.height);
   poser_ = std::make_unique<StatePoser>(model_);
+  renderer_->set_terrain(terrain_);
   const RobotDrawables& d = renderer_->drawables();
   log_ << "hallux-render: model " << model_.name << " from " << path << " (" << model_.num_joints()
        << " joints" << (model_.has_toes() ? ", toes" : ", flat feet") << "), "
@@ -143,7 +158,7 @@ void Session::on_state(const robot_state_t& s) {
     return;
   }
   const OverlayData overlays =
-      make_overlays(&s, plan_ ? &*plan_ : nullptr, steps_ ? &*steps_ : nullptr);
+      make_overlays(&s, plan_ ? &*plan_ : nullptr, steps_ ? &*steps_ : nullptr, terrain_);
 
   if (want_frame) {
     const Image img = renderer_->render(links_, &overlays, o_.render);
@@ -214,6 +229,7 @@ void Session::write_filmstrip() {
     // Footsteps only: markers and arrows of several instants would be noise.
     OverlayData steps;
     steps.footsteps = captures_.back().overlays.footsteps;
+    steps.ground = terrain_;
     write_png(path, renderer_->render_scene(cam, robots, &steps, ro), o_.png_level);
   }
   summary_.filmstrip_path = path;

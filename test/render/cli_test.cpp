@@ -189,6 +189,8 @@ TEST(RenderCli, BadInputsNameTheFlagOrFile) {
   EXPECT_NE(out.find("--fps takes a number"), std::string::npos) << out;
   EXPECT_EQ(run_exe("--frobnicate", &out), 2);
   EXPECT_NE(out.find("unknown option '--frobnicate'"), std::string::npos) << out;
+  EXPECT_EQ(run_exe("--terrain step:1", &out), 2);
+  EXPECT_NE(out.find("--terrain: terrain 'step:1': expected step:X:H"), std::string::npos) << out;
   EXPECT_EQ(run_exe("--filmstrip 1:0:3", &out), 2);
   EXPECT_NE(out.find("T0:T1:N"), std::string::npos) << out;
   EXPECT_EQ(run_exe("--log /nonexistent/run.lcmlog --out " + scratch("bad").string(), &out), 1);

@@ -212,3 +212,32 @@ TEST(RenderImage, ToeLinkTurnsWithItsJoint) {
     EXPECT_GT(h1, h0) << "a tilted toe link is taller in the picture";
   }
 }
+
+TEST(RenderImage, StandsOnATerrainBlock) {
+  // The standing state 0.2 m up, on a block wide enough to fill the view's foreground.
+  Scene sc(flat_model(), MeshMode::Off);
+  sc.state.base_position[2] += 0.2;
+  StatePoser poser(sc.model);
+  ASSERT_TRUE(poser.link_poses(sc.state, sc.links));
+  const Image ground = sc.render({});
+  sc.renderer->set_terrain(hallux::terrain::Terrain({{-3.0, 3.0, -3.0, 3.0, 0.2}}, "block"));
+  const Image block = sc.render({});
+  save(block, "standing_on_block.png");
+  // The foreground is the block's top colour now, the ground's before.
+  // Colour distance of a pixel from a palette colour, in units of 1/255.
+  const auto distance = [](const Image& im, int x, int y, const Rgb& c) {
+    const size_t i = 3 * (static_cast<size_t>(y) * im.width + x);
+    return std::abs(im.rgb[i] - 255.0 * c.r) + std::abs(im.rgb[i + 1] - 255.0 * c.g) +
+           std::abs(im.rgb[i + 2] - 255.0 * c.b);
+  };
+  // Rows are top-down: row kH - 5 is near the bottom of the picture.
+  EXPECT_LT(distance(block, kW / 2, kH - 5, palette::kBlock), 6.0);
+  EXPECT_LT(distance(ground, kW / 2, kH - 5, palette::kGround), 6.0);
+  // The feet rest on the block: the silhouette's lowest pixel is the soles' projection.
+  const Mask m = sc.silhouette();
+  const Camera cam = FrameRenderer::follow_camera(sc.links, RenderOptions{});
+  double sole_bottom = 0.0;
+  for (const hm::ContactPoint& c : sc.model.contacts)
+    sole_bottom = std::max(sole_bottom, cam.project(sc.links[c.link] * c.sole_point()).y());
+  EXPECT_NEAR(m.max_y, sole_bottom, 3.0);
+}

@@ -71,3 +71,21 @@ TEST(Overlays, FootstepsFromPlanElseFootstepPlan) {
   d = make_overlays(nullptr, &wp, &fp);
   EXPECT_EQ(d.footsteps.size(), 1u);
 }
+
+TEST(Overlays, CentreOfPressureOnTheTerrainUnderIt) {
+  // A slanted force at a point on a 0.15 m block: m = p x f about the origin.
+  const Eigen::Vector3d p(0.3, -0.1, 0.15), f(50.0, -20.0, 700.0);
+  const Eigen::Vector3d m = p.cross(f);
+  const double w[6] = {f.x(), f.y(), f.z(), m.x(), m.y(), m.z()};
+  const auto on_block = centre_of_pressure(w, 10.0, 0.15);
+  ASSERT_TRUE(on_block);
+  EXPECT_NEAR(on_block->x(), 0.3, 1e-12);
+  EXPECT_NEAR(on_block->y(), -0.1, 1e-12);
+  // The overlays put the arrow there, on the block's top.
+  hallux::robot_state_t s{};
+  for (int k = 0; k < 6; ++k) s.foot_wrench[0][k] = w[k];
+  const hallux::terrain::Terrain block({{0.0, 1.0, -1.0, 1.0, 0.15}}, "block");
+  const OverlayData d = make_overlays(&s, nullptr, nullptr, block);
+  ASSERT_EQ(d.grf.size(), 1u);
+  EXPECT_LT((d.grf[0].origin - p).norm(), 1e-12);
+}

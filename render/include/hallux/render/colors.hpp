@@ -15,6 +15,8 @@ namespace palette {
 inline constexpr Rgb kSky{0.86f, 0.89f, 0.93f};
 inline constexpr Rgb kGround{0.66f, 0.67f, 0.64f};
 inline constexpr Rgb kGrid{0.42f, 0.43f, 0.42f};
+inline constexpr Rgb kBlock{0.62f, 0.58f, 0.50f};      // terrain boxes' tops (--terrain)
+inline constexpr Rgb kBlockSide{0.47f, 0.44f, 0.38f};  // the walls between terrain heights
 inline constexpr Rgb kBody{0.70f, 0.73f, 0.78f};       // robot links
 inline constexpr Rgb kToe{1.00f, 0.42f, 0.00f};        // toe links (toe model only)
 inline constexpr Rgb kLeftStep{0.15f, 0.35f, 0.95f};   // left footstep outlines

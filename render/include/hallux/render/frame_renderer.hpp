@@ -42,6 +42,8 @@ class FrameRenderer {
   Image render_scene(const Camera& camera, const std::vector<RobotPose>& robots,
                      const OverlayData* overlays, const RenderOptions& o);
 
+  // The ground drawn under the robots (flat by default).
+  void set_terrain(const terrain::Terrain& terrain) { terrain_ = terrain; }
   const RobotDrawables& drawables() const { return *drawables_; }
   const model::RobotModel& model() const { return model_; }
 
@@ -50,6 +52,7 @@ class FrameRenderer {
   GlContext context_;
   std::unique_ptr<RobotDrawables> drawables_;  // after context_: its lists live there
   FootOutline foot_;
+  terrain::Terrain terrain_;
 };
 
 }  // namespace hallux::render

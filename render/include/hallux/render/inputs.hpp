@@ -21,6 +21,7 @@ struct Channels {
   std::string plan = "WALKING_PLAN";
   std::string footsteps = "FOOTSTEP_PLAN";
   std::string control = "SIM_CONTROL";
+  std::string terrain = "TERRAIN";
 };
 
 // Reads `path` in order into `session` until its end, session.done() or

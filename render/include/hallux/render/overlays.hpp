@@ -9,16 +9,17 @@
 #include "hallux/footstep_plan_t.hpp"
 #include "hallux/model/robot_model.hpp"
 #include "hallux/robot_state_t.hpp"
+#include "hallux/terrain/terrain.hpp"
 #include "hallux/walking_plan_t.hpp"
 
 namespace hallux::render {
 
 constexpr double kGravity = 9.81;
 
-// Centre of pressure on z = 0 of a wrench in world axes with its moment
-// about the world origin: CoP_x = -m_y / f_z, CoP_y = m_x / f_z.  Nothing
-// when f_z is below `min_fz` (no contact).
-std::optional<Eigen::Vector2d> centre_of_pressure(const double wrench[6], double min_fz = 10.0);
+// Centre of pressure on the plane z = h of a wrench in world axes with its
+// moment about the world origin: CoP_x = (h f_x - m_y) / f_z, CoP_y =
+// (m_x + h f_y) / f_z.  Nothing when f_z is below `min_fz` (no contact).
+std::optional<Eigen::Vector2d> centre_of_pressure(const double wrench[6], double min_fz = 10.0, double h = 0.0);
 // Measured ICP: xi = c + c_dot / omega, omega = sqrt(g / c_z).
 std::optional<Eigen::Vector2d> measured_icp(const robot_state_t& s, double g = kGravity);
 // CoP of the net wrench (both feet and toes) = measured CMP under the usual
@@ -44,12 +45,14 @@ struct OverlayData {
   std::optional<Eigen::Vector2d> cop, cmp_des;
   std::vector<GrfArrow> grf;
   std::vector<footstep_t> footsteps;
+  terrain::Terrain ground;  // the markers lie on it
 };
 
 // Any of the pointers may be null.  Footsteps come from the walking plan's
-// preview, or else from the last footstep plan.
+// preview, or else from the last footstep plan.  GRF arrows start from
+// their CoP on the terrain under it.
 OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan,
-                          const footstep_plan_t* steps);
+                          const footstep_plan_t* steps, const terrain::Terrain& ground = {});
 
 struct OverlayStyle {
   double grf_scale = 0.0005;  // m of arrow per N

@@ -10,6 +10,7 @@
 #include "hallux/render/camera.hpp"
 #include "hallux/render/colors.hpp"
 #include "hallux/render/robot_drawables.hpp"
+#include "hallux/terrain/terrain.hpp"
 
 namespace hallux::render {
 
@@ -22,15 +23,18 @@ struct RobotPose {
 
 // Clears, loads the camera's matrices and places the lights.
 void begin_frame(const Camera& camera);
-// Ground z = 0 around `centre` (x, y), with grid lines every `spacing` m.
-void draw_ground(const Eigen::Vector3d& centre, double half_extent = 12.0, double spacing = 0.5);
+// The terrain around `centre` (x, y): the ground z = 0 and the tops of its
+// boxes with grid lines every `spacing` m, and the walls between heights.
+void draw_ground(const Eigen::Vector3d& centre, const terrain::Terrain& terrain = {}, double half_extent = 12.0,
+                 double spacing = 0.5);
 // The robot lit, toe links (model.toe_link) in the toe colour.
 void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables,
                 const RobotPose& pose);
-// Its shadow on z = 0 from the key light; draw after the ground and before
-// ground overlays.  Uses the stencil buffer so overlapping parts darken once.
+// Its shadow on the plane z = ground from the key light; draw after the
+// ground and before ground overlays.  Uses the stencil buffer so overlapping
+// parts darken once.
 void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables,
-                 const RobotPose& pose);
+                 const RobotPose& pose, double ground = 0.0);
 // A short black line along each joint axis at the joint (for --joint-axes).
 void draw_joint_axes(const model::RobotModel& model, const RobotPose& pose, double length = 0.12);
 

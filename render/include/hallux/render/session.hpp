@@ -17,6 +17,8 @@
 #include "hallux/render/state_pose.hpp"
 #include "hallux/render/video_pipe.hpp"
 #include "hallux/robot_state_t.hpp"
+#include "hallux/terrain/terrain.hpp"
+#include "hallux/terrain_t.hpp"
 #include "hallux/walking_plan_t.hpp"
 
 namespace hallux::render {
@@ -44,6 +46,8 @@ struct SessionOptions {
   std::string ffmpeg = "ffmpeg";
   std::optional<FilmstripSpec> filmstrip;
   int png_level = 1;
+  // --terrain: the ground to draw, over the run's TERRAIN message.
+  std::optional<terrain::Terrain> terrain;
 };
 
 struct SessionSummary {
@@ -68,6 +72,8 @@ class Session {
   void on_state(const robot_state_t& s);
   void on_plan(const walking_plan_t& p) { plan_ = p; }
   void on_footsteps(const footstep_plan_t& f) { steps_ = f; }
+  // The plant's terrain (unless --terrain gave one); a bad one is reported and ignored.
+  void on_terrain(const terrain_t& t);
 
   // True once every wanted frame and filmstrip pose is behind us (--end).
   bool done() const;
@@ -94,6 +100,7 @@ class Session {
   bool seen_any_ = false, finished_ = false;
   std::optional<walking_plan_t> plan_;
   std::optional<footstep_plan_t> steps_;
+  terrain::Terrain terrain_;
 
   model::RobotModel model_;
   std::unique_ptr<MeshLibrary> meshes_;
