@@ -12,6 +12,7 @@
 #include "hallux/joint_command_t.hpp"
 #include "hallux/robot_state_t.hpp"
 #include "hallux/status_t.hpp"
+#include "hallux/terrain/terrain_spec.hpp"
 #include "hallux/walk/walk_runner.hpp"
 #include "hallux/walking_plan_t.hpp"
 #include "walk_test_support.hpp"
@@ -113,6 +114,30 @@ TEST(LockstepMatchToe, ToeSpringOptionsReachPlantAndControllerAlike) {
   const std::string soft = test::read_text(dir / "soft.txt");
   EXPECT_EQ(soft, test::read_text(dir / "processes.txt"));
   EXPECT_NE(soft, test::read_text(dir / "default.txt")) << "the spring must make a difference";
+  test::fs::remove_all(dir);
+}
+
+// tools/hallux --terrain reaches the plant (contact) and the planner (the
+// first foothold on a block) as WalkOptions' terrain does.
+TEST(LockstepMatchTerrain, TerrainOptionReachesPlantAndPlannerAlike) {
+  const test::fs::path dir = test::scratch_dir("terrain");
+  walk::WalkOptions o;
+  o.model = "flat";
+  o.duration = 2.6;  // to just after the first touchdown, on the block
+  o.record_ticks = false;
+  o.final_state_path = (dir / "flat.txt").string();
+  walk::run_walk(o);
+  o.plant.terrain = terrain::parse_terrain("step:0.3:0.05");
+  o.final_state_path = (dir / "block.txt").string();
+  const walk::WalkResult r = walk::run_walk(o);
+  EXPECT_NEAR(r.feet[0].position.z() - r.feet[1].position.z(), 0.05, 0.01) << "the left foot is on the block";
+  const auto [rc, out] = test::run_command(test::launcher(
+      "flat", 2.6, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string(),
+      "--no-log --terrain step:0.3:0.05"));
+  ASSERT_EQ(rc, 0) << out;
+  const std::string block = test::read_text(dir / "block.txt");
+  EXPECT_EQ(block, test::read_text(dir / "processes.txt"));
+  EXPECT_NE(block, test::read_text(dir / "flat.txt")) << "the terrain must make a difference";
   test::fs::remove_all(dir);
 }
 
