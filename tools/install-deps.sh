@@ -19,6 +19,7 @@ packages=(
   nlohmann-json3-dev  # hallux-view's page data
   # running: private network namespaces, lcm-spy's jar, plots, video, meshes
   iproute2 util-linux liblcm-java default-jdk-headless gnuplot-nox ffmpeg dart-doc
+  parallel         # GNU parallel: runs hallux-sweep --emit-commands (and its test)
   # hallux-view: three.js inlined in its page; the page's browser test
   libjs-three chromium chromium-driver python3-selenium python3-pil
 )

@@ -2,6 +2,7 @@
 // the key and the fix.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "hallux/planner/config_file.hpp"
@@ -43,6 +44,26 @@ TEST(Config, ReadsKeysAndComments) {
   EXPECT_EQ(p.first_side, kRight);
   EXPECT_FALSE(p.closing_step);
   EXPECT_DOUBLE_EQ(p.swing_time, 0.70);  // untouched
+}
+
+TEST(Config, NamesItsKeys) {
+  const std::vector<std::string> names = parameter_names();
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  for (const char* key : {"steps", "step_length", "swing_time", "first_foot", "turn_deg", "step_adjust"}) {
+    EXPECT_TRUE(has_parameter(key)) << key;
+    EXPECT_NE(std::find(names.begin(), names.end(), key), names.end()) << key;
+  }
+  EXPECT_FALSE(has_parameter("first_side"));  // the field's name; the key is first_foot
+  EXPECT_FALSE(has_parameter("step_lenght"));
+  // Every name is a key set_parameter takes.
+  for (const std::string& key : names) {
+    GaitParameters p;
+    try {
+      set_parameter(p, key, "1");
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Config, BadInputGivesAClearError) {

@@ -97,6 +97,14 @@ void set_parameter(GaitParameters& params, const std::string& key, const std::st
   it->second(params, key, value);
 }
 
+bool has_parameter(const std::string& key) { return setters().count(key) > 0; }
+
+std::vector<std::string> parameter_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : setters()) names.push_back(entry.first);  // a map: sorted
+  return names;
+}
+
 void read_config(std::istream& in, const std::string& source, GaitParameters& params) {
   std::string line;
   int number = 0;

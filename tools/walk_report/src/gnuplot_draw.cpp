@@ -1,4 +1,4 @@
-#include "gnuplot_draw.hpp"
+#include "hallux/walk_report/gnuplot_draw.hpp"
 
 #include <sys/stat.h>
 

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gnuplot_draw.hpp"
+#include "hallux/walk_report/gnuplot_draw.hpp"
 #include "grf/human_band.hpp"
 
 namespace hallux::walk_report {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gnuplot_draw.hpp"
+#include "hallux/walk_report/gnuplot_draw.hpp"
 #include "hallux/walk_report/series_csv.hpp"
 #include "stance_plots.hpp"
 

@@ -7,6 +7,7 @@
 
 #include <istream>
 #include <string>
+#include <vector>
 
 #include "hallux/planner/gait_parameters.hpp"
 
@@ -20,5 +21,8 @@ void read_config_file(const std::string& path, GaitParameters& params);
 // Sets one key from its text value (the config reader's and the CLI's common
 // path); throws ConfigError for an unknown key or a malformed value.
 void set_parameter(GaitParameters& params, const std::string& key, const std::string& value);
+// Whether `key` is a gait parameter's name; all the names, sorted.
+bool has_parameter(const std::string& key);
+std::vector<std::string> parameter_names();
 
 }  // namespace hallux::planner

@@ -1,5 +1,5 @@
 #pragma once
-// gnuplot plumbing of the report's figures: quoting, running a script,
+// gnuplot plumbing of the report's figures (and hallux-sweep's): quoting, running a script,
 // the models' colours.
 #include <string>
 
