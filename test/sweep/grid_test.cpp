@@ -22,8 +22,8 @@ std::string error_of(const std::function<void()>& f) {
 }  // namespace
 
 TEST(Grid, ExpandsModelsTimesAxesLastAxisFastest) {
-  const std::vector<WalkSpec> w = expand({"toe", "flat"}, {parse_axis("step_length=0.4,0.6"), parse_axis("toe_stiffness=30,100,300")},
-                                         {{"steps", "3"}});
+  const std::vector<WalkSpec> w = expand(
+      {"toe", "flat"}, {parse_axis("step_length=0.4,0.6"), parse_axis("toe_stiffness=30,100,300")}, {{"steps", "3"}});
   ASSERT_EQ(w.size(), 12u);
   EXPECT_EQ(w[0].name(), "toe-step_length=0.4-toe_stiffness=30");
   EXPECT_EQ(w[1].name(), "toe-step_length=0.4-toe_stiffness=100");
@@ -37,10 +37,14 @@ TEST(Grid, ExpandsModelsTimesAxesLastAxisFastest) {
 }
 
 TEST(Grid, SettingsReachTheWalkOptions) {
-  const hallux::walk::WalkOptions o =
-      walk_options("flat", {{"step_length", "0.7"}, {"gait.swing_time", "0.45"}, {"toe_stiffness", "55"},
-                            {"walking.k_icp", "2.9"}, {"push_force", "150"}, {"push_direction", "90"},
-                            {"step_height", "0.15"}, {"duration", "3"}});
+  const hallux::walk::WalkOptions o = walk_options("flat", {{"step_length", "0.7"},
+                                                            {"gait.swing_time", "0.45"},
+                                                            {"toe_stiffness", "55"},
+                                                            {"walking.k_icp", "2.9"},
+                                                            {"push_force", "150"},
+                                                            {"push_direction", "90"},
+                                                            {"step_height", "0.15"},
+                                                            {"duration", "3"}});
   EXPECT_EQ(o.model, "flat");
   EXPECT_DOUBLE_EQ(o.gait.step_length, 0.7);
   EXPECT_DOUBLE_EQ(o.gait.swing_time, 0.45);
@@ -74,16 +78,19 @@ TEST(Grid, BadInputNamesTheProblem) {
   EXPECT_NE(error_of([] { parse_axis("step_length=0.4,0.4"); }).find("'0.4' given twice"), std::string::npos);
   EXPECT_NE(error_of([] { parse_models("toe,,flat"); }).find("empty model"), std::string::npos);
   EXPECT_NE(error_of([] { parse_models("toe,toe"); }).find("'toe' given twice"), std::string::npos);
-  EXPECT_NE(error_of([] { expand({"toe"}, {parse_axis("toe_stiffness=abc")}, {}); })
-                .find("toe_stiffness=abc: 'abc' is not a finite number"),
+  EXPECT_NE(error_of([] {
+              expand({"toe"}, {parse_axis("toe_stiffness=abc")}, {});
+            }).find("toe_stiffness=abc: 'abc' is not a finite number"),
             std::string::npos);
   EXPECT_NE(error_of([] { expand({"toe"}, {parse_axis("step_length=fast")}, {}); }).find("step_length"),
             std::string::npos);
-  EXPECT_NE(error_of([] { expand({"toe"}, {parse_axis("steps=2"), parse_axis("steps=3")}, {}); })
-                .find("given twice"),
+  EXPECT_NE(error_of([] {
+              expand({"toe"}, {parse_axis("steps=2"), parse_axis("steps=3")}, {});
+            }).find("given twice"),
             std::string::npos);
-  EXPECT_NE(error_of([] { expand({"toe"}, {parse_axis("steps=2,3")}, {{"steps", "4"}}); })
-                .find("both a --grid axis and a --set value"),
+  EXPECT_NE(error_of([] {
+              expand({"toe"}, {parse_axis("steps=2,3")}, {{"steps", "4"}});
+            }).find("both a --grid axis and a --set value"),
             std::string::npos);
   EXPECT_NE(error_of([] { expand({"toe"}, {parse_axis("terrain=step:1:x")}, {}); }).find("step:1:x"),
             std::string::npos);

@@ -38,12 +38,18 @@ WalkRecord record_of(const WalkSpec& w, double base) {
   r.walk = w;
   for (const MetricInfo& m : metric_list()) {
     const std::string name = m.name;
-    if (name == "outcome") r.values.push_back(w.index % 2 ? "fell" : "completed");
-    else if (name == "completed") r.values.push_back(w.index % 2 ? "0" : "1");
-    else if (name == "fall_time") r.values.push_back(w.index % 2 ? "3.25" : "");
-    else if (name == "message") r.values.push_back("a message, with \"quotes\"");
-    else if (name == "toe_stiffness_estimate" && w.model == "flat") r.values.push_back("");
-    else r.values.push_back(std::to_string(base + w.index));
+    if (name == "outcome")
+      r.values.push_back(w.index % 2 ? "fell" : "completed");
+    else if (name == "completed")
+      r.values.push_back(w.index % 2 ? "0" : "1");
+    else if (name == "fall_time")
+      r.values.push_back(w.index % 2 ? "3.25" : "");
+    else if (name == "message")
+      r.values.push_back("a message, with \"quotes\"");
+    else if (name == "toe_stiffness_estimate" && w.model == "flat")
+      r.values.push_back("");
+    else
+      r.values.push_back(std::to_string(base + w.index));
   }
   return r;
 }
@@ -89,8 +95,7 @@ TEST(Record, BadFilesNameTheirLine) {
   const fs::path dir = temp_dir("bad");
   const std::string path = (dir / "walks" / "x.result").string();
   std::ofstream(path) << "hello\n";
-  EXPECT_NE(error_of([&] { read_record(path); }).find("x.result:1: not a hallux-sweep-walk result"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { read_record(path); }).find("x.result:1: not a hallux-sweep-walk result"), std::string::npos);
   const WalkRecord r = record_of(kWalks[0], 1.0);
   write_record(r, path);
   std::string text = read(path);
@@ -126,8 +131,8 @@ TEST(Record, SweepListGuardsResumeAndNamesMissingWalks) {
   const fs::path dir = temp_dir("list");
   write_sweep_list(dir.string(), kWalks);
   write_sweep_list(dir.string(), kWalks);  // the same sweep again: a resume
-  const std::vector<WalkSpec> other =
-      expand({"toe", "flat"}, {parse_axis("step_length=0.4,0.6"), parse_axis("toe_stiffness=30,300")}, {{"steps", "3"}});
+  const std::vector<WalkSpec> other = expand(
+      {"toe", "flat"}, {parse_axis("step_length=0.4,0.6"), parse_axis("toe_stiffness=30,300")}, {{"steps", "3"}});
   EXPECT_NE(error_of([&] { write_sweep_list(dir.string(), other); }).find("holds another sweep"), std::string::npos);
   std::vector<WalkRecord> some;
   for (int i : {0, 1, 2, 4, 5, 6}) some.push_back(record_of(kWalks[i], 0.0));
@@ -149,7 +154,7 @@ TEST(Record, HeatmapsPutTheModelsSideBySide) {
   EXPECT_EQ(dat.find("# toe"), 0u);
   const size_t flat = dat.find("# flat");
   ASSERT_NE(flat, std::string::npos);
-  EXPECT_NE(dat.find("0 0 1 "), std::string::npos);   // toe, 0.4, 30: index 0
+  EXPECT_NE(dat.find("0 0 1 "), std::string::npos);        // toe, 0.4, 30: index 0
   EXPECT_NE(dat.find("1 1 8 ", flat), std::string::npos);  // flat, 0.6, 300: index 7, value 1 + 7
   const std::string gp = read(dir / "heatmap-distance.gp");
   EXPECT_NE(gp.find("set multiplot layout 1,2"), std::string::npos);

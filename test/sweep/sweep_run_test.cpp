@@ -70,7 +70,8 @@ TEST(SweepRun, ParallelCommandsGiveTheSameResultsAsJobs) {
   EXPECT_NE(ra.output.find("4 walks (2 models x 2 combinations)"), std::string::npos) << ra.output;
   EXPECT_NE(ra.output.find("[4/4]"), std::string::npos) << ra.output;
 
-  const Exit emit = run(kBin + "hallux-sweep " + kGrid + " --emit-commands --out " + b.string() + " 2>/dev/null", false);
+  const Exit emit =
+      run(kBin + "hallux-sweep " + kGrid + " --emit-commands --out " + b.string() + " 2>/dev/null", false);
   ASSERT_EQ(emit.code, 0) << emit.output;
   std::istringstream lines(emit.output);
   int commands = 0;
@@ -157,4 +158,26 @@ TEST(SweepRun, BadInputStopsBeforeAnyWalk) {
   const Exit collect_none = run(kBin + "hallux-sweep --collect " + (root() / "nothing").string());
   EXPECT_EQ(collect_none.code, 1);
   EXPECT_NE(collect_none.output.find("has no walks/ directory"), std::string::npos) << collect_none.output;
+}
+
+TEST(SweepRun, InterruptedSweepLeavesNoHalfResults) {
+  const fs::path out = root() / "stopped";
+  // SIGINT to hallux-sweep 3 s in: it stops the walks under way, which write
+  // no result (a resume runs them again), and it ends with 130.
+  const Exit e = run("timeout --preserve-status -s INT 3 " + kBin + "hallux-sweep --model toe,flat --set steps=2 --out " +
+                     out.string());
+  EXPECT_EQ(e.code, 130) << e.output;
+  EXPECT_NE(e.output.find("stopped; run the same command again to resume"), std::string::npos) << e.output;
+  int results = 0, logs = 0;
+  for (const auto& f : fs::directory_iterator(out / "walks")) {
+    const std::string ext = f.path().extension().string();
+    results += ext == ".result" || ext == ".tmp";
+    if (ext == ".txt") {
+      ++logs;
+      EXPECT_NE(read(f.path()).find("stopped by a signal"), std::string::npos) << f.path();
+    }
+    EXPECT_NE(ext, ".lcmlog") << f.path();
+  }
+  EXPECT_EQ(results, 0);
+  EXPECT_EQ(logs, 2);
 }

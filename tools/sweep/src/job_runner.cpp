@@ -14,8 +14,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 }
 
-int run_jobs(const std::vector<Job>& jobs, int parallel,
-             const std::function<void(size_t, int, double)>& on_end, const std::atomic<bool>* stop) {
+int run_jobs(const std::vector<Job>& jobs, int parallel, const std::function<void(size_t, int, double)>& on_end,
+             const std::atomic<bool>* stop) {
   struct Running {
     size_t job;
     Clock::time_point start;

@@ -17,8 +17,8 @@ using walk_report::gp_quoted;
 namespace {
 
 // The metrics that get a heatmap (the rest are text or counts).
-const char* const kDrawn[] = {"completed",        "distance",       "max_slide",      "knee_peak_max",
-                              "com_z_range",      "toe_off_fx_max", "toe_off_fz_max", "energy_per_metre",
+const char* const kDrawn[] = {"completed",         "distance",       "max_slide",      "knee_peak_max",
+                              "com_z_range",       "toe_off_fx_max", "toe_off_fz_max", "energy_per_metre",
                               "cost_of_transport", "fall_time"};
 
 std::string csv_field(const std::string& s) {
@@ -62,11 +62,14 @@ const MetricInfo& info(const std::string& name) {
 
 std::string cell_label(const WalkRecord& r, const std::string& metric) {
   const double v = r.number(metric);
+  // A walk that fell or ended in an error: its outcome and when.
   const bool fell = r.value("outcome") != "completed";
-  if (metric == "completed") return fell ? "fell " + r.value("end_time") + " s" : "completed";
+  if (metric == "completed") return fell ? r.value("outcome") + " " + r.value("end_time") + " s" : "completed";
   char buf[48];
-  if (!std::isfinite(v)) std::snprintf(buf, sizeof buf, "-");
-  else std::snprintf(buf, sizeof buf, "%.3g%s", v, fell ? "*" : "");
+  if (!std::isfinite(v))
+    std::snprintf(buf, sizeof buf, "-");
+  else
+    std::snprintf(buf, sizeof buf, "%.3g%s", v, fell ? "*" : "");
   return buf;
 }
 
@@ -103,7 +106,8 @@ void write_sweep_list(const std::string& out_dir, const std::vector<WalkSpec>& w
   std::error_code ec;
   if (fs::exists(list_path(out_dir), ec)) {
     if (read_list(out_dir) == lines) return;
-    throw SweepError("'" + out_dir + "' holds another sweep (its sweep.txt lists other walks or settings): give "
+    throw SweepError("'" + out_dir +
+                     "' holds another sweep (its sweep.txt lists other walks or settings): give "
                      "another --out, or delete the directory to start again");
   }
   std::ofstream out(list_path(out_dir));
@@ -221,8 +225,10 @@ HeatmapResult write_heatmaps(const std::string& out_dir, const std::vector<WalkR
           const auto yi = std::find(ys.begin(), ys.end(), y_key.empty() ? "" : setting(r->walk.axes, y_key));
           const double v = r->number(metric);
           dat << (xi - xs.begin()) << ' ' << (yi - ys.begin()) << ' ';
-          if (std::isfinite(v)) dat << v;
-          else dat << "NaN";
+          if (std::isfinite(v))
+            dat << v;
+          else
+            dat << "NaN";
           dat << " \"" << cell_label(*r, metric) << "\"\n";
         }
         dat << "\n\n";
@@ -242,15 +248,15 @@ HeatmapResult write_heatmaps(const std::string& out_dir, const std::vector<WalkR
         << "set multiplot layout 1," << models.size() << " title "
         << gp_quoted(std::string(metric) + (mi.unit[0] ? std::string(" [") + mi.unit + "]" : "") + ": " + meaning +
                      (page.empty() ? "" : "  (" + page.substr(1) + ")") +
-                     (completed_map || !any_fell ? "" : "   (* fell: the part walked before the fall)"))
+                     (completed_map || !any_fell ? "" : "   (* fell or error: of the part walked before)"))
         << "\n"
         << "set xrange [-0.5:" << xs.size() - 0.5 << "]\nset yrange [-0.5:" << ys.size() - 0.5 << "]\n"
         << "set xtics " << tics(xs) << "\nset ytics " << tics(ys) << "\n"
         << "set xlabel " << gp_quoted(x_key) << "\nset ylabel " << gp_quoted(y_key) << "\n"
         << "set cbrange [" << lo << ":" << hi << "]\n"
         << (completed_map ? "set palette defined (0 '#d62728', 1 '#2ca02c')\n"
-                                               : "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', "
-                                                 "3 '#5ec962', 4 '#fde725')\n")
+                          : "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', "
+                            "3 '#5ec962', 4 '#fde725')\n")
         << "set style fill solid 1.0 noborder\nset style textbox opaque fillcolor '#ffffff' noborder\nunset key\n";
       for (size_t m = 0; m < models.size(); ++m)
         g << "set title " << gp_quoted(models[m]) << "\nplot " << gp_quoted(name + ".dat") << " index " << m

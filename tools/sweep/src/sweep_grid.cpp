@@ -97,7 +97,8 @@ std::vector<WalkSpec> expand(const std::vector<std::string>& models, const std::
         throw SweepError("walk " + w.name() + ": " + e.what());
       }
       if (!names.insert(w.name()).second)
-        throw SweepError("two walks would be named " + w.name() + " (values that differ only in characters "
+        throw SweepError("two walks would be named " + w.name() +
+                         " (values that differ only in characters "
                          "a file name cannot hold)");
       walks.push_back(w);
     }

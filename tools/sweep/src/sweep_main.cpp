@@ -1,8 +1,8 @@
 // hallux-sweep: a grid of walks, each one hallux-sweep-walk process (N at a
 // time), gathered into results.csv and heatmaps; or the commands to run them
 // elsewhere (--emit-commands), or the gathering alone (--collect).
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -38,8 +38,10 @@ std::string walk_program() {
 
 std::string minutes(double s) {
   char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else
+    std::snprintf(buf, sizeof buf, "%d min %02d s", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
   return buf;
 }
 
@@ -85,9 +87,12 @@ int main(int argc, char** argv) {
   int jobs = 0;
   bool emit = false, keep_lcm_logs = false;
   app.add_option("--model", models_text, "models, comma-separated: flat, toe or URDF paths")->capture_default_str();
-  app.add_option("--grid", grid, "KEY=V1,V2,...: an axis of the grid; repeatable (the first two are the heatmaps' x and y)");
+  app.add_option("--grid", grid,
+                 "KEY=V1,V2,...: an axis of the grid; repeatable (the first two are the heatmaps' x and y)");
   app.add_option("--set", fixed, "KEY=VALUE for every walk; repeatable");
-  app.add_option("--jobs", jobs, "walks at a time (0 = one per core)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--jobs", jobs, "walks at a time (0 = one per core)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--out", out_dir, "the sweep's directory (created; a sweep run again there resumes)");
   app.add_flag("--emit-commands", emit,
                "print one shell command per walk still without a result and run nothing (for GNU parallel or a "
@@ -95,14 +100,16 @@ int main(int argc, char** argv) {
   app.add_flag("--keep-lcm-logs", keep_lcm_logs,
                "keep each walk's LCM log (OUT/walks/NAME.lcmlog, ~3.5 MB per simulated s) for hallux-walk-report "
                "or hallux-render");
-  app.add_option("--collect", collect_dir, "gather OUT/walks/*.result into OUT/results.csv and the heatmaps; run nothing");
+  app.add_option("--collect", collect_dir,
+                 "gather OUT/walks/*.result into OUT/results.csv and the heatmaps; run nothing");
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (!collect_dir.empty()) {
       if (!grid.empty() || !fixed.empty() || !out_dir.empty() || emit)
-        throw sweep::SweepError("--collect DIR takes no --grid, --set, --out or --emit-commands: the walks' "
-                                "result files say what they were");
+        throw sweep::SweepError(
+            "--collect DIR takes no --grid, --set, --out or --emit-commands: the walks' "
+            "result files say what they were");
       return collect(collect_dir);
     }
     if (out_dir.empty()) throw sweep::SweepError("--out DIR is required (where the walks and results go)");
@@ -134,15 +141,18 @@ int main(int argc, char** argv) {
       pending_walks.push_back(&w);
     }
     if (emit) {
-      std::fprintf(stderr, "hallux-sweep: %zu of %zu walks to run (the others have results); then hallux-sweep "
-                           "--collect %s\n", emitted, walks.size(), out.c_str());
+      std::fprintf(stderr,
+                   "hallux-sweep: %zu of %zu walks to run (the others have results); then hallux-sweep "
+                   "--collect %s\n",
+                   emitted, walks.size(), out.c_str());
       return 0;
     }
     if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    std::printf("hallux-sweep: %zu walks (%zu models x %zu combinations) in %s; %zu already done, %zu to run, "
-                "%d at a time\n",
-                walks.size(), models.size(), walks.size() / models.size(), out.c_str(), walks.size() - pending.size(),
-                pending.size(), jobs);
+    std::printf(
+        "hallux-sweep: %zu walks (%zu models x %zu combinations) in %s; %zu already done, %zu to run, "
+        "%d at a time\n",
+        walks.size(), models.size(), walks.size() / models.size(), out.c_str(), walks.size() - pending.size(),
+        pending.size(), jobs);
     std::fflush(stdout);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);

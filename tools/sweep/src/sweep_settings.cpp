@@ -12,9 +12,9 @@
 namespace hallux::sweep {
 namespace {
 
-const char* const kOwnKeys[] = {"toe_stiffness", "toe_damping", "friction",   "push_force",   "push_direction",
-                                "push_time",     "push_duration", "step_height", "step_x",     "terrain",
-                                "duration",      "settle_time"};
+const char* const kOwnKeys[] = {"toe_stiffness",  "toe_damping", "friction",      "push_force",
+                                "push_direction", "push_time",   "push_duration", "step_height",
+                                "step_x",         "terrain",     "duration",      "settle_time"};
 
 bool own_key(const std::string& key) {
   for (const char* k : kOwnKeys)
@@ -90,27 +90,35 @@ walk::WalkOptions walk_options(const std::string& model, const std::vector<Setti
     std::string name;
     try {
       switch (kind_of(s.first, &name)) {
-        case Kind::Gait:
-          planner::set_parameter(o.gait, name, s.second);
-          break;
-        case Kind::Controller:
-          table.set(name, s.second);
-          break;
+        case Kind::Gait: planner::set_parameter(o.gait, name, s.second); break;
+        case Kind::Controller: table.set(name, s.second); break;
         case Kind::Own:
-          if (name == "terrain") terrain_spec = s.second;
+          if (name == "terrain")
+            terrain_spec = s.second;
           else {
             const double v = number(s);
-            if (name == "toe_stiffness") o.plant.toe_stiffness = v;
-            else if (name == "toe_damping") o.plant.toe_damping = v;
-            else if (name == "friction") o.plant.contact.static_friction = v;
-            else if (name == "push_force") push.force = v;
-            else if (name == "push_direction") push.direction = v;
-            else if (name == "push_time") push.time = v;
-            else if (name == "push_duration") push.duration = v;
-            else if (name == "step_height") step_height = v;
-            else if (name == "step_x") step_x = v;
-            else if (name == "duration") o.duration = v;
-            else if (name == "settle_time") o.settle_time = v;
+            if (name == "toe_stiffness")
+              o.plant.toe_stiffness = v;
+            else if (name == "toe_damping")
+              o.plant.toe_damping = v;
+            else if (name == "friction")
+              o.plant.contact.static_friction = v;
+            else if (name == "push_force")
+              push.force = v;
+            else if (name == "push_direction")
+              push.direction = v;
+            else if (name == "push_time")
+              push.time = v;
+            else if (name == "push_duration")
+              push.duration = v;
+            else if (name == "step_height")
+              step_height = v;
+            else if (name == "step_x")
+              step_x = v;
+            else if (name == "duration")
+              o.duration = v;
+            else if (name == "settle_time")
+              o.settle_time = v;
           }
           break;
       }
@@ -138,8 +146,7 @@ walk::WalkOptions walk_options(const std::string& model, const std::vector<Setti
     o.pushes.push_back(p);
   }
   try {
-    if (!terrain_spec.empty() && step_height != 0.0)
-      throw SweepError("give either terrain or step_height, not both");
+    if (!terrain_spec.empty() && step_height != 0.0) throw SweepError("give either terrain or step_height, not both");
     if (!terrain_spec.empty()) o.plant.terrain = terrain::parse_terrain(terrain_spec);
     if (step_height != 0.0) {
       char spec[64];

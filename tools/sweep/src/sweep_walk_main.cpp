@@ -2,8 +2,8 @@
 // hallux-walk does), analyses its log with hallux-walk-report's library, and
 // writes OUT/walks/NAME.result (and NAME.txt, the walk's own output; NAME.lcmlog
 // unless --no-lcm-log).  hallux-sweep runs it, or prints it with --emit-commands.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -28,11 +28,12 @@ void on_signal(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"hallux-sweep-walk: one walk of a hallux-sweep: runs it, analyses its log, writes\n"
-               "OUT/walks/NAME.result (key = value lines), NAME.txt (the walk's output) and NAME.lcmlog.\n"
-               "NAME is the model and the --axis settings. Keys: see hallux-sweep --help.\n"
-               "Exit codes: 0 a result was written (whether the robot walked or fell), 1 bad input or error,\n"
-               "130 stopped by a signal (no result: the walk runs again on resume)."};
+  CLI::App app{
+      "hallux-sweep-walk: one walk of a hallux-sweep: runs it, analyses its log, writes\n"
+      "OUT/walks/NAME.result (key = value lines), NAME.txt (the walk's output) and NAME.lcmlog.\n"
+      "NAME is the model and the --axis settings. Keys: see hallux-sweep --help.\n"
+      "Exit codes: 0 a result was written (whether the robot walked or fell), 1 bad input or error,\n"
+      "130 stopped by a signal (no result: the walk runs again on resume)."};
   std::string out_dir, model;
   int index = 0;
   std::vector<std::string> fixed, axes;
@@ -119,9 +120,9 @@ int main(int argc, char** argv) {
     std::printf("hallux-sweep-walk: result written in %.1f s wall\n", wall);
     if (!quiet)
       std::fprintf(summary, "%s: %s%s, distance %s m, CoT %s (%.1f s)\n", name.c_str(), record.value("outcome").c_str(),
-                 record.value("fall_time").empty() ? "" : (" at t=" + record.value("fall_time") + " s").c_str(),
-                 record.value("distance").c_str(),
-                 record.value("cost_of_transport").empty() ? "-" : record.value("cost_of_transport").c_str(), wall);
+                   record.value("fall_time").empty() ? "" : (" at t=" + record.value("fall_time") + " s").c_str(),
+                   record.value("distance").c_str(),
+                   record.value("cost_of_transport").empty() ? "-" : record.value("cost_of_transport").c_str(), wall);
     std::fclose(summary);
     std::fclose(caller_err);
     return 0;

@@ -85,8 +85,8 @@ WalkRecord make_record(const WalkSpec& walk, const walk::WalkResult& r, const wa
   WalkRecord rec;
   rec.walk = walk;
   const bool fell = r.end == walk::WalkEnd::Fell;
-  const double feet = 0.5 * ((r.feet[0].xy() - r.replanned_final[0].xy()).norm() +
-                             (r.feet[1].xy() - r.replanned_final[1].xy()).norm());
+  const double feet =
+      0.5 * ((r.feet[0].xy() - r.replanned_final[0].xy()).norm() + (r.feet[1].xy() - r.replanned_final[1].xy()).norm());
   const walk_report::StanceSummary& st = m.stance;
   const bool mean = st.mean.n_stances > 0;
   const double nan = std::numeric_limits<double>::quiet_NaN();

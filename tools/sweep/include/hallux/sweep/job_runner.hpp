@@ -17,7 +17,7 @@ struct Job {
 
 // on_end(job index, exit status (128 + signal when killed, 127 when it
 // could not start), wall seconds).  Returns the number of jobs that exited 0.
-int run_jobs(const std::vector<Job>& jobs, int parallel,
-             const std::function<void(size_t, int, double)>& on_end, const std::atomic<bool>* stop = nullptr);
+int run_jobs(const std::vector<Job>& jobs, int parallel, const std::function<void(size_t, int, double)>& on_end,
+             const std::atomic<bool>* stop = nullptr);
 
 }  // namespace hallux::sweep

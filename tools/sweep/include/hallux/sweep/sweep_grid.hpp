@@ -22,10 +22,10 @@ Axis parse_axis(const std::string& text);
 std::vector<std::string> parse_models(const std::string& text);
 
 struct WalkSpec {
-  int index = 0;                // position in the sweep (results.csv's row order)
+  int index = 0;  // position in the sweep (results.csv's row order)
   std::string model;
-  std::vector<Setting> fixed;   // every walk's
-  std::vector<Setting> axes;    // this walk's value of each axis, in axis order
+  std::vector<Setting> fixed;  // every walk's
+  std::vector<Setting> axes;   // this walk's value of each axis, in axis order
   // File name: the model, then key=value per axis ("toe-step_length=0.6-toe_stiffness=30";
   // characters other than letters, digits and . _ + - = become '_').
   std::string name() const;

@@ -23,7 +23,7 @@ const std::vector<MetricInfo>& metric_list();
 
 struct WalkRecord {
   WalkSpec walk;
-  std::vector<std::string> values;  // one text per metric_list() entry; "" when undefined
+  std::vector<std::string> values;                            // one text per metric_list() entry; "" when undefined
   const std::string& value(const std::string& metric) const;  // throws SweepError for an unknown metric
   double number(const std::string& metric) const;             // NaN when undefined
 };
