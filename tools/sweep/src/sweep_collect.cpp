@@ -16,10 +16,8 @@ namespace fs = std::filesystem;
 using walk_report::gp_quoted;
 namespace {
 
-// The metrics that get a heatmap (the rest are text or counts).
-const char* const kDrawn[] = {"completed",         "distance",       "max_slide",      "knee_peak_max",
-                              "com_z_range",       "toe_off_fx_max", "toe_off_fz_max", "energy_per_metre",
-                              "cost_of_transport", "fall_time"};
+// Every metric gets a heatmap but these two, which are text.
+bool drawn(const std::string& metric) { return metric != "outcome" && metric != "message"; }
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -52,12 +50,6 @@ std::vector<std::string> values_of(const std::vector<const WalkRecord*>& records
     if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
   }
   return values;
-}
-
-const MetricInfo& info(const std::string& name) {
-  for (const MetricInfo& m : metric_list())
-    if (name == m.name) return m;
-  throw SweepError("no metric '" + name + "'");
 }
 
 std::string cell_label(const WalkRecord& r, const std::string& metric) {
@@ -187,8 +179,9 @@ HeatmapResult write_heatmaps(const std::string& out_dir, const std::vector<WalkR
     pages[page].push_back(&r);
   }
   const std::string x_key = axes.size() > 0 ? axes[0] : "", y_key = axes.size() > 1 ? axes[1] : "";
-  for (const char* metric : kDrawn) {
-    const MetricInfo& mi = info(metric);
+  for (const MetricInfo& mi : metric_list()) {
+    const std::string metric = mi.name;
+    if (!drawn(metric)) continue;
     for (const std::string& page : page_order) {
       const std::vector<const WalkRecord*>& rs = pages[page];
       const std::vector<std::string> xs = x_key.empty() ? std::vector<std::string>{""} : values_of(rs, x_key);
@@ -198,12 +191,12 @@ HeatmapResult write_heatmaps(const std::string& out_dir, const std::vector<WalkR
         const double v = r->number(metric);
         if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
       }
-      const std::string name = std::string("heatmap-") + metric + page;
+      const std::string name = "heatmap-" + metric + page;
       if (!std::isfinite(lo)) {
         result.notes.push_back(name + ": no walk has a " + metric + " value");
         continue;
       }
-      const bool completed_map = std::string(metric) == "completed";
+      const bool completed_map = metric == "completed";
       if (completed_map) lo = 0.0, hi = 1.0;  // red fell, green completed, whatever the page holds
       bool any_fell = false;
       for (const WalkRecord* r : rs) any_fell = any_fell || r->value("outcome") != "completed";
@@ -246,7 +239,7 @@ HeatmapResult write_heatmaps(const std::string& out_dir, const std::vector<WalkR
         << (terminal == "pngcairo" ? " font 'sans,10'" : "") << " noenhanced\n"
         << "set output " << gp_quoted(name + ".png") << "\n"
         << "set multiplot layout 1," << models.size() << " title "
-        << gp_quoted(std::string(metric) + (mi.unit[0] ? std::string(" [") + mi.unit + "]" : "") + ": " + meaning +
+        << gp_quoted(metric + (mi.unit[0] ? std::string(" [") + mi.unit + "]" : "") + ": " + meaning +
                      (page.empty() ? "" : "  (" + page.substr(1) + ")") +
                      (completed_map || !any_fell ? "" : "   (* fell or error: of the part walked before)"))
         << "\n"

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <thread>
 
+#include "hallux/planner/config_file.hpp"
 #include "hallux/sweep/job_runner.hpp"
 #include "hallux/sweep/sweep_collect.hpp"
 #include "hallux/sweep/sweep_grid.hpp"
@@ -67,19 +68,28 @@ int collect(const std::string& out_dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The planner's keys, wrapped like the rest of the text.
+  std::string gait_keys;
+  size_t line = 0;
+  for (const std::string& k : planner::parameter_names()) {
+    if (!gait_keys.empty()) gait_keys += line + k.size() > 90 ? ",\n  " : ", ";
+    if (line + k.size() > 90) line = 0;
+    gait_keys += k;
+    line += k.size() + 2;
+  }
   CLI::App app{
       "hallux-sweep: runs a grid of walks (every model with every combination of the --grid values),\n"
       "each in its own hallux-sweep-walk process, and maps them: OUT/results.csv (one row per walk:\n"
       "outcome, distance, fall time, slide, the report's knee, CoM and stance numbers, work and cost\n"
       "of transport) and OUT/heatmap-METRIC.png (models side by side over the first two axes).\n"
       "Each walk leaves OUT/walks/NAME.txt (its output) and NAME.result; walks with a result are\n"
-      "skipped when the sweep is run again (resume).\n"
+      "skipped when the sweep is run again (resume). OUT/sweep.txt lists the walks.\n"
       "Keys (--grid, --set): toe_stiffness, toe_damping, friction (plant); push_force [N],\n"
       "push_direction [deg, 0 forward, 90 left], push_time [s, 4.0], push_duration [s, 0.2];\n"
       "step_height [m, negative a drop] from step_x [m, 1.25], or terrain (a --terrain spec);\n"
-      "duration, settle_time [s]; a gait key (step_length, swing_time, transfer_time, steps,\n"
-      "turn_deg, step_adjust, ...; hallux-planner --help) or gait.KEY; a controller parameter\n"
-      "(walking.k_icp, ...; hallux-walk --controller-params) or controller.KEY.\n"
+      "duration, settle_time [s]; a gait key or gait.KEY:\n  " +
+      gait_keys +
+      ";\na controller parameter or controller.KEY (walking.k_icp, ...; hallux-walk --controller-params).\n"
       "Example: hallux-sweep --grid step_length=0.4,0.6,0.8 --grid toe_stiffness=30,300 --out sweep1\n"
       "Exit codes: 0 every walk has a result, 1 bad input or a walk without a result, 130 stopped."};
   std::string models_text = "toe,flat", out_dir, collect_dir;
@@ -95,8 +105,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--out", out_dir, "the sweep's directory (created; a sweep run again there resumes)");
   app.add_flag("--emit-commands", emit,
-               "print one shell command per walk still without a result and run nothing (for GNU parallel or a "
-               "job array; then --collect OUT)");
+               "print one shell command per walk still without a result and run no walk (for GNU parallel or a "
+               "job array; then --collect OUT); writes OUT/sweep.txt");
   app.add_flag("--keep-lcm-logs", keep_lcm_logs,
                "keep each walk's LCM log (OUT/walks/NAME.lcmlog, ~3.5 MB per simulated s) for hallux-walk-report "
                "or hallux-render");

@@ -34,7 +34,7 @@ struct HeatmapResult {
   std::vector<std::string> figures;  // PNG paths
   std::vector<std::string> notes;    // what was not drawn, and why
 };
-// Metrics drawn: those of metric_list() that are numbers.  `terminal` as
+// Metrics drawn: every one of metric_list() but the text ones (outcome, message).  `terminal` as
 // walk_report::png_terminal() gives it; empty: no figures, a note says why.
 HeatmapResult write_heatmaps(const std::string& out_dir, const std::vector<WalkRecord>& records,
                              const std::string& terminal);
