@@ -96,6 +96,17 @@ TEST(Grid, BadInputNamesTheProblem) {
             std::string::npos);
   EXPECT_NE(error_of([] { expand({"toe"}, {parse_axis("friction=0,0.5")}, {}); }).find("friction > 0"),
             std::string::npos);
+  EXPECT_NE(error_of([] {
+              expand({"toe"}, {parse_axis("push_direction=90,-90")}, {});
+            }).find("push_direction without push_force"),
+            std::string::npos);
+  EXPECT_EQ(error_of([] { expand({"toe"}, {parse_axis("push_force=0,150")}, {{"push_direction", "90"}}); }), "");
+  EXPECT_NE(error_of([] { expand({"toe"}, {parse_axis("step_x=1,2")}, {}); }).find("step_x without step_height"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              expand({"toe"}, {parse_axis("step_height=0.1")}, {{"terrain", "step:1:0.1"}});
+            }).find("either terrain or step_height"),
+            std::string::npos);
   EXPECT_NE(error_of([] { parse_setting("push_force", "--set"); }).find("--set 'push_force': expected KEY=VALUE"),
             std::string::npos);
 }

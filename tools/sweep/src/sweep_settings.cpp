@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 #include "hallux/controller/parameter_table.hpp"
 #include "hallux/planner/config_file.hpp"
@@ -86,10 +87,15 @@ walk::WalkOptions walk_options(const std::string& model, const std::vector<Setti
   } push;
   double step_height = 0.0, step_x = 1.25;
   std::string terrain_spec;
+  // Which keys were given: a push's direction or time without push_force, or
+  // step_x without step_height, would change nothing and is an error.
+  std::set<std::string> given;
   for (const Setting& s : settings) {
     std::string name;
     try {
-      switch (kind_of(s.first, &name)) {
+      const Kind kind = kind_of(s.first, &name);
+      if (kind == Kind::Own) given.insert(name);
+      switch (kind) {
         case Kind::Gait: planner::set_parameter(o.gait, name, s.second); break;
         case Kind::Controller: table.set(name, s.second); break;
         case Kind::Own:
@@ -135,6 +141,11 @@ walk::WalkOptions walk_options(const std::string& model, const std::vector<Setti
   }
   if (!(o.plant.toe_stiffness >= 0.0) || !(o.plant.toe_damping >= 0.0) || !(o.plant.contact.static_friction > 0.0))
     throw SweepError("toe_stiffness and toe_damping must be >= 0 and friction > 0");
+  for (const char* key : {"push_direction", "push_time", "push_duration"})
+    if (given.count(key) && !given.count("push_force"))
+      throw SweepError(std::string(key) + " without push_force: give push_force too (N; 0 for no push)");
+  if (given.count("step_x") && !given.count("step_height"))
+    throw SweepError("step_x without step_height: give step_height too (m; 0 for flat ground)");
   if (push.force != 0.0) {
     if (!(push.time >= 0.0) || !(push.duration > 0.0))
       throw SweepError("push_time must be >= 0 s and push_duration > 0 s");

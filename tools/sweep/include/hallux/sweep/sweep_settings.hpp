@@ -14,7 +14,9 @@
 //   controller.KEY or a controller key   the controller's parameters (walking.k_icp, ...)
 //
 // Every value is checked here, so a sweep with a typo stops before any walk
-// runs; SweepError names the key and the value.
+// runs; SweepError names the key and the value.  A push's direction, time or
+// duration without push_force, step_x without step_height, or step_height
+// with terrain is an error too (it would change nothing, or be ambiguous).
 
 #include <stdexcept>
 #include <string>
