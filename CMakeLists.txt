@@ -18,6 +18,7 @@ include(cmake/HalluxDependencies.cmake)
 include(cmake/HalluxHelpers.cmake)
 
 add_subdirectory(lcmtypes)
+add_subdirectory(cli)
 add_subdirectory(terrain)
 add_subdirectory(plant)
 foreach(component planner controller render tools)

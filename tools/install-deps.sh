@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format
   # the design card's stack
   libeigen3-dev libsimbody-dev liblcm-dev liblcm-bin liburdfdom-dev libnlopt-cxx-dev
   libosmesa6-dev libceres-dev libpng-dev
@@ -19,6 +19,7 @@ packages=(
   nlohmann-json3-dev  # hallux-view's page data
   # running: private network namespaces, lcm-spy's jar, plots, video, meshes
   iproute2 util-linux liblcm-java default-jdk-headless gnuplot-nox ffmpeg dart-doc
+  nftables         # the tests' packet loss at one receiver (two namespaces)
   parallel         # GNU parallel: runs hallux-sweep --emit-commands (and its test)
   # hallux-view: three.js inlined in its page; the page's browser test
   libjs-three chromium chromium-driver python3-selenium python3-pil

@@ -2,8 +2,9 @@
 
 namespace hallux::terrain {
 
-terrain_t to_message(const Terrain& terrain, int64_t utime) {
+terrain_t to_message(const Terrain& terrain, int64_t run_id, int64_t utime) {
   terrain_t m;
+  m.run_id = run_id;
   m.utime = utime;
   m.source = terrain.source();
   for (const Box& b : terrain.boxes()) m.box.push_back({b.x0, b.x1, b.y0, b.y1, b.top});

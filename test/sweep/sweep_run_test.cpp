@@ -164,8 +164,8 @@ TEST(SweepRun, InterruptedSweepLeavesNoHalfResults) {
   const fs::path out = root() / "stopped";
   // SIGINT to hallux-sweep 3 s in: it stops the walks under way, which write
   // no result (a resume runs them again), and it ends with 130.
-  const Exit e = run("timeout --preserve-status -s INT 3 " + kBin + "hallux-sweep --model toe,flat --set steps=2 --out " +
-                     out.string());
+  const Exit e = run("timeout --preserve-status -s INT 3 " + kBin +
+                     "hallux-sweep --model toe,flat --set steps=2 --out " + out.string());
   EXPECT_EQ(e.code, 130) << e.output;
   EXPECT_NE(e.output.find("stopped; run the same command again to resume"), std::string::npos) << e.output;
   int results = 0, logs = 0;

@@ -127,7 +127,9 @@ TEST(TerrainSpec, HeightsUnderASole) {
 TEST(TerrainMessage, RoundTrip) {
   std::istringstream in("1 2 -1 1 0.1\n2 3 -1 1 -0.2\n");
   const Terrain t = read_terrain(in, "two.terrain");
-  const terrain_t m = to_message(t, 42);
+  const terrain_t m = to_message(t, 7, 42);
+  EXPECT_EQ(m.run_id, 7);
+  EXPECT_EQ(m.utime, 42);
   EXPECT_EQ(m.num_boxes, 2);
   const Terrain back = from_message(m);
   ASSERT_EQ(back.boxes().size(), 2u);

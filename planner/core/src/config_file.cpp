@@ -31,6 +31,8 @@ double to_double(const std::string& key, const std::string& v) {
 int to_int(const std::string& key, const std::string& v) {
   const double x = to_double(key, v);
   if (x != std::floor(x)) throw ConfigError(key + " = '" + v + "': not a whole number");
+  // Beyond int the cast is undefined; every int key's own range is far inside it.
+  if (std::abs(x) > 1e9) throw ConfigError(key + " = '" + v + "': out of range");
   return static_cast<int>(x);
 }
 
@@ -58,6 +60,8 @@ const std::map<std::string, Setter>& setters() {
       {"step_width", dbl(&GaitParameters::step_width)},
       {"swing_height", dbl(&GaitParameters::swing_height)},
       {"swing_time", dbl(&GaitParameters::swing_time)},
+      {"touchdown_speed", dbl(&GaitParameters::touchdown_speed)},
+      {"touchdown_height", dbl(&GaitParameters::touchdown_height)},
       {"transfer_time", dbl(&GaitParameters::transfer_time)},
       {"initial_transfer_time", dbl(&GaitParameters::initial_transfer_time)},
       {"final_transfer_time", dbl(&GaitParameters::final_transfer_time)},

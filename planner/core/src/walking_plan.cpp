@@ -22,6 +22,7 @@ PlannerSetup make_setup(const model::RobotModel& model, const GaitParameters& p,
   s.terrain = terrain;
   s.swing_clearance = p.swing_clearance;
   s.adjust = step_adjust_options(p);
+  s.landing = SwingLanding{p.touchdown_speed, p.touchdown_height};
   return s;
 }
 
@@ -182,7 +183,7 @@ SwingSample WalkingPlan::swing_sample(int step, const Foothold& from, double t) 
   // continuous, and the foot ends on the new target.
   Foothold target = s.foothold;
   for (const Retarget& r : retargets_[step]) target.position -= r.delta;
-  SwingSample out = SwingTrajectory(from, target, s.swing_height, s.swing_time).at(t - ph.t0);
+  SwingSample out = SwingTrajectory(from, target, s.swing_height, s.swing_time, setup_.landing).at(t - ph.t0);
   for (const Retarget& r : retargets_[step]) {
     if (!(t > r.t)) continue;
     const double T = ph.t1 - r.t, u = std::clamp((t - r.t) / T, 0.0, 1.0);

@@ -4,6 +4,7 @@
 // namespace): real-time factor, ticks per second, and where the time goes.
 // Prints figures; asserts nothing.
 #include <CLI/CLI.hpp>
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,9 +18,10 @@
 #include <thread>
 #include <vector>
 
+#include "hallux/cli/number_checks.hpp"
+#include "hallux/controller/parameter_table.hpp"
 #include "hallux/model/model_files.hpp"
 #include "hallux/model/standing_pose.hpp"
-#include "hallux/controller/parameter_table.hpp"
 #include "hallux/walk/walk_cli.hpp"
 #include "hallux/walk/walk_runner.hpp"
 #include "process_cpu.hpp"
@@ -154,7 +156,7 @@ int main(int argc, char** argv) {
   app.add_flag("--three-processes", only_three, "only the three-process run");
   app.add_flag("--no-log", no_log, "three processes without lcm-logger");
   app.add_option("--plant-args", plant_args, "more hallux-plant options for the three-process run");
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   try {
     if (walk::finish_walk_options(cli)) return 0;
     const walk::WalkOptions& o = cli.options;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hallux/cli/number_checks.hpp"
 #include "hallux/walk_report/walk_report.hpp"
 
 int main(int argc, char** argv) {
@@ -25,17 +26,17 @@ int main(int argc, char** argv) {
   app.add_option("--contact-hold", o.metrics.contact_hold,
                  "s a contact change must last to count as heel strike / toe-off (shorter is chatter)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(hallux::cli::InRange(0.0, 1.0));
   app.add_option("--toe-off-fraction", o.metrics.toe_off_fraction,
                  "last part of each left stance searched for the toe-off GRF peak")
       ->capture_default_str()
-      ->check(CLI::Range(0.01, 1.0));
+      ->check(hallux::cli::InRange(0.01, 1.0));
   app.add_option("--body-mass", o.metrics.stance.body_mass_kg,
                  "kg, for forces in body weights (default: from the ground force of the standing start)")
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(hallux::cli::InRange(1.0, 1000.0));
   app.add_flag("--no-plots", [&](std::int64_t) { o.plots = false; }, "write the CSVs and the table only");
   app.footer("At least one of --toe and --flat.  Exit code 0 on success, 1 on bad input (the message names it).");
-  CLI11_PARSE(app, argc, argv);
+  HALLUX_CLI_PARSE(app, argc, argv);
   try {
     for (const std::string& e : extra) o.extra.push_back(parse_extra_run(e));
     make_walk_report(o, std::cerr);

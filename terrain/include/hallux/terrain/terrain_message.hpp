@@ -12,7 +12,7 @@ namespace hallux::terrain {
 
 inline const char* const kTerrainChannel = "TERRAIN";
 
-terrain_t to_message(const Terrain& terrain, int64_t utime);
+terrain_t to_message(const Terrain& terrain, int64_t run_id, int64_t utime);
 // Throws TerrainError naming what is wrong with the message.
 Terrain from_message(const terrain_t& msg);
 

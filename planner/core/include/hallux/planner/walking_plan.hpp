@@ -54,6 +54,7 @@ struct PlannerSetup {
   terrain::Terrain terrain;              // flat: footholds as given
   double swing_clearance = 0.05;         // m at mid-swing over the terrain
   StepAdjustOptions adjust;
+  SwingLanding landing;                  // every swing's end
 };
 
 // Builds the setup for a model and parameters (omega from com_height).
