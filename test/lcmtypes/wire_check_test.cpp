@@ -190,8 +190,9 @@ TEST(SafeDecode, RefusesANegativeFootstepCount) {
   m.footsteps = {step(0.5)};
   m.num_footsteps = 1;
   auto b = encode(m);
-  // num_footsteps: fingerprint, 3 int64, 8 doubles, 2 int8, 14 doubles, 2 booleans.
-  put_be32(b, 8 + 24 + 64 + 2 + 112 + 2, -3);
+  // num_footsteps: fingerprint, 3 int64, 8 doubles, 2 int8, 2 doubles (swing_phase,
+  // transfer_phase), 1 int8 (unloading_side), 13 doubles, 2 booleans.
+  put_be32(b, 8 + 24 + 64 + 2 + 16 + 1 + 104 + 2, -3);
   walking_plan_t out;
   EXPECT_EQ(safe_decode(b.data(), b.size(), out), "num_footsteps = -3: an array count must be >= 0");
 }
