@@ -53,8 +53,8 @@ FootOutline FootOutline::from_model(const model::RobotModel& model) {
   return out;
 }
 
-OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan,
-                          const footstep_plan_t* steps, const terrain::Terrain& ground) {
+OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan, const footstep_plan_t* steps,
+                          const terrain::Terrain& ground) {
   OverlayData d;
   d.ground = ground;
   if (state) {
@@ -70,8 +70,7 @@ OverlayData make_overlays(const robot_state_t* state, const walking_plan_t* plan
         // On terrain: the CoP on the plane of the ground under it.
         const double h = ground.height(p->x(), p->y());
         if (h != 0.0) p = centre_of_pressure(w, 10.0, h);
-        d.grf.push_back(GrfArrow{Eigen::Vector3d(p->x(), p->y(), h),
-                                 Eigen::Vector3d(w[0], w[1], w[2]), toe == 1});
+        d.grf.push_back(GrfArrow{Eigen::Vector3d(p->x(), p->y(), h), Eigen::Vector3d(w[0], w[1], w[2]), toe == 1});
       }
     }
   }
@@ -93,8 +92,10 @@ void marker(const Eigen::Vector2d& p, const Rgb& c, bool filled, double z, const
   colour(c);
   glPushMatrix();
   glTranslated(p.x(), p.y(), ground.height(p.x(), p.y()) + z);
-  if (filled) shapes::disc(0.04);
-  else shapes::ring(0.055, 0.08);
+  if (filled)
+    shapes::disc(0.04);
+  else
+    shapes::ring(0.055, 0.08);
   glPopMatrix();
 }
 
@@ -114,8 +115,7 @@ void footstep_outline(const footstep_t& f, const FootOutline& foot) {
 }
 }  // namespace
 
-void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s,
-                          bool xray) {
+void draw_ground_overlays(const OverlayData& d, const FootOutline& foot, const OverlayStyle& s, bool xray) {
   glDisable(GL_LIGHTING);
   // The x-ray pass runs after the robot: whatever the robot hides shows
   // through faintly instead of vanishing under a foot or the pelvis.

@@ -47,7 +47,7 @@ void begin_frame(const Camera& camera) {
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_CULL_FACE);  // meshes' winding is not trusted; two-sided lighting instead
   glShadeModel(GL_SMOOTH);
-  glEnable(GL_NORMALIZE);   // mesh scale and the arrow's matrices are not all rigid
+  glEnable(GL_NORMALIZE);  // mesh scale and the arrow's matrices are not all rigid
 
   glEnable(GL_LIGHTING);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
@@ -69,8 +69,7 @@ void begin_frame(const Camera& camera) {
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 24.0f);
 }
 
-void draw_ground(const Eigen::Vector3d& centre, const terrain::Terrain& terrain, double half_extent,
-                 double spacing) {
+void draw_ground(const Eigen::Vector3d& centre, const terrain::Terrain& terrain, double half_extent, double spacing) {
   // Snap to the grid so lines stay fixed in the world as the camera follows.
   const double cx = std::round(centre.x() / spacing) * spacing;
   const double cy = std::round(centre.y() / spacing) * spacing;
@@ -118,8 +117,7 @@ void draw_ground(const Eigen::Vector3d& centre, const terrain::Terrain& terrain,
   glEnable(GL_LIGHTING);
 }
 
-void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables,
-                const RobotPose& pose) {
+void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables, const RobotPose& pose) {
   glEnable(GL_LIGHTING);
   for (size_t i = 0; i < model.links.size(); ++i) {
     const int link = static_cast<int>(i);
@@ -129,8 +127,8 @@ void draw_robot(const model::RobotModel& model, const RobotDrawables& drawables,
   }
 }
 
-void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables,
-                 const RobotPose& pose, double ground) {
+void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables, const RobotPose& pose,
+                 double ground) {
   // Projection onto the plane z = g along the key light: p' = p - ((p_z - g) / l_z) l.
   const Eigen::Vector3d& l = kKeyLight;
   Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
@@ -150,8 +148,7 @@ void draw_shadow(const model::RobotModel& model, const RobotDrawables& drawables
   glColor4f(0.0f, 0.0f, 0.0f, 0.28f * (1.0f - pose.fade));
   glPushMatrix();
   glMultMatrixd(S.data());
-  for (size_t i = 0; i < model.links.size(); ++i)
-    drawables.draw_link(static_cast<int>(i), pose.links[i]);
+  for (size_t i = 0; i < model.links.size(); ++i) drawables.draw_link(static_cast<int>(i), pose.links[i]);
   glPopMatrix();
   glDepthMask(GL_TRUE);
   glDisable(GL_STENCIL_TEST);

@@ -33,11 +33,11 @@ CellMap terrain_cells(const Terrain& terrain, double x0, double x1, double y0, d
     for (size_t j = 0; j < ny; ++j) {
       const Cell& c = at(i, j);
       if (i + 1 < nx && at(i + 1, j).height != c.height)
-        map.walls.push_back({c.x1, c.y0, c.x1, c.y1, std::min(c.height, at(i + 1, j).height),
-                             std::max(c.height, at(i + 1, j).height)});
+        map.walls.push_back(
+            {c.x1, c.y0, c.x1, c.y1, std::min(c.height, at(i + 1, j).height), std::max(c.height, at(i + 1, j).height)});
       if (j + 1 < ny && at(i, j + 1).height != c.height)
-        map.walls.push_back({c.x0, c.y1, c.x1, c.y1, std::min(c.height, at(i, j + 1).height),
-                             std::max(c.height, at(i, j + 1).height)});
+        map.walls.push_back(
+            {c.x0, c.y1, c.x1, c.y1, std::min(c.height, at(i, j + 1).height), std::max(c.height, at(i, j + 1).height)});
     }
   return map;
 }

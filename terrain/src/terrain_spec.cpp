@@ -80,7 +80,8 @@ Terrain parse_terrain(const std::string& spec) {
     const size_t colon = rest.find(':');
     double x = 0.0, h = 0.0;
     if (colon == std::string::npos || !to_number(rest.substr(0, colon), x) || !to_number(rest.substr(colon + 1), h))
-      throw TerrainError("terrain '" + spec + "': expected step:X:H with X, H finite numbers in m, e.g. step:1.25:0.15");
+      throw TerrainError("terrain '" + spec +
+                         "': expected step:X:H with X, H finite numbers in m, e.g. step:1.25:0.15");
     return step_terrain(x, h, spec);
   }
   std::ifstream probe(spec);

@@ -24,8 +24,8 @@ Clearance swing_clearance(const WalkingPlan& plan, const terrain::Terrain& t, in
   for (double time = ph.t0 + 0.02; time < ph.t1 - 0.02; time += 1e-3) {
     const PlanSample s = plan.sample(time);
     const double yaw = 2.0 * std::atan2(s.swing.orientation.z(), s.swing.orientation.w());
-    const double ground = t.heights_under(s.swing.position.head<2>(), yaw, sole.sole_back, sole.sole_front,
-                                          sole.sole_half_width).high;
+    const double ground =
+        t.heights_under(s.swing.position.head<2>(), yaw, sole.sole_back, sole.sole_front, sole.sole_half_width).high;
     const double above = s.swing.position.z() - sole_offset - ground;
     c.lowest = std::min(c.lowest, above);
     if (std::abs(time - 0.5 * (ph.t0 + ph.t1)) < 0.5e-3) c.at_middle = above;

@@ -43,7 +43,7 @@ TEST(Turning, EachStepTurnsTheHeadingAlongAnArc) {
       centre = c;
     }
     // The closing step stands beside the last, with its heading.
-    const Foothold& last = steps[g.steps - 1].foothold, &closing = steps[g.steps].foothold;
+    const Foothold &last = steps[g.steps - 1].foothold, &closing = steps[g.steps].foothold;
     EXPECT_NEAR(closing.yaw, last.yaw, 1e-12);
     EXPECT_NEAR(std::abs((Eigen::Rotation2Dd(-last.yaw) * (closing.xy() - last.xy())).y()), width, 1e-9);
     EXPECT_NEAR((Eigen::Rotation2Dd(-last.yaw) * (closing.xy() - last.xy())).x(), 0.0, 1e-9);

@@ -54,8 +54,7 @@ TEST(TerrainContact, ABlockSidePushesTheToesBack) {
   const model::RobotPose pose = model::solve_standing_pose(model, {}).pose;
   const auto X = model::forward_kinematics(model, pose.base, pose.q);
   double front = -1e9;
-  for (const model::ContactPoint& c : model.contacts)
-    front = std::max(front, (X[c.link] * c.centre).x() + c.radius);
+  for (const model::ContactPoint& c : model.contacts) front = std::max(front, (X[c.link] * c.centre).x() + c.radius);
   // A 5 cm block whose side is 3 mm into the front spheres of both feet.
   std::ostringstream text;
   text << front - 0.003 << " 3 -1 1 0.05\n";

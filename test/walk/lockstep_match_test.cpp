@@ -107,9 +107,9 @@ TEST(LockstepMatchToe, ToeSpringOptionsReachPlantAndControllerAlike) {
   o.plant.toe_damping = 0.4;
   o.final_state_path = (dir / "soft.txt").string();
   walk::run_walk(o);
-  const auto [rc, out] = test::run_command(test::launcher(
-      "toe", 0.5, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string(),
-      "--no-log --toe-stiffness 200 --toe-damping 0.4"));
+  const auto [rc, out] = test::run_command(
+      test::launcher("toe", 0.5, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string(),
+                     "--no-log --toe-stiffness 200 --toe-damping 0.4"));
   ASSERT_EQ(rc, 0) << out;
   const std::string soft = test::read_text(dir / "soft.txt");
   EXPECT_EQ(soft, test::read_text(dir / "processes.txt"));
@@ -131,9 +131,9 @@ TEST(LockstepMatchTerrain, TerrainOptionReachesPlantAndPlannerAlike) {
   o.final_state_path = (dir / "block.txt").string();
   const walk::WalkResult r = walk::run_walk(o);
   EXPECT_NEAR(r.feet[0].position.z() - r.feet[1].position.z(), 0.05, 0.01) << "the left foot is on the block";
-  const auto [rc, out] = test::run_command(test::launcher(
-      "flat", 2.6, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string(),
-      "--no-log --terrain step:0.3:0.05"));
+  const auto [rc, out] = test::run_command(
+      test::launcher("flat", 2.6, dir, "--fall-height 0.5 --final-state " + (dir / "processes.txt").string(),
+                     "--no-log --terrain step:0.3:0.05"));
   ASSERT_EQ(rc, 0) << out;
   const std::string block = test::read_text(dir / "block.txt");
   EXPECT_EQ(block, test::read_text(dir / "processes.txt"));

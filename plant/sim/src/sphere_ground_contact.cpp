@@ -146,9 +146,7 @@ void SphereGroundContact::update_anchors(const SimTK::State& s) {
   }
 }
 
-double SphereGroundContact::normal_damping(const SphereForce& f) const {
-  return 1.5 * options_.dissipation * f.hertz;
-}
+double SphereGroundContact::normal_damping(const SphereForce& f) const { return 1.5 * options_.dissipation * f.hertz; }
 
 double SphereGroundContact::friction_cap(int i, double normal) const {
   return (anchors_[i].sliding ? options_.dynamic_friction : options_.static_friction) * normal;
@@ -205,7 +203,8 @@ bool SphereGroundContact::add_contact_damping(const SimTK::State& s, SimTK::Mobi
     tangents(f.normal, t1, t2);
     add(f.normal, normal_damping(f));
     const double tangential = length(in_plane(f.force, f.normal));
-    if (tangential < friction_cap(i, f.normal_force) * (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
+    if (tangential < friction_cap(i, f.normal_force) *
+                         (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
       add(t1, options_.tangential_damping);
       add(t2, options_.tangential_damping);
     }

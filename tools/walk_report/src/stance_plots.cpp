@@ -4,8 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "hallux/walk_report/gnuplot_draw.hpp"
 #include "grf/human_band.hpp"
+#include "hallux/walk_report/gnuplot_draw.hpp"
 
 namespace hallux::walk_report {
 namespace {

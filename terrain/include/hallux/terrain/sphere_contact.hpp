@@ -17,9 +17,9 @@ namespace hallux::terrain {
 
 struct SphereContact {
   bool touching = false;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // middle of the overlap
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); // out of the terrain, unit
-  double depth = 0.0;                                // m, > 0 when touching
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();    // middle of the overlap
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // out of the terrain, unit
+  double depth = 0.0;                                 // m, > 0 when touching
   // Which face: 0 the ground's top, 1 + i box i's top, 1 + n + i box i's
   // sides or top edges, 1 + 2n + i the ground's wall around pit box i
   // (n boxes).  A contact that moves to another face starts afresh.

@@ -51,8 +51,8 @@ class Terrain {
   // Heights under a rectangle [back, front] x [-half_width, half_width] of a
   // frame at `centre` turned by `yaw`, sampled every `spacing` m (edges
   // included): a foot's sole on the terrain.
-  HeightRange heights_under(const Eigen::Vector2d& centre, double yaw, double back, double front,
-                            double half_width, double spacing = 0.01) const;
+  HeightRange heights_under(const Eigen::Vector2d& centre, double yaw, double back, double front, double half_width,
+                            double spacing = 0.01) const;
 
  private:
   std::vector<Box> boxes_;

@@ -23,8 +23,7 @@ terrain::HeightRange ground_under(const terrain::Terrain& terrain, const Foothol
 // the sole (standing `sole_offset` m above the ground it rests on; its outline
 // grown by a margin for tracking error and the corner spheres) above the
 // ground, with `clearance` to spare at mid-swing.  Capped at `max_height`.
-double clearing_swing_height(const terrain::Terrain& terrain, const Foothold& from, const Foothold& to,
-                             double height, const FootCmpOffsets& sole, double sole_offset, double clearance,
-                             double max_height = 0.5);
+double clearing_swing_height(const terrain::Terrain& terrain, const Foothold& from, const Foothold& to, double height,
+                             const FootCmpOffsets& sole, double sole_offset, double clearance, double max_height = 0.5);
 
 }  // namespace hallux::planner

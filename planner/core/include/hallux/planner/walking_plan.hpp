@@ -41,20 +41,20 @@ namespace hallux::planner {
 
 // What a WalkingPlan needs besides the footsteps.
 struct PlannerSetup {
-  double omega = 3.0;                    // 1/s, sqrt(g / z)
-  double com_height = 1.0;               // m, the z in omega
-  FootCmpOffsets cmp[2];                 // per side, sole frame
-  int preview_steps = 4;                 // 0 = all steps
-  double final_transfer_time = 1.0;      // s
-  double min_initial_transfer = 0.8;     // s, shortest transfer when leaving rest
-  double min_connector_time = 0.1;       // s, shortest join after a replan
+  double omega = 3.0;                 // 1/s, sqrt(g / z)
+  double com_height = 1.0;            // m, the z in omega
+  FootCmpOffsets cmp[2];              // per side, sole frame
+  int preview_steps = 4;              // 0 = all steps
+  double final_transfer_time = 1.0;   // s
+  double min_initial_transfer = 0.8;  // s, shortest transfer when leaving rest
+  double min_connector_time = 0.1;    // s, shortest join after a replan
   // Toe-off hints for the trailing foot in transfer (the toe model rolls onto
   // its toe link, the flat foot onto the front edge of its sole).
   bool toe_off_hints = true;
-  terrain::Terrain terrain;              // flat: footholds as given
-  double swing_clearance = 0.05;         // m at mid-swing over the terrain
+  terrain::Terrain terrain;       // flat: footholds as given
+  double swing_clearance = 0.05;  // m at mid-swing over the terrain
   StepAdjustOptions adjust;
-  SwingLanding landing;                  // every swing's end
+  SwingLanding landing;  // every swing's end
 };
 
 // Builds the setup for a model and parameters (omega from com_height).
@@ -75,7 +75,7 @@ enum class PhaseType { Transfer, Swing, FinalTransfer };
 struct Phase {
   PhaseType type = PhaseType::Transfer;
   double t0 = 0.0, t1 = 0.0;
-  int step = 0;                          // the step it belongs to; steps().size() for the final transfer
+  int step = 0;  // the step it belongs to; steps().size() for the final transfer
   Eigen::Vector2d r0 = Eigen::Vector2d::Zero(), r1 = Eigen::Vector2d::Zero();  // CMP way-points at its ends
 };
 
@@ -86,17 +86,17 @@ struct PlanSample {
   double t = 0.0;
   IcpSample icp;
   int support = kStanding;
-  int swing_side = -1;                   // -1 when no foot swings
-  double swing_phase = -1.0;             // 0..1, -1 when no foot swings
+  int swing_side = -1;        // -1 when no foot swings
+  double swing_phase = -1.0;  // 0..1, -1 when no foot swings
   // In a transfer, its progress 0..1 (-1 otherwise) and the foot it unloads:
   // the one to swing next (-1 in the final transfer, which ends standing).
   double transfer_phase = -1.0;
   int unloading_side = -1;
-  SwingSample swing;                     // zero when no foot swings
+  SwingSample swing;  // zero when no foot swings
   bool toe_off[2] = {false, false};
-  int step = -1;                         // current step index (-1 before the walk)
-  const Phase* phase = nullptr;          // null while standing
-  Foothold feet[2];                      // where each foot stands (a swing foot: where it lifted off)
+  int step = -1;                 // current step index (-1 before the walk)
+  const Phase* phase = nullptr;  // null while standing
+  Foothold feet[2];              // where each foot stands (a swing foot: where it lifted off)
   // m, the terrain's height under the feet (their mean; during a swing the
   // stance foot's and the target's); 0 on flat terrain.
   double ground_height = 0.0;
@@ -162,7 +162,7 @@ class WalkingPlan {
   IcpConnector connector_;            // the join after leaving rest or a replan
   // Terrain: each foot's sole-frame height above the ground it started on.
   double sole_offset_[2] = {0.0, 0.0};
-  int fit_swing_from_ = 0;            // steps before it keep their apex (already swinging)
+  int fit_swing_from_ = 0;  // steps before it keep their apex (already swinging)
   std::vector<std::string> notes_;
   // Step adjustment: the total shift of each step, and the re-aimings of a
   // swing under way (from time t, the target moved by delta).

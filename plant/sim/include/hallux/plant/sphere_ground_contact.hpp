@@ -23,8 +23,8 @@
 // steps with its own fixed-step loop, see Plant::substep); the plant saves and
 // restores them with its q and u.
 
-#include <Eigen/Core>
 #include <Simbody.h>
+#include <Eigen/Core>
 
 #include <vector>
 
@@ -37,25 +37,25 @@ struct ContactSphere {
   SimTK::MobilizedBodyIndex body;
   SimTK::Vec3 centre;  // body frame
   double radius = 0.0;
-  int foot = 0;        // 0 left, 1 right
+  int foot = 0;  // 0 left, 1 right
   bool on_toe = false;
 };
 
 // One sphere's contact force now (zero when not touching).
 struct SphereForce {
   bool touching = false;
-  SimTK::Vec3 point{0};  // world, middle of the overlap
+  SimTK::Vec3 point{0};         // world, middle of the overlap
   SimTK::Vec3 normal{0, 0, 1};  // of the face touched, out of the terrain
-  int feature = -1;      // which face (terrain::SphereContact::feature)
-  SimTK::Vec3 force{0};  // on the sphere, world
-  double normal_force = 0.0;  // its component along `normal`, N
-  double hertz = 0.0;    // the normal force's elastic part f_H, N
+  int feature = -1;             // which face (terrain::SphereContact::feature)
+  SimTK::Vec3 force{0};         // on the sphere, world
+  double normal_force = 0.0;    // its component along `normal`, N
+  double hertz = 0.0;           // the normal force's elastic part f_H, N
 };
 
 struct ContactAnchor {
-  bool engaged = false;   // touching at the end of the last step
-  bool sliding = false;   // the friction cap bound at the end of the last step
-  int feature = -1;       // the face it is anchored on
+  bool engaged = false;              // touching at the end of the last step
+  bool sliding = false;              // the friction cap bound at the end of the last step
+  int feature = -1;                  // the face it is anchored on
   double x = 0.0, y = 0.0, z = 0.0;  // anchor on that face, world
 };
 
