@@ -20,6 +20,7 @@ packages=(
   # running: private network namespaces, lcm-spy's jar, plots, video, meshes
   iproute2 util-linux liblcm-java default-jdk-headless gnuplot-nox ffmpeg dart-doc
   nftables         # the tests' packet loss at one receiver (two namespaces)
+  parallel         # GNU parallel: runs hallux-sweep --emit-commands (and its test)
   # hallux-view: three.js inlined in its page; the page's browser test
   libjs-three chromium chromium-driver python3-selenium python3-pil
 )

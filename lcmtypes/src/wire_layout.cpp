@@ -70,4 +70,11 @@ void walk_layout(WireCursor& c, const status_t&) {
   c.fixed(1, kInt32, "deadline_misses");
 }
 
+void walk_layout(WireCursor& c, const terrain_t&) {
+  c.fixed(2, kInt64, "run_id, utime");
+  c.string("source");
+  const int32_t n = c.count("num_boxes");
+  c.fixed(5 * static_cast<int64_t>(n), kDouble, "box");
+}
+
 }  // namespace hallux

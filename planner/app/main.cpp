@@ -19,6 +19,7 @@
 #include "hallux/planner/plan_export.hpp"
 #include "hallux/planner/planner_node.hpp"
 #include "hallux/serve_until_plant_ends.hpp"
+#include "hallux/terrain/terrain_spec.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -28,16 +29,19 @@ using namespace hallux;
 
 // Plans from the standing posture and writes plan.csv, footholds.csv,
 // outlines.csv, plan.gp and (gnuplot) plan.png into `dir`.
-int write_plan(const model::RobotModel& robot, const planner::GaitParameters& gait, const std::string& dir) {
+int write_plan(const model::RobotModel& robot, const planner::GaitParameters& gait, const terrain::Terrain& ground,
+               const std::string& dir) {
   namespace fs = std::filesystem;
   fs::create_directories(dir);
   const auto standing = model::solve_standing_pose(robot, {});
   const auto feet = planner::footholds_from_pose(robot, standing.pose);
   const Eigen::Vector3d com =
       model::centre_of_mass(robot, model::forward_kinematics(robot, standing.pose.base, standing.pose.q));
-  planner::WalkingPlan plan(planner::make_setup(robot, gait, com.z()), feet, com.head<2>());
+  planner::WalkingPlan plan(planner::make_setup(robot, gait, com.z(), ground), feet, com.head<2>());
   const planner::Foothold initial[2] = {feet[0], feet[1]};
   plan.start(gait.start_delay, planner::make_footsteps(initial, gait));
+  for (const std::string& note : plan.terrain_notes())
+    std::fprintf(stderr, "hallux-planner: terrain: %s\n", note.c_str());
 
   const std::string base = fs::absolute(dir).string() + "/";
   std::ofstream(base + "plan.csv") << [&] {
@@ -82,7 +86,7 @@ int main(int argc, char** argv) {
       "Gait values: defaults < --config FILE < command-line options.\n"
       "Ends when the plant ends its run (exit 0), on SIGINT/SIGTERM (0), or when the plant has been silent\n"
       "for --idle-timeout s (exit 2). Bad input exits 1 with what was wrong."};
-  std::string model_name = "toe", lcm_url, config, write_dir, first_foot;
+  std::string model_name = "toe", lcm_url, config, write_dir, first_foot, terrain_spec;
   double idle_timeout = 10.0;
   long long run_id = 0;
   bool no_closing = false, no_replan = false;
@@ -117,6 +121,9 @@ int main(int argc, char** argv) {
       app.add_option("--first-foot", first_foot, "left or right")->check(CLI::IsMember({"left", "right"}));
   CLI::Option* closing = app.add_flag("--no-closing-step", no_closing, "end with the feet apart");
   CLI::Option* replan = app.add_flag("--no-replan", no_replan, "do not follow measured footholds");
+  app.add_option("--terrain", terrain_spec,
+                 "the plant's ground: flat (default), step:X:H or a file of boxes 'x0 x1 y0 y1 z_top' (footholds "
+                 "on it, swings over it)");
   app.add_option("--idle-timeout", idle_timeout,
                  "wall s without the plant's ROBOT_STATE before giving up on it (exit 2); before any, the s after "
                  "which to say what to check")
@@ -136,8 +143,9 @@ int main(int argc, char** argv) {
     if (replan->count() > 0) gait.replan_at_touchdown = false;
     gait.validate();
 
+    const terrain::Terrain ground = terrain::parse_terrain(terrain_spec);
     const model::RobotModel robot = model::load_urdf(model::resolve_model(model_name));
-    if (!write_dir.empty()) return write_plan(robot, gait, write_dir);
+    if (!write_dir.empty()) return write_plan(robot, gait, ground, write_dir);
 
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) {
@@ -146,13 +154,17 @@ int main(int argc, char** argv) {
     }
     planner::PlannerNodeOptions options;
     options.gait = gait;
+    options.terrain = ground;
     options.run_id = run_id;
     planner::PlannerNode node(lcm, robot, options);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     const PeerEnd end = serve_until_plant_ends(lcm, node.run(), g_stop, {"hallux-planner", lcm_url, idle_timeout});
-    std::fprintf(stderr, "hallux-planner: %s; %lld plans sent, %lld sent again, %d replans, %d inputs rejected\n",
-                 to_string(end), node.plans_sent(), node.plans_resent(), node.replans(), node.rejected());
+    std::fprintf(stderr,
+                 "hallux-planner: %s; %lld plans sent, %lld sent again, %d replans, %zu step adjustments, %d inputs "
+                 "rejected\n",
+                 to_string(end), node.plans_sent(), node.plans_resent(), node.replans(), node.adjustments().size(),
+                 node.rejected());
     return exit_code(end);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-planner: %s\n", e.what());

@@ -14,6 +14,7 @@
 #include "hallux/plant/plant_cli.hpp"
 #include "hallux/plant/plant_node.hpp"
 #include "hallux/plant/push_spec.hpp"
+#include "hallux/plant/terrain_start.hpp"
 
 namespace {
 hallux::plant::PlantNode* g_node = nullptr;
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
   app.add_option("--peer-timeout", nopt.peer_timeout, "wall s without a command before ending the run")
       ->capture_default_str()
       ->check(cli::InRange(0.01, 3600.0));
-  app.add_option("--fall-height", nopt.fall_height, "pelvis height, m, below which the robot has fallen")
+  app.add_option("--fall-height", nopt.fall_height,
+                 "pelvis height above the ground under it, m, below which the robot has fallen")
       ->capture_default_str()
       ->check(cli::InRange(0.0, 1.5));
   app.add_option("--slide-limit", nopt.slide_limit,
@@ -106,7 +108,7 @@ int main(int argc, char** argv) {
                    lcm_url.c_str());
       return 1;
     }
-    plant::PlantNode node(lcm, plant, standing.pose, nopt);
+    plant::PlantNode node(lcm, plant, plant::standing_on_terrain(robot, standing.pose, popt.terrain), nopt);
     g_node = &node;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);

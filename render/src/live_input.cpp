@@ -45,6 +45,10 @@ std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& cha
   inbox.subscribe<robot_state_t>(
       channels.state, [&h](const robot_state_t& m) { h.guarded([&] { h.session.on_state(m); }); },
       [&run](int64_t id) { return run.accept_state(id); });
+  // The plant sends its ground before its first state: it names the run as a state does.
+  inbox.subscribe<terrain_t>(
+      channels.terrain, [&h](const terrain_t& m) { h.guarded([&] { h.session.on_terrain(m); }); },
+      [&run](int64_t id) { return run.accept_state(id); });
   inbox.subscribe<walking_plan_t>(
       channels.plan, [&h](const walking_plan_t& m) { h.guarded([&] { h.session.on_plan(m); }); },
       [&run](int64_t id) { return run.accept(id); });

@@ -36,6 +36,7 @@ void run_log(const std::string& path, const Channels& channels, Session& session
   robot_state_t state;
   walking_plan_t plan;
   footstep_plan_t steps;
+  terrain_t ground;
   lcm_log::LogEvent ev;
   while (file->next(ev)) {
     if (stop && *stop) {
@@ -53,6 +54,8 @@ void run_log(const std::string& path, const Channels& channels, Session& session
       if (decode(ev, plan, bad, log)) session.on_plan(plan);
     } else if (ev.channel == channels.footsteps) {
       if (decode(ev, steps, bad, log)) session.on_footsteps(steps);
+    } else if (ev.channel == channels.terrain) {
+      if (decode(ev, ground, bad, log)) session.on_terrain(ground);
     }
   }
   for (const std::string& p : file->problems()) log << "hallux-render: warning: " << p << "\n";

@@ -109,6 +109,20 @@ TEST(SafeDecode, EveryTypeRoundTrips) {
     EXPECT_EQ(encode(out), b);
   }
   {
+    terrain_t m{};
+    m.run_id = 9;
+    m.source = "step:1.25:0.15";
+    m.box = {{1.25, 1001.25, -1000, 1000, 0.15}};
+    m.num_boxes = 1;
+    const auto b = encode(m);
+    terrain_t out;
+    EXPECT_EQ(safe_decode(b.data(), b.size(), out), "");
+    EXPECT_EQ(encode(out), b);
+    int64_t id = 0;
+    ASSERT_TRUE(peek_run_id(b.data(), b.size(), id));
+    EXPECT_EQ(id, 9);
+  }
+  {
     const status_t m = make_status(5, 1, 2, "hallux-plant", status_t::OK, "end", "finished");
     const auto b = encode(m);
     status_t out;
@@ -176,8 +190,9 @@ TEST(SafeDecode, RefusesANegativeFootstepCount) {
   m.footsteps = {step(0.5)};
   m.num_footsteps = 1;
   auto b = encode(m);
-  // num_footsteps: fingerprint, 3 int64, 8 doubles, 2 int8, 14 doubles, 2 booleans.
-  put_be32(b, 8 + 24 + 64 + 2 + 112 + 2, -3);
+  // num_footsteps: fingerprint, 3 int64, 8 doubles, 2 int8, 2 doubles (swing_phase,
+  // transfer_phase), 1 int8 (unloading_side), 13 doubles, 2 booleans.
+  put_be32(b, 8 + 24 + 64 + 2 + 16 + 1 + 104 + 2, -3);
   walking_plan_t out;
   EXPECT_EQ(safe_decode(b.data(), b.size(), out), "num_footsteps = -3: an array count must be >= 0");
 }

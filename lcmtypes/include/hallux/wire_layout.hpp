@@ -9,6 +9,7 @@
 #include "hallux/robot_state_t.hpp"
 #include "hallux/sim_control_t.hpp"
 #include "hallux/status_t.hpp"
+#include "hallux/terrain_t.hpp"
 #include "hallux/walking_plan_t.hpp"
 #include "hallux/wire_cursor.hpp"
 
@@ -21,5 +22,6 @@ void walk_layout(WireCursor& c, const walking_plan_t&);
 void walk_layout(WireCursor& c, const footstep_plan_t&);
 void walk_layout(WireCursor& c, const sim_control_t&);
 void walk_layout(WireCursor& c, const status_t&);
+void walk_layout(WireCursor& c, const terrain_t&);
 
 }  // namespace hallux

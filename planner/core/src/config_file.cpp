@@ -79,6 +79,14 @@ const std::map<std::string, Setter>& setters() {
       {"gravity", dbl(&GaitParameters::gravity)},
       {"toe_fraction", dbl(&GaitParameters::toe_fraction)},
       {"replan_at_touchdown", boolean(&GaitParameters::replan_at_touchdown)},
+      {"turn_deg", dbl(&GaitParameters::turn_deg)},
+      {"swing_clearance", dbl(&GaitParameters::swing_clearance)},
+      {"step_adjust", boolean(&GaitParameters::step_adjust)},
+      {"step_adjust_threshold", dbl(&GaitParameters::step_adjust_threshold)},
+      {"step_adjust_gain", dbl(&GaitParameters::step_adjust_gain)},
+      {"step_adjust_max", dbl(&GaitParameters::step_adjust_max)},
+      {"step_adjust_min_width", dbl(&GaitParameters::step_adjust_min_width)},
+      {"step_adjust_min_time", dbl(&GaitParameters::step_adjust_min_time)},
   };
   return table;
 }
@@ -93,6 +101,14 @@ void set_parameter(GaitParameters& params, const std::string& key, const std::st
     throw ConfigError("unknown key '" + key + "' (known: " + known + ")");
   }
   it->second(params, key, value);
+}
+
+bool has_parameter(const std::string& key) { return setters().count(key) > 0; }
+
+std::vector<std::string> parameter_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : setters()) names.push_back(entry.first);  // a map: sorted
+  return names;
 }
 
 void read_config(std::istream& in, const std::string& source, GaitParameters& params) {

@@ -4,9 +4,11 @@
 // (omega) and the rest ICP; walking starts start_delay s later on the default
 // footsteps or the latest FOOTSTEP_PLAN.  When a swing foot is seen back on the
 // ground after having left it, the plan follows the measured foothold
-// (replan_at_touchdown).  A state seen again (the plant re-sends one that
-// was not answered in time) is answered with the plans already sent: the
-// one the state names (robot_state_t.plan_tick, which the controller may
+// (replan_at_touchdown).  With step_adjust every state's ICP is checked
+// against the reference and the next foothold moves when it has strayed
+// (WalkingPlan::adjust_to_icp).  A state seen again (the plant re-sends one
+// that was not answered in time) is answered with the plans already sent:
+// the one the state names (robot_state_t.plan_tick, which the controller may
 // have missed) and its own.  Only the run followed is answered (see
 // RunFollower); bad input is reported on STATUS and ignored.
 
@@ -23,6 +25,7 @@
 #include "hallux/robot_state_t.hpp"
 #include "hallux/run_follower.hpp"
 #include "hallux/status_t.hpp"
+#include "hallux/terrain/terrain.hpp"
 #include "hallux/walking_plan_t.hpp"
 #include "hallux/warning_limiter.hpp"
 
@@ -30,6 +33,7 @@ namespace hallux::planner {
 
 struct PlannerNodeOptions {
   GaitParameters gait;
+  terrain::Terrain terrain;  // the plant's: footholds on it, swings over it
   std::string state_channel = "ROBOT_STATE";
   std::string plan_channel = "WALKING_PLAN";
   std::string footstep_channel = "FOOTSTEP_PLAN";
@@ -48,6 +52,8 @@ class PlannerNode {
   long long plans_resent() const { return resent_; }
   int replans() const { return replans_; }
   int rejected() const { return rejected_; }
+  // Steps moved by step adjustment, in order.
+  const std::vector<StepAdjustment>& adjustments() const { return adjustments_; }
   long long messages_dropped() const { return inbox_.dropped(); }
   bool plant_ended() const { return run_.plant_ended(); }
   const RunFollower& run() const { return run_; }
@@ -61,6 +67,8 @@ class PlannerNode {
   void reject(const std::string& code, const std::string& message);
   void start(const robot_state_t& msg);
   void watch_touchdown(const robot_state_t& msg, double t);
+  void watch_icp(const robot_state_t& msg, double t);
+  void report_terrain_notes();
   void resend(int64_t tick);
   const walking_plan_t* sent_plan(int64_t tick) const;
 
@@ -76,6 +84,8 @@ class PlannerNode {
   bool lifted_[2] = {false, false};
   long long sent_ = 0, resent_ = 0;
   int replans_ = 0, rejected_ = 0;
+  std::vector<StepAdjustment> adjustments_;
+  size_t notes_reported_ = 0;
   WarningLimiter warnings_;
   RunFollower run_;
   Inbox inbox_;  // last: its handlers use everything above

@@ -48,10 +48,10 @@ struct PlantNodeOptions {
   double duration = 10.0;      // s of simulated time; <= 0 runs until stopped
   double resend_after = 0.05;  // s of wall time before ROBOT_STATE is re-published
   double peer_timeout = 5.0;   // s of wall time without a command before giving up
-  // m, root below this ends the run ("fell").  Standing, the pelvis is at
-  // 0.88 m and walking above 0.84; a robot gone limp passes 0.5 m 20 ms
-  // before its collapse (only the feet touch the ground) breaks the
-  // integrator, which it did at 0.45 m.
+  // m, root below this above the ground under it ends the run ("fell").
+  // Standing, the pelvis is at 0.88 m and walking above 0.84; a robot gone
+  // limp passes 0.5 m 20 ms before its collapse (only the feet touch the
+  // ground) breaks the integrator, which it did at 0.45 m.
   double fall_height = 0.5;
   int state_every = 1;  // publish every n-th tick in realtime mode
   std::string state_channel = "ROBOT_STATE";
@@ -59,7 +59,8 @@ struct PlantNodeOptions {
   std::string control_channel = "SIM_CONTROL";
   std::string status_channel = "STATUS";
   std::string plan_channel = "WALKING_PLAN";
-  bool wait_for_plan = false;   // lockstep: step tick k only after WALKING_PLAN(k) too (see above)
+  std::string terrain_channel = "TERRAIN";  // the plant's terrain, sent once before tick 0 unless flat
+  bool wait_for_plan = false;               // lockstep: step tick k only after WALKING_PLAN(k) too (see above)
   double slide_limit = 0.05;    // m a foot in planned support may slide before the run ends as a fall; <= 0 off
   double airborne_limit = 0.5;  // s with no foot on the ground (thrown) before the run ends as a fall
   std::vector<ScheduledPush> pushes;
@@ -117,6 +118,7 @@ class PlantNode {
   void publish_status(int8_t level, const std::string& code, const std::string& message);
   bool step_with_command();
   RunEnd check_end() const;
+  double pelvis_height() const;  // m above the terrain under the pelvis
   bool airborne() const { return plant_.time() - last_contact_time_ > options_.airborne_limit; }
   RunEnd run_lockstep();
   RunEnd run_realtime();

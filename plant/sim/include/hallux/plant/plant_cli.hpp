@@ -10,6 +10,7 @@
 
 #include "hallux/cli/number_checks.hpp"
 #include "hallux/plant/plant_options.hpp"
+#include "hallux/terrain/terrain_spec.hpp"
 
 namespace hallux::plant {
 
@@ -59,6 +60,17 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
   app.add_option("--contact-dissipation", c.dissipation, "Hunt-Crossley dissipation, s/m")
       ->capture_default_str()
       ->check(cli::NonNegative);
+  app.add_option_function<std::string>(
+      "--terrain",
+      [&p](const std::string& spec) {
+        try {
+          p.terrain = terrain::parse_terrain(spec);
+        } catch (const terrain::TerrainError& e) {
+          throw CLI::ValidationError("--terrain", e.what());
+        }
+      },
+      "the ground: flat (default), step:X:H (a block of height H m, negative: a drop, from x = X m on) or a "
+      "file of boxes 'x0 x1 y0 y1 z_top' per line ('#' comments)");
 }
 
 }  // namespace hallux::plant
