@@ -1,5 +1,6 @@
 // Swing-foot trajectory: reaches the apex height, lands flat with zero
-// velocity and acceleration, derivatives consistent.
+// velocity and acceleration (or, with a landing approach, straight down at
+// the set speed), derivatives consistent.
 #include <gtest/gtest.h>
 
 #include "hallux/planner/swing_trajectory.hpp"
@@ -57,9 +58,55 @@ TEST(Swing, PlanSwingsFromLiftOffToFoothold) {
     EXPECT_EQ(start.swing_side, side);
     EXPECT_EQ(start.support, side == kLeft ? kRightSupport : kLeftSupport);
     EXPECT_LT((start.swing.position - plan.feet_before(ph.step)[side].position).norm(), 1e-9);
-    EXPECT_NEAR(mid.swing.position.z() - step.foothold.position.z(), 0.15, 1e-6);
+    // The default plan lands straight down at 0.1 m/s (touchdown_speed).
+    EXPECT_GT(mid.swing.position.z() - step.foothold.position.z(), 0.13);
     EXPECT_LT((end.swing.position - step.foothold.position).norm(), 1e-6);
-    EXPECT_LT(end.swing.velocity.norm(), 1e-6);
+    EXPECT_LT((end.swing.velocity - Eigen::Vector3d(0, 0, -0.1)).norm(), 1e-6);
+  }
+}
+
+TEST(Swing, LandingApproachEndsStraightDownAtItsSpeed) {
+  Foothold a, b;
+  a.position = {0.0, 0.1, 0.0};
+  b.position = {1.0, 0.1, 0.02};
+  const double T = 0.7, speed = 0.1, height = 0.01, t_approach = height / speed;
+  const SwingTrajectory sw(a, b, 0.15, T, SwingLanding{speed, height});
+  // The last 0.1 s: on the foothold's vertical, moving down at `speed`.
+  for (double t = T - t_approach + 1e-6; t <= T; t += 0.01) {
+    const SwingSample s = sw.at(t);
+    EXPECT_LT((s.position.head<2>() - b.position.head<2>()).norm(), 1e-9) << t;
+    EXPECT_NEAR(s.position.z(), b.position.z() + speed * (T - t), 1e-9) << t;
+    EXPECT_LT((s.velocity - Eigen::Vector3d(0, 0, -speed)).norm(), 1e-9) << t;
+  }
+  // Continuous into the approach: the main part ends where it starts.
+  const SwingSample before = sw.at(T - t_approach - 1e-7), after = sw.at(T - t_approach + 1e-7);
+  EXPECT_LT((before.position - after.position).norm(), 1e-6);
+  EXPECT_LT((before.velocity - after.velocity).norm(), 1e-5);
+  EXPECT_LT(before.acceleration.norm(), 1e-3);
+  // Never below the foothold, and still clear of the ground where the bump
+  // alone (no approach) would be moving down fastest near it.
+  double z_min = 1.0, z_max = 0.0;
+  for (int i = 0; i <= 700; ++i) {
+    const double z = sw.at(T * i / 700).position.z();
+    if (T * i / 700 > 0.35) z_min = std::min(z_min, z);
+    z_max = std::max(z_max, z);
+  }
+  EXPECT_GE(z_min, b.position.z() - 1e-12);
+  EXPECT_GT(z_max, 0.15);
+  EXPECT_LT(z_max, 0.2);
+}
+
+TEST(Swing, LandingApproachDerivativesAreConsistent) {
+  Foothold a, b;
+  a.position = {0.2, -0.1, 0.0};
+  b.position = {1.2, -0.05, 0.03};
+  const SwingTrajectory sw(a, b, 0.12, 0.7, SwingLanding{0.1, 0.01});
+  const double h = 1e-5;
+  for (double t = 0.01; t < 0.69; t += 0.013) {
+    const Eigen::Vector3d v = (sw.at(t + h).position - sw.at(t - h).position) / (2 * h);
+    const Eigen::Vector3d acc = (sw.at(t + h).velocity - sw.at(t - h).velocity) / (2 * h);
+    EXPECT_LT((v - sw.at(t).velocity).norm(), 1e-6) << t;
+    EXPECT_LT((acc - sw.at(t).acceleration).norm(), 1e-3) << t;
   }
 }
 
