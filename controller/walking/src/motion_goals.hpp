@@ -40,4 +40,18 @@ inline MotionTask still_goal(const std::string& name, int link, const Eigen::Iso
   return pose_goal(name, link, hold, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), kp, kd, weight);
 }
 
+// A link pivoting about its `point` (link frame), held at `hold` (world):
+// the point keeps its place, roll and yaw; the pitch about it is free.
+inline MotionTask pivot_goal(const std::string& name, int link, const Eigen::Vector3d& point,
+                             const Eigen::Isometry3d& hold, const TaskGains& g) {
+  MotionTask t;
+  t.kind = MotionTask::Kind::Pivot;
+  t.name = name;
+  t.link = link;
+  t.point = point;
+  t.hold = hold * point;
+  t.kp = g.kp, t.kd = g.kd, t.weight = g.weight;
+  return t;
+}
+
 }  // namespace hallux::controller

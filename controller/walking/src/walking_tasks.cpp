@@ -26,28 +26,12 @@ void WalkingLayer::add_foot_tasks(double t, WholeBodyCommand& out) const {
         // Toe model: the toe link stays flat where it is, so the point on the
         // toe axis keeps its place, roll and yaw, and the foot's pitch about
         // the axis is free.  Flat foot: the same about the sole's front edge.
-        if (toe >= 0 && on_toe_tip_[s]) {
-          // ... or, unloading, the toe link pivots on its tip.
-          MotionTask pivot;
-          pivot.kind = MotionTask::Kind::Pivot;
-          pivot.name = toe_names[s];
-          pivot.link = toe;
-          pivot.point = toe_tip_[s];
-          pivot.hold = toe_tip_hold_[s] * toe_tip_[s];
-          pivot.kp = c.kp, pivot.kd = c.kd, pivot.weight = c.weight;
-          out.motion.push_back(pivot);
-        } else if (toe >= 0) {
+        if (toe >= 0 && on_toe_tip_[s])  // ... or, unloading, the toe link pivots on its tip
+          out.motion.push_back(pivot_goal(toe_names[s], toe, toe_tip_[s], toe_tip_hold_[s], c));
+        else if (toe >= 0)
           out.motion.push_back(still_goal(toe_names[s], toe, toe_hold_[s], 0.0, c.kd, c.weight));
-        } else {
-          MotionTask pivot;
-          pivot.kind = MotionTask::Kind::Pivot;
-          pivot.name = foot_names[s];
-          pivot.link = foot;
-          pivot.point = front_edge_[s];
-          pivot.hold = foot_hold_[s] * front_edge_[s];
-          pivot.kp = c.kp, pivot.kd = c.kd, pivot.weight = c.weight;
-          out.motion.push_back(pivot);
-        }
+        else
+          out.motion.push_back(pivot_goal(foot_names[s], foot, front_edge_[s], foot_hold_[s], c));
         break;
       case FootMode::Swing: {
         // Blend from the lift-off pose onto the plan (smoothstep of the phase).
