@@ -148,6 +148,11 @@ void add_load(Builder& b, LoadParameters& l) {
   b.real("load.unload_start", l.unload_start, 0, 1, "",
          "transfer phase where the trailing foot's bound starts to fall");
   b.real("load.unload_end", l.unload_end, 0, 1, "", "transfer phase where the trailing foot's bound reaches zero");
+  b.boolean("load.follow_cmp", l.follow_cmp,
+            "hold the unloading at the desired CMP's progress from the trailing to the leading foot");
+  b.real("load.cmp_lead", l.cmp_lead, 0, 1, "", "how far the unloading may run ahead of the CMP's progress");
+  b.real("load.lag_start", l.lag_start, 0, 1, "m", "ICP lag along the step where the CMP starts to hold the unloading");
+  b.real("load.lag_full", l.lag_full, 0, 1, "m", "ICP lag along the step where the CMP holds the unloading fully");
   b.real("load.ramp_in_time", l.ramp_in_time, 0, 1, "s", "time over which a landed foot's force bound rises");
   b.real("load.max_force", l.max_force, 0.1, 10, "BW", "a foot's force bound when not ramped");
   b.real("load.floor", l.floor, 0, 1, "", "share of load.max_force an unloaded or landing foot may still carry");

@@ -77,6 +77,7 @@ void WalkingLayer::update(const RobotStateInput& state, const RobotDynamics& dyn
   if (!have_holds_) latch_holds(state, dyn);
   update_modes(state, dyn);
   update_toe_tips(state, dyn);
+  update_unload_limits(dyn);
   set_contacts(out);
   bound_foot_forces(out);
   balance(state, dyn, out);

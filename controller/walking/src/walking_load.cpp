@@ -27,7 +27,28 @@ double WalkingLayer::unload_fraction(int side) const {
       command_.transfer_phase < 0.0 || !in_contact(feet_[1 - side].mode()))
     return 0.0;  // never unload the only foot on the ground
   const double span = std::max(l.unload_end - l.unload_start, 1e-6);
-  return smoothstep((command_.transfer_phase - l.unload_start) / span);
+  const double by_clock = smoothstep((command_.transfer_phase - l.unload_start) / span);
+  return std::min(by_clock, unload_limit_[side]);
+}
+
+// With the ICP lagging along the step (from the trailing foot's exit CoP to
+// the leading foot's entry CoP), the unloading is held at last tick's
+// unclamped desired CMP's progress along that line.
+void WalkingLayer::update_unload_limits(const RobotDynamics& dyn) {
+  const LoadParameters& l = p_.load;
+  for (int side = 0; side < 2; ++side) {
+    unload_limit_[side] = 1.0;
+    if (!l.follow_cmp || !status_.walking || command_.support != PlanSupport::Double ||
+        command_.unloading_side != side || !in_contact(feet_[1 - side].mode()))
+      continue;
+    const Eigen::Vector2d a = cop_reference(side, true, dyn).head<2>();
+    const Eigen::Vector2d d = cop_reference(1 - side, false, dyn).head<2>() - a;
+    if (d.squaredNorm() < 1e-9) continue;
+    const double lag = (status_.icp_reference - status_.icp.icp).dot(d.normalized());
+    const double w = smoothstep((lag - l.lag_start) / std::max(l.lag_full - l.lag_start, 1e-6));
+    const double progress = std::clamp((last_cmp_ - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    unload_limit_[side] = (1.0 - w) + w * std::min(progress + l.cmp_lead, 1.0);
+  }
 }
 
 // How far a foot that landed has been ramped in: 0 just landed .. 1 loaded.

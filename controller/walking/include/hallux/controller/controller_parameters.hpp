@@ -104,11 +104,20 @@ struct ToeOffParameters {
 // is ramped in (IHMC and TSID hand the load over the same way).
 struct LoadParameters {
   bool enabled = true;         // hand the load over between the feet in double support
-  double unload_start = 0.3;   // transfer phase where the unloading bound starts to fall (guess)
-  double unload_end = 0.9;     // ... and where it reaches zero: the foot leaves unloaded (guess)
+  double unload_start = 0.45;  // transfer phase where the unloading bound starts to fall (guess)
+  double unload_end = 0.95;    // ... and where it reaches zero: the foot leaves unloaded (guess)
+  // When the ICP lags its reference, the unloading waits for the balance: it
+  // is held at the desired CMP's progress from the trailing foot's CoP
+  // towards the leading foot's (plus cmp_lead), so the trailing foot keeps
+  // the load the CMP needs.  Blended in as the lag along the step grows from
+  // lag_start to lag_full (the paper's gait lags 2-4 cm, 0.7 m steps 8-12).
+  bool follow_cmp = true;
+  double cmp_lead = 0.1;       // (guess)
+  double lag_start = 0.05;     // m (guess)
+  double lag_full = 0.08;      // m (guess)
   double ramp_in_time = 0.05;  // s over which a landed foot's force bound rises (guess)
   double max_force = 2.0;      // BW: a foot's force bound when not ramped (guess)
-  double floor = 0.02;         // share of max_force an unloaded or landing foot may still carry
+  double floor = 0.015;        // share of max_force an unloaded or landing foot may still carry (guess)
   double force_weight = 1e-3;  // N^-2, the per-foot force objective (guess)
   double cop_weight = 1e-2;    // (N m)^-2, the per-foot CoP objective (guess)
   // An unloading toe link pivots on its tip once its spring's torque passes

@@ -74,6 +74,7 @@ class WalkingLayer {
   Eigen::Vector3d cop_reference(int side, bool exit, const RobotDynamics& dyn) const;
   void distribute_load(double t, const RobotDynamics& dyn, WholeBodyCommand& out);
   void update_toe_tips(const RobotStateInput& state, const RobotDynamics& dyn);
+  void update_unload_limits(const RobotDynamics& dyn);
   double foot_force_bound(int side) const;
 
   const model::RobotModel& model_;
@@ -100,6 +101,9 @@ class WalkingLayer {
   // on its tip (latched until lift-off), held where the pivot started.
   bool on_toe_tip_[2] = {false, false};
   Eigen::Isometry3d toe_tip_hold_[2];
+  // The most a transfer may have unloaded each foot, from last tick's ICP
+  // lag and desired CMP (1: no limit).
+  double unload_limit_[2] = {1.0, 1.0};
   bool have_holds_ = false;
   Eigen::Vector3d liftoff_dp_[2], liftoff_drot_[2];  // actual minus planned foot pose at lift-off
   double knee_target_[2] = {0.0, 0.0};               // rate-limited privileged knee angle
