@@ -3,9 +3,9 @@
 hallux_gtest(walk_run_tests SOURCES runner_test.cpp lockstep_match_test.cpp fall_test.cpp slide_watch_test.cpp realtime_test.cpp
              lifecycle_test.cpp LIBS hallux_walk_run LABELS "walk_run;integration")
 add_dependencies(walk_run_tests hallux-plant hallux-planner hallux-controller hallux-log-summary hallux-logger)
-# The paper's full walk, both models (about 35 s); its stance and 0.7 m steps.
+# The paper's full walk, both models (about 35 s); its stance, 0.7 m steps, push recovery.
 hallux_gtest(walk_full_tests SOURCES full_walk_test.cpp repeatable_walk_test.cpp LIBS hallux_walk_run LABELS walk)
-hallux_gtest(walk_stance_tests SOURCES stance_test.cpp long_step_test.cpp LIBS hallux_walk_run hallux_walk_report LABELS walk)
+hallux_gtest(walk_stance_tests SOURCES stance_test.cpp long_step_test.cpp push_recovery_test.cpp LIBS hallux_walk_run hallux_walk_report LABELS walk)
 add_dependencies(walk_full_tests hallux-plant hallux-planner hallux-controller hallux-logger)
 # Two hosts (network namespaces joined by a veth pair), and loss at one
 # receiver (nftables in the other namespace): about 45 s.
