@@ -12,6 +12,13 @@
 namespace hallux::plant {
 namespace {
 
+// The springs' force is taken at the step's midpoint, q0 + (h/2) N u1: the
+// least numerical damping at which the linearised step stays stable for any
+// stiffness.  Backward Euler's share 1 cut the walk's heel-strike force peaks
+// by a fifth at 1 ms and damped the toe's swing; share 0 (the springs
+// explicit, only the step's inertia raised) let the toe link ring: 4 BW peaks.
+constexpr double kSpringShare = 0.5;
+
 // Simbody's regularised dry friction (CompliantContactSubsystem, Hertz
 // contact): mu(s) = mu_s step5(s/vt) up to the transition velocity vt, a
 // smooth fall to mu_d by 3 vt, mu_d beyond, plus viscous uv*s; step5(x) =
@@ -87,13 +94,17 @@ void stribeck(const ContactOptions& c, double s, double* mu, double* slope) {
 // damped, not consistency, since du_ex is always the fresh one; a toe joint's
 // slope changing (a stop engaging) forces a rebuild.
 void Plant::implicit_damping_correction(double h, SimTK::Vector& du, bool refresh) {
-  if (toes_.empty() && damped_bodies_.empty()) return;  // --explicit-toe without --implicit-contact
+  if (toes_.empty() && contact_bodies_.empty()) return;  // --explicit-toe without --implicit-contact
   const int nt = static_cast<int>(toes_.size());
   // A limit stop engaging or leaving changes the joint slope within the tick:
   // rebuild then rather than damp a stop hit with a stale W.
-  double slope[2] = {0.0, 0.0};
+  double slope[2] = {0.0, 0.0}, stiffness[2] = {0.0, 0.0};
   for (int i = 0; i < nt; ++i) {
     slope[i] = robot_.joint_rate_slope(state_, toes_[i].joint);
+    if (implicit_stiffness_) {
+      stiffness[i] = robot_.joint_angle_slope(state_, toes_[i].joint);
+      slope[i] += kSpringShare * h * stiffness[i];
+    }
     if (slope[i] != toes_[i].slope) refresh = true;
   }
   if (refresh) {
@@ -103,13 +114,17 @@ void Plant::implicit_damping_correction(double h, SimTK::Vector& du, bool refres
       implicit_.w.resize(n, 0);
       implicit_.q.resize(n, 0);
     }
-    for (int i = 0; i < nt; ++i) add_toe_column(toes_[i], slope[i]);
-    for (SimTK::MobilizedBodyIndex body : damped_bodies_) add_contact_body_columns(body);
+    for (int i = 0; i < nt; ++i) {
+      add_toe_column(toes_[i], slope[i]);
+      toes_[i].stiffness = stiffness[i];
+    }
+    for (ContactBody& body : contact_bodies_) add_contact_body_columns(body, h);
     const int r = implicit_.count;
     implicit_.a.setIdentity(r, r);
     implicit_.a.noalias() += h * implicit_.q.leftCols(r).transpose() * implicit_.w.leftCols(r);
     if (r > 0) implicit_.lu.compute(implicit_.a);
   }
+  if (implicit_stiffness_) add_stiffness_prediction(h, du);
   const int r = implicit_.count;
   if (r == 0) return;
   // Simbody's element access is per-element virtual; the products run in Eigen on du's storage.
@@ -117,6 +132,39 @@ void Plant::implicit_damping_correction(double h, SimTK::Vector& du, bool refres
   implicit_.b.noalias() = implicit_.q.leftCols(r).transpose() * d;
   implicit_.y = implicit_.lu.solve(implicit_.b);
   d.noalias() -= h * (implicit_.w.leftCols(r) * implicit_.y);
+}
+
+// The springs' force change to the step's midpoint at the starting rates,
+// -(h/2) K u0, added to the explicit increment: du_ex = h M^-1 (f0 - (h/2) K u0).
+void Plant::add_stiffness_prediction(double h, SimTK::Vector& du) {
+  const SimTK::SimbodyMatterSubsystem& matter = robot_.matter();
+  const SimTK::State& s = state_;
+  bool any = false;
+  body_force_.resize(matter.getNumBodies());
+  body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  for (const ContactBody& body : contact_bodies_) {
+    if (!body.stiff) continue;
+    const SimTK::SpatialVec& V = matter.getMobilizedBody(body.body).getBodyVelocity(s);
+    Eigen::Matrix<double, 6, 1> v;
+    v << V[0][0], V[0][1], V[0][2], V[1][0], V[1][1], V[1][2];
+    const Eigen::Matrix<double, 6, 1> f = -kSpringShare * h * (body.stiffness * v);
+    body_force_[body.body] = SimTK::SpatialVec(SimTK::Vec3(f[0], f[1], f[2]), SimTK::Vec3(f[3], f[4], f[5]));
+    any = true;
+  }
+  if (any) {
+    matter.multiplyBySystemJacobianTranspose(s, body_force_, p_col_);
+  } else {
+    p_col_.resize(s.getNU());
+    p_col_ = 0.0;
+  }
+  for (const ToeJoint& toe : toes_) {
+    if (toe.stiffness == 0.0) continue;
+    p_col_[toe.u] -= kSpringShare * h * toe.stiffness * s.getU()[toe.u];
+    any = true;
+  }
+  if (!any) return;
+  matter.multiplyByMInv(s, p_col_, w_col_);
+  du += h * w_col_;
 }
 
 // Stores Q's and W's next column (q_col_, and M^-1 of p_col_); the storage
@@ -147,8 +195,9 @@ void Plant::add_toe_column(ToeJoint& toe, double slope) {
   body_force_.resize(nb);
   body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
   bool touching = false;
-  if (const SphereGroundContact* sphere_contact = robot_.sphere_contact())
-    touching = sphere_contact->add_toe_rate_damping(s, toe.side, axis, X.p(), body_force_[toe.body]);
+  // With implicit stiffness the toe link is a contact body of its own (add_contact_body_columns).
+  const SphereGroundContact* sphere_contact = implicit_stiffness_ ? nullptr : robot_.sphere_contact();
+  if (sphere_contact) touching = sphere_contact->add_toe_rate_damping(s, toe.side, axis, X.p(), body_force_[toe.body]);
   // Stribeck friction: Simbody's contact forces (nf is 0 under stiction).
   const SimTK::ContactSnapshot* contacts = nf > 0 ? &robot_.tracker().getActiveContacts(s) : nullptr;
   for (int k = 0; k < nf; ++k) {
@@ -191,12 +240,19 @@ void Plant::add_toe_column(ToeJoint& toe, double slope) {
   store_implicit_column();
 }
 
-void Plant::add_contact_body_columns(SimTK::MobilizedBodyIndex body) {
+void Plant::add_contact_body_columns(ContactBody& body, double h) {
   const SphereGroundContact* contact = robot_.sphere_contact();
   const SimTK::SimbodyMatterSubsystem& matter = robot_.matter();
   const SimTK::State& s = state_;
   Eigen::Matrix<double, 6, 6> D = Eigen::Matrix<double, 6, 6>::Zero();
-  if (!contact->add_contact_damping(s, body, matter.getMobilizedBody(body).getBodyOriginLocation(s), D)) return;
+  body.stiffness.setZero();
+  body.stiff = false;
+  const SimTK::Vec3 origin = matter.getMobilizedBody(body.body).getBodyOriginLocation(s);
+  if (!contact->add_contact_damping(s, body.body, origin, D, implicit_stiffness_ ? &body.stiffness : nullptr)) return;
+  if (implicit_stiffness_) {
+    body.stiff = true;
+    D += kSpringShare * h * body.stiffness;  // the step's C = D + h K / 2
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(D);
   const double largest = eig.eigenvalues().maxCoeff();
   body_force_.resize(matter.getNumBodies());
@@ -205,7 +261,7 @@ void Plant::add_contact_body_columns(SimTK::MobilizedBodyIndex body) {
     const double l = eig.eigenvalues()[k];
     if (!(l > 1e-9 * largest)) continue;  // fewer than three touching spheres: rank below 6
     const Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(k);
-    body_force_[body] = SimTK::SpatialVec(SimTK::Vec3(v[0], v[1], v[2]), SimTK::Vec3(v[3], v[4], v[5]));
+    body_force_[body.body] = SimTK::SpatialVec(SimTK::Vec3(v[0], v[1], v[2]), SimTK::Vec3(v[3], v[4], v[5]));
     matter.multiplyBySystemJacobianTranspose(s, body_force_, q_col_);
     p_col_ = q_col_;
     p_col_ *= l;

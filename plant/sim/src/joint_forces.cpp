@@ -65,6 +65,22 @@ double JointForces::rate_slope(const SimTK::State& s, int i) const {
   return c;
 }
 
+double JointForces::angle_slope(const SimTK::State& s, int i) const {
+  const JointElement& j = joints_[i];
+  double k = j.spring_stiffness;
+  if (j.has_stop) {
+    const double qi = matter_->getQ(s)[q_index_[i]], ui = matter_->getU(s)[u_index_[i]];
+    if (qi > j.upper) {
+      const double factor = 1.0 + j.stop_dissipation * ui;
+      if (-j.stop_stiffness * (qi - j.upper) * factor < 0.0) k += j.stop_stiffness * factor;
+    } else if (qi < j.lower) {
+      const double factor = 1.0 - j.stop_dissipation * ui;
+      if (-j.stop_stiffness * (qi - j.lower) * factor > 0.0) k += j.stop_stiffness * factor;
+    }
+  }
+  return k;
+}
+
 SimTK::Real JointForces::calcPotentialEnergy(const SimTK::State& s) const {
   if (q_index_.size() != joints_.size()) throw std::logic_error("JointForces: bind() was not called");
   if (joints_.empty()) return 0.0;

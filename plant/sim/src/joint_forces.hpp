@@ -40,6 +40,9 @@ class JointForces : public SimTK::Force::Custom::Implementation {
   // Hunt-Crossley term when the stop is engaged and pushing (for the plant's
   // semi-implicit toe step).
   double rate_slope(const SimTK::State& s, int i) const;
+  // -d(torque)/d(q) of element `i` now: its spring plus the limit stop's
+  // stiffness (with its Hunt-Crossley factor) while engaged and pushing.
+  double angle_slope(const SimTK::State& s, int i) const;
 
  private:
   std::vector<JointElement> joints_;

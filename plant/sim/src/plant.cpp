@@ -69,16 +69,18 @@ Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
       if (j < 0) continue;
       const SimTK::MobilizedBody& mb = robot_.joint_body(j);
       const Eigen::Vector3d& a = model.joints[j].axis;
-      toes_.push_back({side, j, 0.0, mb.getMobilizedBodyIndex(), mb.getFirstUIndex(default_state_),
+      toes_.push_back({side, j, 0.0, 0.0, mb.getMobilizedBodyIndex(), mb.getFirstUIndex(default_state_),
                        SimTK::Vec3(a.x(), a.y(), a.z())});
     }
   }
-  if (options.implicit_contact && robot_.sphere_contact()) {
+  implicit_stiffness_ = options.implicit_stiffness && robot_.sphere_contact();
+  if ((options.implicit_contact || implicit_stiffness_) && robot_.sphere_contact()) {
     for (const ContactSphere& sp : robot_.sphere_contact()->spheres()) {
       const bool toe_link =
           std::any_of(toes_.begin(), toes_.end(), [&](const ToeJoint& t) { return t.body == sp.body; });
-      if (!toe_link && std::find(damped_bodies_.begin(), damped_bodies_.end(), sp.body) == damped_bodies_.end())
-        damped_bodies_.push_back(sp.body);
+      const bool listed = std::any_of(contact_bodies_.begin(), contact_bodies_.end(),
+                                      [&](const ContactBody& b) { return b.body == sp.body; });
+      if ((implicit_stiffness_ || !toe_link) && !listed) contact_bodies_.push_back({sp.body});
     }
   }
   RobotPose zero;
@@ -90,6 +92,7 @@ double Plant::default_step() const {
   // See PlantOptions::integrator_step for the sweeps behind this.
   const PlantOptions& o = options();
   const bool implicit_toe = o.implicit_toe && o.contact.friction == FrictionModel::Stiction;
+  if (implicit_toe && o.implicit_stiffness) return o.tick;
   return implicit_toe ? o.tick / 3.0 : 0.25e-3;
 }
 

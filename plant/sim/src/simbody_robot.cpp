@@ -153,6 +153,11 @@ double SimbodyRobot::joint_rate_slope(const SimTK::State& s, int joint) const {
   return i < 0 ? 0.0 : joint_forces_->rate_slope(s, i);
 }
 
+double SimbodyRobot::joint_angle_slope(const SimTK::State& s, int joint) const {
+  const int i = joint_forces_->find(joint_body(joint).getMobilizedBodyIndex());
+  return i < 0 ? 0.0 : joint_forces_->angle_slope(s, i);
+}
+
 SurfaceOwner SimbodyRobot::surface_owner(SimTK::ContactSurfaceIndex index) const {
   if (index < 0 || index >= static_cast<int>(owner_by_index_.size())) return {};
   return owner_by_index_[index];

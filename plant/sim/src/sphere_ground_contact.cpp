@@ -56,6 +56,7 @@ SphereForce SphereGroundContact::sphere_force(const SimTK::State& s, int i, SimT
   if (!c.touching) return out;
   const double depth = c.depth;
   out.touching = true;
+  out.depth = depth;
   out.point = SimTK::Vec3(c.point.x(), c.point.y(), c.point.z());
   out.normal = SimTK::Vec3(c.normal.x(), c.normal.y(), c.normal.z());
   out.feature = c.feature;
@@ -184,7 +185,8 @@ bool SphereGroundContact::add_toe_rate_damping(const SimTK::State& s, int foot, 
 }
 
 bool SphereGroundContact::add_contact_damping(const SimTK::State& s, SimTK::MobilizedBodyIndex body,
-                                              const SimTK::Vec3& origin, Eigen::Matrix<double, 6, 6>& D) const {
+                                              const SimTK::Vec3& origin, Eigen::Matrix<double, 6, 6>& D,
+                                              Eigen::Matrix<double, 6, 6>* K) const {
   bool loaded = false;
   SimTK::Vec3 spring;
   for (int i = 0; i < static_cast<int>(spheres_.size()); ++i) {
@@ -193,24 +195,31 @@ bool SphereGroundContact::add_contact_damping(const SimTK::State& s, SimTK::Mobi
     if (!f.touching || !(f.normal_force > 0.0)) continue;
     const SimTK::Vec3 r = f.point - origin;
     // The spatial direction (r x e; e) of a force along world direction e at r.
-    auto add = [&](const SimTK::Vec3& e, double d) {
+    auto add = [&](Eigen::Matrix<double, 6, 6>& to, const SimTK::Vec3& e, double d) {
       const SimTK::Vec3 m = r % e;
       Eigen::Matrix<double, 6, 1> a;
       a << m[0], m[1], m[2], e[0], e[1], e[2];
-      D.selfadjointView<Eigen::Lower>().rankUpdate(a, d);
+      to.selfadjointView<Eigen::Lower>().rankUpdate(a, d);
     };
     SimTK::Vec3 t1, t2;
     tangents(f.normal, t1, t2);
-    add(f.normal, normal_damping(f));
+    add(D, f.normal, normal_damping(f));
+    if (K && f.depth > 0.0) add(*K, f.normal, 1.5 * f.normal_force / f.depth);  // f ~ depth^1.5
     const double tangential = length(in_plane(f.force, f.normal));
     if (tangential < friction_cap(i, f.normal_force) *
                          (1.0 - 1e-12)) {  // stuck: the damper acts; capped, the force follows the normal one
-      add(t1, options_.tangential_damping);
-      add(t2, options_.tangential_damping);
+      add(D, t1, options_.tangential_damping);
+      add(D, t2, options_.tangential_damping);
+      const ContactAnchor& a = anchors_[i];
+      if (K && a.engaged && a.feature == f.feature) {  // the spring acts from the anchor already set
+        add(*K, t1, options_.tangential_stiffness);
+        add(*K, t2, options_.tangential_stiffness);
+      }
     }
     loaded = true;
   }
   D.triangularView<Eigen::StrictlyUpper>() = D.transpose();
+  if (K) K->triangularView<Eigen::StrictlyUpper>() = K->transpose();
   return loaded;
 }
 

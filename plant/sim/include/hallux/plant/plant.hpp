@@ -64,8 +64,10 @@ class Plant {
   // See implicit_damping.cpp.
   void implicit_damping_correction(double h, SimTK::Vector& du, bool refresh);
   struct ToeJoint;
+  struct ContactBody;
   void add_toe_column(ToeJoint& toe, double slope);
-  void add_contact_body_columns(SimTK::MobilizedBodyIndex body);
+  void add_contact_body_columns(ContactBody& body, double h);
+  void add_stiffness_prediction(double h, SimTK::Vector& du);
   void store_implicit_column();
   double default_step() const;                                                   // see PlantOptions::integrator_step
   void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null
@@ -83,14 +85,24 @@ class Plant {
   // (see implicit_damping_correction()).
   struct ToeJoint {
     int side = 0, joint = -1;
-    double slope = 0.0;  // joint rate slope W was built with
+    double slope = 0.0;      // joint rate slope W was built with (+ h angle slope with implicit stiffness)
+    double stiffness = 0.0;  // angle slope W was built with (implicit stiffness only)
     SimTK::MobilizedBodyIndex body;
     SimTK::UIndex u;
     SimTK::Vec3 axis_B;  // pin axis in the toe body's frame (its origin is on the axis)
   };
   std::vector<ToeJoint> toes_;
-  std::vector<SimTK::MobilizedBodyIndex> damped_bodies_;  // bodies with contact spheres, toe links excepted
-  struct ImplicitColumns {  // C ~ P Q^T, W = M^-1 P (n x count); storage reused across ticks
+  // Bodies with contact spheres (toe links only with implicit stiffness: else
+  // their contact is in the toe joints' columns) and their contact stiffness
+  // K as W was built (zero without implicit stiffness).
+  struct ContactBody {
+    SimTK::MobilizedBodyIndex body;
+    Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();
+    bool stiff = false;  // stiffness non-zero
+  };
+  std::vector<ContactBody> contact_bodies_;
+  bool implicit_stiffness_ = false;  // the option, with stiction contact
+  struct ImplicitColumns {           // C ~ P Q^T, W = M^-1 P (n x count); storage reused across ticks
     int count = 0;
     Eigen::MatrixXd w, q;
     Eigen::MatrixXd a;  // I + h Q^T W

@@ -25,8 +25,8 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
       ->capture_default_str()
       ->check(cli::NonNegative);
   app.add_option("--integrator-step", p.integrator_step,
-                 "plant step, s; 0 = automatic (a third of the tick; 0.25 ms with --explicit-toe or stribeck); "
-                 "at most the 1 ms tick, at least 10 us")
+                 "plant step, s; 0 = automatic (one tick; a third of it with --explicit-stiffness; 0.25 ms with "
+                 "--explicit-toe or stribeck); at most the 1 ms tick, at least 10 us")
       ->capture_default_str()
       ->check(cli::ZeroOrInRange(kMinIntegratorStep, 1e-3));
   app.add_flag("!--explicit-toe", p.implicit_toe,
@@ -35,6 +35,9 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
   app.add_flag("--implicit-contact", p.implicit_contact,
                "step the feet's contact damping (Hunt-Crossley, stiction damper) linearly implicitly too (~46 us a "
                "tick; lets the toe model stand at 0.5 ms, see PlantOptions::implicit_contact)");
+  app.add_flag("!--explicit-stiffness", p.implicit_stiffness,
+               "step the contact springs, toe springs and limit stops explicitly (the reference step: automatic "
+               "step a third of the tick; the default steps them linearly implicitly, one step a tick)");
   static const std::map<std::string, FrictionModel> models{{"stiction", FrictionModel::Stiction},
                                                            {"stribeck", FrictionModel::Stribeck}};
   app.add_option("--friction-model", c.friction,

@@ -35,12 +35,12 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;  // URDF
   double gravity = 9.81;   // m/s^2
-  // s, fixed-step semi-explicit Euler; 0 = automatic: a third of a tick with
-  // the implicit toe step and stiction friction, else 0.25 ms.  A third of a
-  // tick is the longest step at which the impacts are resolved (the same
-  // contact-force peaks as at 0.25 ms; at 0.5 ms they grew 1.7x and a toe
-  // touchdown diverged: docs/RESULTS.md).  Shortened if need be to divide
-  // the tick, so each tick ends on its boundary.
+  // s, fixed-step semi-explicit Euler; 0 = automatic: one tick with the
+  // implicit stiffness and toe step and stiction friction; a third of a tick
+  // with the implicit toe step and stiction friction (the explicit contact
+  // springs resolve the impacts there: at 0.5 ms their peaks grew 1.7x and a
+  // toe touchdown diverged, docs/RESULTS.md); else 0.25 ms.  Shortened if
+  // need be to divide the tick, so each tick ends on its boundary.
   double integrator_step = 0.0;
   // Step the toe joints' velocity-dependent forces linearly implicitly
   // (Plant::implicit_damping_correction): the toe damper, the limit stop and
@@ -54,6 +54,13 @@ struct PlantOptions {
   // the default step and this costs ~46 us a tick; it keeps the feet from
   // chattering at 0.5 ms.
   bool implicit_contact = false;
+  // Step the stiffness linearly implicitly too, so that one step a tick
+  // holds: the feet's and toe links' contact (Hertz normal law and
+  // Hunt-Crossley damping, stiction spring and damper, each link as one
+  // 6x6 spatial stiffness and damping) and the toe springs and limit stops
+  // (stiction contact only; it includes implicit_contact).  Off: the springs
+  // are explicit and need a third of a tick.
+  bool implicit_stiffness = true;
   double tick = 1e-3;  // s, one control tick
   // The toe springs, tau = -k q - b qd, published in ROBOT_STATE (the
   // controller plans with them).

@@ -50,6 +50,8 @@ class SimbodyRobot {
   // -d(torque)/d(qdot) of model joint j's own elements (damper, engaged limit
   // stop) in state s; 0 for a joint without any.
   double joint_rate_slope(const SimTK::State& s, int joint) const;
+  // -d(torque)/d(q) of the same elements (toe spring, engaged limit stop).
+  double joint_angle_slope(const SimTK::State& s, int joint) const;
 
   // Call once after construction (builds the topology).
   SimTK::State initial_state();

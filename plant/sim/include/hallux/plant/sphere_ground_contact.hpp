@@ -50,6 +50,7 @@ struct SphereForce {
   SimTK::Vec3 force{0};         // on the sphere, world
   double normal_force = 0.0;    // its component along `normal`, N
   double hertz = 0.0;           // the normal force's elastic part f_H, N
+  double depth = 0.0;           // overlap, m
 };
 
 struct ContactAnchor {
@@ -93,8 +94,12 @@ class SphereGroundContact : public SimTK::Force::Custom::Implementation {
   // the face's plane while a sphere is stuck.
   // The force change for a body velocity change dV is -D dV.  D is
   // symmetric; the caller zeroes it.  Returns false if no sphere is loaded.
+  // With `K`, also the stiffness the same way (the force change for a small
+  // body displacement dX, rotation vector and translation, is -K dX): the
+  // Hertz law's slope 1.5 f / depth along the normal, and the stiction
+  // spring in the face's plane while a sphere is stuck to its anchor.
   bool add_contact_damping(const SimTK::State& s, SimTK::MobilizedBodyIndex body, const SimTK::Vec3& origin,
-                           Eigen::Matrix<double, 6, 6>& D) const;
+                           Eigen::Matrix<double, 6, 6>& D, Eigen::Matrix<double, 6, 6>* K = nullptr) const;
 
   const std::vector<ContactSphere>& spheres() const { return spheres_; }
   const std::vector<ContactAnchor>& anchors() const { return anchors_; }
