@@ -113,6 +113,7 @@ double largest_standing_joint_rate(const model::RobotModel& model, const plant::
 TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   plant::PlantOptions implicit_contact = options, explicit_contact = options;
   implicit_contact.integrator_step = explicit_contact.integrator_step = 0.5e-3;
+  implicit_contact.implicit_stiffness = explicit_contact.implicit_stiffness = false;  // the damping alone
   implicit_contact.implicit_contact = true;
   explicit_contact.implicit_contact = false;
   const double implicit_rate = largest_standing_joint_rate(model, implicit_contact);
@@ -120,7 +121,7 @@ TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   const double default_rate = largest_standing_joint_rate(model, options);
   std::printf(
       "[ measured ] largest joint rate standing at 0.5 ms: %.4f rad/s implicit, %.4f rad/s explicit contact; "
-      "at the default step (%.3f ms, explicit): %.4f rad/s\n",
+      "at the default step (%.3f ms, implicit stiffness): %.4f rad/s\n",
       implicit_rate, explicit_rate, plant.integrator_step() * 1e3, default_rate);
   // What is left is the slow settling sway under the joint hold (~0.1 rad/s).
   EXPECT_LT(implicit_rate, 0.3) << "rad/s";
@@ -132,12 +133,37 @@ TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   }
 }
 
-// The default step: a third of the tick, 0.25 ms with the toe stepped explicitly.
-TEST_P(Standing, DefaultStepIsAThirdOfTheTick) {
-  EXPECT_NEAR(plant.integrator_step(), 1e-3 / 3.0, 1e-12);
-  plant::PlantOptions explicit_toe = options;
-  explicit_toe.implicit_toe = false;
-  EXPECT_DOUBLE_EQ(plant::Plant(model, explicit_toe).integrator_step(), 0.25e-3);
+// The default step: one tick; a third of it with the springs explicit, 0.25 ms
+// with the toe stepped explicitly too.
+TEST_P(Standing, DefaultStepIsOneTick) {
+  EXPECT_DOUBLE_EQ(plant.integrator_step(), 1e-3);
+  plant::PlantOptions explicit_stiffness = options;
+  explicit_stiffness.implicit_stiffness = false;
+  EXPECT_NEAR(plant::Plant(model, explicit_stiffness).integrator_step(), 1e-3 / 3.0, 1e-12);
+  explicit_stiffness.implicit_toe = false;
+  EXPECT_DOUBLE_EQ(plant::Plant(model, explicit_stiffness).integrator_step(), 0.25e-3);
+}
+
+// The reference step (explicit springs, 1/3 ms) holds standing within the same
+// bounds as the default one-tick step (HoldsFiveSecondsWithoutDriftOrSlip).
+TEST_P(Standing, ReferenceStepHoldsWithoutDriftOrSlip) {
+  plant::PlantOptions reference = options;
+  reference.implicit_stiffness = false;
+  plant::Plant p(model, reference);
+  p.reset(standing.pose);
+  for (int k = 0; k < 500; ++k) p.step(test::hold_torques(p, standing.pose.q, ff));
+  const double z0 = p.link_pose(0).translation().z();
+  const Eigen::Vector3d foot0[2] = {p.link_pose(model.foot_link[0]).translation(),
+                                    p.link_pose(model.foot_link[1]).translation()};
+  double worst_drift = 0.0, worst_slip = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    p.step(test::hold_torques(p, standing.pose.q, ff));
+    worst_drift = std::max(worst_drift, std::abs(p.link_pose(0).translation().z() - z0));
+    for (int s = 0; s < 2; ++s)
+      worst_slip = std::max(worst_slip, (p.link_pose(model.foot_link[s]).translation() - foot0[s]).head<2>().norm());
+  }
+  EXPECT_LT(worst_drift, 0.01) << "pelvis height drift over 2 s";
+  EXPECT_LT(worst_slip, 0.005) << "foot slip over 2 s";
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf", "atlas_v3_toe.urdf"),

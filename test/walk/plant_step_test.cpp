@@ -1,0 +1,73 @@
+// The plant's default step (one linearly implicit 1 ms step a tick) against
+// the reference step (explicit contact and toe springs at 1/3 ms): the
+// paper's walk completes at both, and hallux-walk-report's numbers of the two
+// runs agree.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "hallux/walk/walk_runner.hpp"
+#include "hallux/walk_report/model_run.hpp"
+#include "walk_test_support.hpp"
+
+namespace hallux {
+namespace {
+
+walk_report::WalkMetrics walk_metrics(const std::string& model, bool implicit_stiffness, const test::fs::path& dir,
+                                      double* plant_step) {
+  walk::WalkOptions o;
+  o.model = model;
+  o.record_ticks = false;
+  o.plant.implicit_stiffness = implicit_stiffness;
+  o.log_path = (dir / (implicit_stiffness ? "default.lcmlog" : "reference.lcmlog")).string();
+  o.observers.push_back([plant_step](const walk::TickView& v) { *plant_step = v.plant.integrator_step(); });
+  const walk::WalkResult r = walk::run_walk(o);
+  EXPECT_STREQ(walk::to_string(r.end), "completed") << model << ": " << r.message;
+  return walk_report::analyse_log(model, o.log_path, walk_report::MetricOptions{}, "--" + model).metrics;
+}
+
+class PlantStep : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PlantStep, OneTickStepMatchesTheReferenceStep) {
+  const std::string model = GetParam();
+  const test::fs::path dir = test::scratch_dir("plant-step-" + model);
+  double step = 0.0, reference_step = 0.0;
+  const walk_report::WalkMetrics m = walk_metrics(model, true, dir, &step);
+  const walk_report::WalkMetrics ref = walk_metrics(model, false, dir, &reference_step);
+  EXPECT_DOUBLE_EQ(step, 1e-3);
+  EXPECT_NEAR(reference_step, 1e-3 / 3.0, 1e-12);
+  auto within = [&](const char* what, double value, double reference, double share) {
+    std::printf("[ measured ] %s %s: %.4f at 1 ms, %.4f at 1/3 ms (%+.1f %%)\n", model.c_str(), what, value, reference,
+                100.0 * (value / reference - 1.0));
+    EXPECT_LE(std::abs(value - reference), share * std::abs(reference)) << model << " " << what;
+  };
+  const walk_report::StanceSummary &s = m.stance, &sr = ref.stance;
+  ASSERT_EQ(s.stances.size(), sr.stances.size()) << "clean stances";
+  // Contact-force peaks and the vertical stance numbers.
+  within("largest raw vertical force [BW]", s.max_raw_bw, sr.max_raw_bw, 0.10);
+  within("toe-off GRF z peak [N]", m.toe_off_fz_max, ref.toe_off_fz_max, 0.10);
+  within("toe-off GRF x peak [N]", m.toe_off_fx_max, ref.toe_off_fx_max, 0.10);
+  within("mean stance F1 [BW]", s.mean_points.f1.value, sr.mean_points.f1.value, 0.10);
+  within("mean stance valley [BW]", s.mean_points.valley.value, sr.mean_points.valley.value, 0.10);
+  within("mean stance F2 [BW]", s.mean_points.f2.value, sr.mean_points.f2.value, 0.10);
+  within("weakest F2 [BW]", s.min_f2_bw, sr.min_f2_bw, 0.10);
+  within("lift-off load [BW]", s.max_liftoff_load_bw, sr.max_liftoff_load_bw, 0.10);
+  within("RMS from people, vertical [BW]", s.rms_vertical_bw, sr.rms_vertical_bw, 0.10);
+  within("RMS from people, fore-aft [BW]", s.rms_fore_aft_bw, sr.rms_fore_aft_bw, 0.10);
+  // The fore-aft peaks are a tenth of the weight: the reference itself moves
+  // 5-9 % of them between 1/3 and 1/4 ms (docs/RESULTS.md), so 15 %.
+  within("mean stance braking peak [BW]", s.mean_points.braking.value, sr.mean_points.braking.value, 0.15);
+  within("mean stance propulsion peak [BW]", s.mean_points.propulsive.value, sr.mean_points.propulsive.value, 0.15);
+  // The gait.
+  within("2nd knee peak, mean [rad]", m.knee_peak_mean, ref.knee_peak_mean, 0.10);
+  within("CoM height range [m]", m.com_z_range, ref.com_z_range, 0.10);
+  within("distance walked [m]", m.distance, ref.distance, 0.02);
+  within("energy per metre [J/m]", m.energy_per_metre, ref.energy_per_metre, 0.10);
+  test::fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, PlantStep, ::testing::Values("toe", "flat"));
+
+}  // namespace
+}  // namespace hallux
