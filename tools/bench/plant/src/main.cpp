@@ -10,9 +10,9 @@
 
 namespace {
 
-void print_in_process(const std::string& model, const hallux::bench::InProcessResult& r) {
-  std::printf("%-5s in-process: %.2fx real time (%.2f sim s in %.3f wall s), substep %.3f ms\n", model.c_str(),
-              r.sim_seconds / r.wall_seconds, r.sim_seconds, r.wall_seconds, r.integrator_step * 1e3);
+void print_in_process(const std::string& model, const char* which, const hallux::bench::InProcessResult& r) {
+  std::printf("%-5s in-process, %s: %.2fx real time (%.2f sim s in %.3f wall s), substep %.3f ms\n", model.c_str(),
+              which, r.sim_seconds / r.wall_seconds, r.sim_seconds, r.wall_seconds, r.integrator_step * 1e3);
   std::printf("%-5s   step        us/tick p50 %7.1f  p99 %7.1f  mean %7.1f  max %7.1f\n", model.c_str(), r.step.p50,
               r.step.p99, r.step.mean, r.step.max);
   std::printf("%-5s   fill_state  us/tick p50 %7.1f  p99 %7.1f  mean %7.1f  max %7.1f\n", model.c_str(),
@@ -28,11 +28,12 @@ int main(int argc, char** argv) {
   CLI::App app{
       "hallux-bench-plant: runs the plant standing under the joint hold (hallux-hold's law and\n"
       "gains) in-process without LCM and prints the real-time factor, microseconds per 1 ms tick\n"
-      "(p50/p99) of Plant::step and of fill_state, and the integrator substep. --node also runs\n"
+      "(p50/p99) of Plant::step and of fill_state, and the integrator substep, beside the same for the\n"
+      "reference step (contact and toe springs explicit at 1/3 ms) and the ratio. --node also runs\n"
       "PlantNode (lockstep) + HoldNode over memq:// and prints that loop's real-time factor."};
   std::string model = "both";
   bench::BenchOptions o;
-  bool node = false, node_only = false, check = false;
+  bool node = false, node_only = false, check = false, reference = true;
   app.add_option("--model", model, "flat, toe, both, or a URDF path")->capture_default_str();
   app.add_option("--seconds", o.seconds, "simulated seconds timed")
       ->capture_default_str()
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(hallux::cli::Positive);
   app.add_flag("--check", check, "also check that changed torques are applied, never stale (exit 2 if not)");
+  app.add_flag("!--no-reference", reference,
+               "do not also run the reference step (springs explicit, 1/3 ms) beside the step asked for");
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");
   app.add_flag("--node-only", node_only, "run only the memq loop");
   HALLUX_CLI_PARSE(app, argc, argv);
@@ -62,7 +65,21 @@ int main(int argc, char** argv) {
         std::printf("%-5s torque-change check: %s\n", m.c_str(), failure.empty() ? "ok" : failure.c_str());
         if (!failure.empty()) return 2;
       }
-      if (!node_only) print_in_process(m, bench::run_in_process(o));
+      if (!node_only) {
+        const bench::InProcessResult r = bench::run_in_process(o);
+        print_in_process(m, "as asked", r);
+        if (reference) {
+          // The reference step in the same run: the machine's speed varies within minutes.
+          bench::BenchOptions ref = o;
+          ref.plant.implicit_stiffness = false;
+          ref.plant.integrator_step = 0.0;
+          const bench::InProcessResult rr = bench::run_in_process(ref);
+          print_in_process(m, "reference (explicit springs)", rr);
+          std::printf("%-5s   as asked / reference: %.2fx the real-time factor, %.2fx the step's mean us/tick\n",
+                      m.c_str(), (r.sim_seconds / r.wall_seconds) / (rr.sim_seconds / rr.wall_seconds),
+                      r.step.mean / rr.step.mean);
+        }
+      }
       if (node || node_only) {
         const bench::NodeResult r = bench::run_node_loop(o);
         std::printf("%-5s memq PlantNode+HoldNode: %.2fx real time (%.2f sim s in %.3f wall s)%s\n", m.c_str(),
