@@ -1,6 +1,7 @@
 // The plant's linearly implicit treatment of its stiff velocity-dependent
 // forces: the toe joints' rate forces and the feet's contact damping
-// (Plant::implicit_damping_correction, called by Plant::substep).
+// and, by default, the contact and toe springs (Plant::implicit_damping_correction,
+// called by Plant::substep).
 
 #include <Eigen/Eigenvalues>
 
@@ -78,15 +79,25 @@ void stribeck(const ContactOptions& c, double s, double* mu, double* slope) {
 //    (SphereGroundContact::add_contact_damping); with D = sum l_k v_k v_k^T,
 //    one column per non-zero eigenvalue: Q = J^T v_k
 //    (v_k a spatial force on the body), P = l_k Q.
-// The step solves (M + h C) du = h f(q0, u0) instead of M du = h f.  With
-// W = M^-1 P and the explicit increment du_ex = h M^-1 f, Woodbury gives
+//  - with PlantOptions::implicit_stiffness (the default), the springs too, so
+//    that one 1 ms step a tick holds (explicitly the contact springs need
+//    h omega < 2: the stiction springs of a foot's yaw or of the toe link
+//    reach omega ~ 1400-1800 rad/s, the toe stop ~ 2000): every contact
+//    link, toe links included, gets C = D + h K / 2 with K its contact
+//    stiffness (SphereGroundContact::add_contact_damping), and each toe
+//    column adds h k / 2 of its spring and engaged stop; the toe links'
+//    contact is then in their own 6x6 columns, not in the toe columns.
+// The step solves (M + h C) du = h f(q0, u0) instead of M du = h f (with
+// the springs, h (f(q0, u0) - h K u0 / 2) on the right: the springs' force at
+// the step's midpoint q0 + h N u1 / 2, linearised).  With W = M^-1 P and the
+// explicit increment du_ex = h M^-1 f, Woodbury gives
 //   du = du_ex - h W (I_r + h Q^T W)^-1 Q^T du_ex,
-// r M^-1 products and an r x r solve (r <= 2 + 6 per foot).  The
-// correction is proportional to du, so it vanishes in steady state (standing
-// loads, spring laws and weight unchanged) and is O(h^2) per step otherwise:
-// the method stays first-order consistent.  Stiffness (the Hertz law, the toe
-// spring, the stiction spring) stays explicit: semi-explicit Euler keeps its
-// energy behaviour there, and the walk needed only the damping implicit.
+// r M^-1 products and an r x r solve (r <= 2 + 6 per contact link).  The
+// correction vanishes in steady state (standing loads, spring laws and
+// weight unchanged) and is O(h^2) per step otherwise: the method stays
+// first-order consistent.  With PlantOptions::implicit_stiffness off the
+// springs stay explicit: semi-explicit Euler keeps its energy behaviour
+// there, and at a third of a tick the walk needed only the damping implicit.
 //
 // W and the factorised r x r matrix are built at a tick's first substep and
 // reused for the tick's later ones (`refresh` false): a frozen approximate

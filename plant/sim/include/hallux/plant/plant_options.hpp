@@ -50,9 +50,9 @@ struct PlantOptions {
   bool implicit_toe = true;
   // Step the feet's contact damping (Hunt-Crossley normal term, stiction
   // damper) linearly implicitly too, as one 6x6 spatial damping per foot
-  // body (stiction contact only).  Off: the explicit contact is stable at
-  // the default step and this costs ~46 us a tick; it keeps the feet from
-  // chattering at 0.5 ms.
+  // body (stiction contact only).  implicit_stiffness includes it; alone,
+  // with the springs explicit, it keeps the feet from chattering at 0.5 ms
+  // (~46 us a tick).
   bool implicit_contact = false;
   // Step the stiffness linearly implicitly too, so that one step a tick
   // holds: the feet's and toe links' contact (Hertz normal law and
