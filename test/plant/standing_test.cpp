@@ -144,6 +144,23 @@ TEST_P(Standing, DefaultStepIsOneTick) {
   EXPECT_DOUBLE_EQ(plant::Plant(model, explicit_stiffness).integrator_step(), 0.25e-3);
 }
 
+// Why the one-tick step needs the implicit contact: stepped explicitly at
+// 1 ms the flat model's standing contact diverges (its springs and dampers
+// pass explicit Euler's limit on the light feet).
+TEST(StandingFlat, ExplicitContactAtOneTickDiverges) {
+  const model::RobotModel model = model::load_urdf(test::model_path("atlas_v3_flat.urdf"));
+  plant::PlantOptions options;
+  options.implicit_stiffness = false;
+  options.integrator_step = 1e-3;
+  plant::Plant plant(model, options);
+  const model::RobotPose pose = model::solve_standing_pose(model, {}).pose;
+  const Eigen::VectorXd ff = model::static_standing_torques(model, pose, options.gravity);
+  plant.reset(pose);
+  EXPECT_ANY_THROW({
+    for (int k = 0; k < 2000; ++k) plant.step(test::hold_torques(plant, pose.q, ff));
+  }) << "the explicit contact held at 1 ms: retest whether the implicit step is needed";
+}
+
 // The reference step (explicit springs, 1/3 ms) holds standing within the same
 // bounds as the default one-tick step (HoldsFiveSecondsWithoutDriftOrSlip).
 TEST_P(Standing, ReferenceStepHoldsWithoutDriftOrSlip) {

@@ -8,6 +8,8 @@ hallux_gtest(walk_full_tests SOURCES full_walk_test.cpp repeatable_walk_test.cpp
 hallux_gtest(walk_stance_tests SOURCES stance_test.cpp LIBS hallux_walk_run hallux_walk_report LABELS walk)
 # The plant's one-tick step against the 1/3 ms reference step, both models (about a minute each).
 hallux_gtest(walk_plant_step_tests SOURCES plant_step_test.cpp LIBS hallux_walk_run hallux_walk_report LABELS walk)
+# The walk with one gain, spring or time changed, both models: 24 walks of about 6 s each.
+hallux_gtest(walk_perturbed_tests SOURCES perturbed_walk_test.cpp LIBS hallux_walk_run LABELS walk)
 add_dependencies(walk_full_tests hallux-plant hallux-planner hallux-controller hallux-logger)
 # Two hosts (network namespaces joined by a veth pair), and loss at one
 # receiver (nftables in the other namespace): about 45 s.
