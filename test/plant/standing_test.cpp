@@ -113,6 +113,7 @@ double largest_standing_joint_rate(const model::RobotModel& model, const plant::
 TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   plant::PlantOptions implicit_contact = options, explicit_contact = options;
   implicit_contact.integrator_step = explicit_contact.integrator_step = 0.5e-3;
+  implicit_contact.implicit_stiffness = explicit_contact.implicit_stiffness = false;  // the damping alone
   implicit_contact.implicit_contact = true;
   explicit_contact.implicit_contact = false;
   const double implicit_rate = largest_standing_joint_rate(model, implicit_contact);
@@ -132,12 +133,55 @@ TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   }
 }
 
-// The default step: a third of the tick, 0.25 ms with the toe stepped explicitly.
+// The default step: a third of the tick; one tick with the springs implicit,
+// 0.25 ms with the toe stepped explicitly.
 TEST_P(Standing, DefaultStepIsAThirdOfTheTick) {
   EXPECT_NEAR(plant.integrator_step(), 1e-3 / 3.0, 1e-12);
+  plant::PlantOptions implicit_stiffness = options;
+  implicit_stiffness.implicit_stiffness = true;
+  EXPECT_DOUBLE_EQ(plant::Plant(model, implicit_stiffness).integrator_step(), 1e-3);
   plant::PlantOptions explicit_toe = options;
   explicit_toe.implicit_toe = false;
   EXPECT_DOUBLE_EQ(plant::Plant(model, explicit_toe).integrator_step(), 0.25e-3);
+}
+
+// Why the one-tick step needs the implicit contact: stepped explicitly at
+// 1 ms the flat model's standing contact diverges (its springs and dampers
+// pass explicit Euler's limit on the light feet).
+TEST(StandingFlat, ExplicitContactAtOneTickDiverges) {
+  const model::RobotModel model = model::load_urdf(test::model_path("atlas_v3_flat.urdf"));
+  plant::PlantOptions options;
+  options.implicit_stiffness = false;
+  options.integrator_step = 1e-3;
+  plant::Plant plant(model, options);
+  const model::RobotPose pose = model::solve_standing_pose(model, {}).pose;
+  const Eigen::VectorXd ff = model::static_standing_torques(model, pose, options.gravity);
+  plant.reset(pose);
+  EXPECT_ANY_THROW({
+    for (int k = 0; k < 2000; ++k) plant.step(test::hold_torques(plant, pose.q, ff));
+  }) << "the explicit contact held at 1 ms: retest whether the implicit step is needed";
+}
+
+// The one-tick step (springs implicit, 1 ms) holds standing within the same
+// bounds as the default step (HoldsFiveSecondsWithoutDriftOrSlip).
+TEST_P(Standing, OneTickImplicitStepHoldsWithoutDriftOrSlip) {
+  plant::PlantOptions reference = options;
+  reference.implicit_stiffness = true;
+  plant::Plant p(model, reference);
+  p.reset(standing.pose);
+  for (int k = 0; k < 500; ++k) p.step(test::hold_torques(p, standing.pose.q, ff));
+  const double z0 = p.link_pose(0).translation().z();
+  const Eigen::Vector3d foot0[2] = {p.link_pose(model.foot_link[0]).translation(),
+                                    p.link_pose(model.foot_link[1]).translation()};
+  double worst_drift = 0.0, worst_slip = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    p.step(test::hold_torques(p, standing.pose.q, ff));
+    worst_drift = std::max(worst_drift, std::abs(p.link_pose(0).translation().z() - z0));
+    for (int s = 0; s < 2; ++s)
+      worst_slip = std::max(worst_slip, (p.link_pose(model.foot_link[s]).translation() - foot0[s]).head<2>().norm());
+  }
+  EXPECT_LT(worst_drift, 0.01) << "pelvis height drift over 2 s";
+  EXPECT_LT(worst_slip, 0.005) << "foot slip over 2 s";
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf", "atlas_v3_toe.urdf"),
