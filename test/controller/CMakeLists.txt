@@ -17,3 +17,6 @@ hallux_gtest(controller_toe_spring_tests SOURCES toe_spring_test.cpp LIBS hallux
 # ControllerNode's plans by tick and run filter, over memq://.
 hallux_gtest(controller_node_tests SOURCES plan_by_tick_test.cpp
              LIBS hallux_controller_node hallux_plant LABELS controller)
+# No heap allocation in the controller's tick over the walk (malloc interposed).
+hallux_gtest(controller_tick_allocation_tests SOURCES tick_allocation_test.cpp ../support/alloc_counter.cpp
+             LIBS hallux_walk_run LABELS controller)

@@ -1,6 +1,6 @@
 #include "hallux/qp/qp_solver.hpp"
-#include "alloc_counter.hpp"
 #include "hallux/qp/synthetic.hpp"
+#include "hallux/test/alloc_counter.hpp"
 
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>

@@ -1,7 +1,5 @@
 #include "hallux/controller/contacts.hpp"
 
-#include <map>
-
 namespace hallux::controller {
 namespace {
 Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
@@ -40,23 +38,16 @@ ContactSet::ContactSet(const model::RobotModel& model, double mu) : mu_(mu), bas
 }
 
 void ContactSet::update(const RobotDynamics& dyn) {
-  // One frame Jacobian per contact link, shifted to each point:
-  // v_p = v_o + w x r, a_p bias = a_o + alpha x r + w x (w x r).
-  std::map<int, std::pair<Matrix6X, Vector6>> per_link;
+  // One frame Jacobian per contact link (the dynamics keeps it), shifted to
+  // each point: v_p = v_o + w x r, a_p bias = a_o + alpha x r + w x (w x r).
   for (ContactPointState& p : points_) {
-    auto it = per_link.find(p.link);
-    if (it == per_link.end()) {
-      Matrix6X J;
-      dyn.frame_jacobian(p.link, Eigen::Vector3d::Zero(), J);
-      it = per_link.emplace(p.link, std::make_pair(J, dyn.frame_bias(p.link, Eigen::Vector3d::Zero()))).first;
-    }
+    const Matrix6X& J = dyn.origin_jacobian(p.link);
+    const Vector6 b = dyn.frame_bias(p.link, Eigen::Vector3d::Zero());
     const Eigen::Isometry3d X = dyn.link_pose(p.link);
     const Eigen::Vector3d r = X.linear() * p.local;
     p.position = contact_point_position(X, p.local);
-    const Matrix6X& J = it->second.first;
-    p.J = J.bottomRows<3>() - skew(r) * J.topRows<3>();
+    p.J.noalias() = J.bottomRows<3>() - skew(r) * J.topRows<3>();
     const Eigen::Vector3d w = dyn.link_twist(p.link).head<3>();
-    const Vector6& b = it->second.second;
     p.bias = b.tail<3>() + b.head<3>().cross(r) + w.cross(w.cross(r));
   }
 }
@@ -68,9 +59,14 @@ void ContactSet::generalized_force_map(int nv, Eigen::MatrixXd& JtQ) const {
 }
 
 std::vector<Eigen::Vector3d> ContactSet::forces(const Eigen::VectorXd& rho) const {
-  std::vector<Eigen::Vector3d> f(points_.size());
-  for (int i = 0; i < size(); ++i) f[i] = points_[i].Q * rho.segment<kBasisPerContact>(kBasisPerContact * i);
+  std::vector<Eigen::Vector3d> f;
+  forces(rho, f);
   return f;
+}
+
+void ContactSet::forces(const Eigen::VectorXd& rho, std::vector<Eigen::Vector3d>& f) const {
+  f.resize(points_.size());
+  for (int i = 0; i < size(); ++i) f[i] = points_[i].Q * rho.segment<kBasisPerContact>(kBasisPerContact * i);
 }
 
 }  // namespace hallux::controller

@@ -200,15 +200,19 @@ void RobotDynamics::bias_forces(Eigen::VectorXd& h) const {
 }
 
 void RobotDynamics::frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const {
-  if (point.isZero(0.0)) {  // the link origin: built once per state
-    if (!(link_valid_[link] & 1)) {
-      build_frame_jacobian(link, point, link_jacobian_[link]);
-      link_valid_[link] |= 1;
-    }
-    J = link_jacobian_[link];
+  if (point.isZero(0.0)) {
+    J = origin_jacobian(link);
     return;
   }
   build_frame_jacobian(link, point, J);
+}
+
+const Matrix6X& RobotDynamics::origin_jacobian(int link) const {
+  if (!(link_valid_[link] & 1)) {  // built once per state
+    build_frame_jacobian(link, Eigen::Vector3d::Zero(), link_jacobian_[link]);
+    link_valid_[link] |= 1;
+  }
+  return link_jacobian_[link];
 }
 
 void RobotDynamics::build_frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const {
@@ -270,7 +274,8 @@ void RobotDynamics::centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) con
   const Eigen::Matrix3d S = skew(r);
   A.resize(6, nv_);
   for (int i = 0; i < 6; ++i) A.row(i) = mass_matrix_row(i);
-  A.topRows<3>() -= S * A.bottomRows<3>();
+  shift_.noalias() = S * A.bottomRows<3>();  // the product's own temporary, kept
+  A.topRows<3>() -= shift_;
   if (!have_bias_) bias_forces(column_h_);
   const Eigen::Vector3d weight(0.0, 0.0, -mass() * gravity());
   const Eigen::Vector3d c_ang = bias_.head<3>() + r.cross(weight);

@@ -12,27 +12,38 @@ double micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
-TaskRows joint_acceleration_rows(const RobotDynamics& dyn, const MotionTask& t) {
-  TaskRows r;
-  r.name = t.name;
-  r.col = 0;
-  r.J = Eigen::MatrixXd::Zero(1, dyn.nv());
-  r.J(0, dyn.joint_v(t.joint)) = 1.0;
-  r.b = Eigen::VectorXd::Constant(1, t.joint_acceleration);
-  r.w = Eigen::VectorXd::Constant(1, t.weight);
-  return r;
-}
-
-TaskRows motion_rows(const RobotDynamics& dyn, const MotionTask& t) {
+// Rows of one motion task: 3 for an orientation, 6 for a pose, 5 for a
+// pivot, 1 for a joint.
+int motion_rows(const MotionTask& t) {
   switch (t.kind) {
-    case MotionTask::Kind::Orientation:
-      return orientation_task(t.name, dyn, t.link, t.target.linear(), t.kp, t.kd, t.weight);
-    case MotionTask::Kind::Pose:
-      return link_pose_task(t.name, dyn, t.link, t.target, t.velocity, t.acceleration, t.kp, t.kd, t.weight);
-    case MotionTask::Kind::Pivot: return pivot_task(t.name, dyn, t.link, t.point, t.hold, t.kp, t.kd, t.weight);
-    case MotionTask::Kind::JointAcceleration: return joint_acceleration_rows(dyn, t);
+    case MotionTask::Kind::Orientation: return 3;
+    case MotionTask::Kind::Pose: return 6;
+    case MotionTask::Kind::Pivot: return 5;
+    case MotionTask::Kind::JointAcceleration: return 1;
   }
   throw std::logic_error("motion task '" + t.name + "': unknown kind");
+}
+
+void joint_acceleration_rows(const RobotDynamics& dyn, const MotionTask& t, TaskRows& r) {
+  r.name = t.name;
+  r.col = 0;
+  r.identity = false;
+  r.J.setZero(1, dyn.nv());
+  r.J(0, dyn.joint_v(t.joint)) = 1.0;
+  r.b.setConstant(1, t.joint_acceleration);
+  r.w.setConstant(1, t.weight);
+}
+
+void fill_motion_rows(const RobotDynamics& dyn, const MotionTask& t, TaskScratch& scratch, TaskRows& r) {
+  switch (t.kind) {
+    case MotionTask::Kind::Orientation:
+      return orientation_task(t.name, dyn, t.link, t.target.linear(), t.kp, t.kd, t.weight, r);
+    case MotionTask::Kind::Pose:
+      return link_pose_task(t.name, dyn, t.link, t.target, t.velocity, t.acceleration, t.kp, t.kd, t.weight, r);
+    case MotionTask::Kind::Pivot:
+      return pivot_task(t.name, dyn, t.link, t.point, t.hold, t.kp, t.kd, t.weight, scratch, r);
+    case MotionTask::Kind::JointAcceleration: return joint_acceleration_rows(dyn, t, r);
+  }
 }
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
@@ -43,23 +54,22 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
 
 // Rows on the rho block: the group's net force, then its moment about the
 // goal's CoP (x and y).
-TaskRows wrench_goal_rows(const ContactSet& contacts, int nv, const ContactWrenchGoal& g) {
-  TaskRows r;
+void wrench_goal_rows(const ContactSet& contacts, int nv, const ContactWrenchGoal& g, TaskRows& r) {
   r.name = g.name;
   r.col = nv;
-  r.J = Eigen::MatrixXd::Zero(5, contacts.num_rho());
+  r.identity = false;
+  r.J.setZero(5, contacts.num_rho());
   for (int i : g.points) {
     const ContactPointState& p = contacts.points().at(static_cast<size_t>(i));
     const Eigen::Matrix<double, 3, kBasisPerContact> moment = skew(p.position - g.cop) * p.Q;
     r.J.block<3, kBasisPerContact>(0, kBasisPerContact * i) = p.Q;
     r.J.block<2, kBasisPerContact>(3, kBasisPerContact * i) = moment.topRows<2>();
   }
-  r.b = Eigen::VectorXd::Zero(5);
+  r.b.setZero(5);
   r.b.head<3>() = g.force;
-  r.w = Eigen::VectorXd::Zero(5);
+  r.w.setZero(5);
   r.w.head<3>() = g.force_weight;
   r.w.tail<2>().setConstant(g.cop_weight);
-  return r;
 }
 
 const PassiveJointCommand* find_passive(const WholeBodyCommand& command, int joint) {
@@ -75,6 +85,25 @@ WholeBodyCore::WholeBodyCore(const model::RobotModel& model, const CoreParameter
   for (int j = 0; j < model_.num_joints(); ++j)
     if (model_.joints[j].is_toe) passive_joints_.push_back(j);
   solver_.options().max_iterations = parameters_.qp_max_iterations;
+  // The workspace, sized once: task slots of every shape the core builds,
+  // kMaxMotionTasks of each motion kind (a guess at what a behaviour asks
+  // for; more only cost an allocation the first time).
+  constexpr int kMaxMotionTasks = 8, kMaxWrenchGoals = 4;
+  const int nv = model_.num_joints() + 6, nrho = contacts_.num_rho();
+  formulation_.reset(nv + nrho);
+  for (int rows : {1, 3, 5, 6}) formulation_.reserve_tasks(rows, nv, false, kMaxMotionTasks);
+  formulation_.reserve_tasks(6, nv, false, 1);   // momentum
+  formulation_.reserve_tasks(nv, nv, false, 1);  // posture
+  formulation_.reserve_tasks(5, nrho, false, kMaxWrenchGoals);
+  formulation_.reserve_tasks(0, nv, true, 1);
+  formulation_.reserve_tasks(0, nrho, true, 1);
+  null_space_.reserve(6 * kMaxMotionTasks, nv);
+  lower_.resize(nv + nrho);
+  upper_.resize(nv + nrho);
+  point_forces_.reserve(static_cast<size_t>(contacts_.size()));
+  scratch_.J.setZero(6, nv);
+  scratch_.row.setZero(nv);
+  scratch_.a.setZero(nv);
 }
 
 bool WholeBodyCore::solve(const RobotDynamics& dyn, const WholeBodyCommand& command, WholeBodyOutput& out,
@@ -127,43 +156,42 @@ bool WholeBodyCore::solve(const RobotDynamics& dyn, const WholeBodyCommand& comm
 void WholeBodyCore::add_tasks(const RobotDynamics& dyn, const WholeBodyCommand& command) {
   const int nv = dyn.nv(), nrho = contacts_.num_rho();
   const Centroidal& c = dyn.centroidal();
-  formulation_.add_task(momentum_rate_task(c.A, c.Adot_v, command.momentum_rate, command.momentum_weight));
+  momentum_rate_task(c.A, c.Adot_v, command.momentum_rate, command.momentum_weight, formulation_.add_task(6, nv));
 
-  std::vector<TaskRows> motion;
-  motion.reserve(command.motion.size());
   int rows = 0;
   for (const MotionTask& t : command.motion) {
-    motion.push_back(motion_rows(dyn, t));
-    rows += static_cast<int>(motion.back().J.rows());
+    const int m = motion_rows(t);
+    fill_motion_rows(dyn, t, scratch_, formulation_.add_task(m, nv));
+    rows += m;
   }
-  J_motion_.resize(rows, nv);
+  // The motion tasks are the formulation's tasks 1 .. motion.size().
+  Eigen::Map<Eigen::MatrixXd, Eigen::Aligned16> J_motion = null_space_.J(rows);
   int r = 0;
-  for (const TaskRows& t : motion) {
-    J_motion_.middleRows(r, t.J.rows()) = t.J;
+  for (size_t k = 0; k < command.motion.size(); ++k) {
+    const TaskRows& t = *formulation_.tasks()[1 + k];
+    J_motion.middleRows(r, t.J.rows()) = t.J;
     r += static_cast<int>(t.J.rows());
   }
-  null_space_projector(J_motion_, parameters_.null_space_damping, N_);
-  for (TaskRows& t : motion) formulation_.add_task(std::move(t));
-  formulation_.add_task(privileged_posture_task(dyn, command.posture, N_));
-  for (const ContactWrenchGoal& g : command.wrench_goals) formulation_.add_task(wrench_goal_rows(contacts_, nv, g));
+  null_space_.projector(rows, parameters_.null_space_damping, N_);
+  privileged_posture_task(dyn, command.posture, N_, scratch_, formulation_.add_task(nv, nv));
+  for (const ContactWrenchGoal& g : command.wrench_goals)
+    wrench_goal_rows(contacts_, nv, g, formulation_.add_task(5, nrho));
 
-  TaskRows vdot = regularisation_task("vdot", 0, nv, 0.0);
+  TaskRows& vdot = formulation_.add_task(0, nv, true);
+  regularisation_task("vdot", 0, nv, 0.0, vdot);
   vdot.w = command.vdot_weight;
-  formulation_.add_task(std::move(vdot));
-  TaskRows rho = regularisation_task("rho", nv, nrho, 0.0);
+  TaskRows& rho = formulation_.add_task(0, nrho, true);
+  regularisation_task("rho", nv, nrho, 0.0, rho);
   for (int i = 0; i < contacts_.size(); ++i)
     rho.w.segment<kBasisPerContact>(kBasisPerContact * i).setConstant(command.contacts[i].rho_weight);
-  formulation_.add_task(std::move(rho));
 }
 
 // Floating-base and passive-joint rows of M vdot + h = J'Q rho + tau_passive.
 void WholeBodyCore::add_dynamics_rows(const RobotDynamics& dyn, const WholeBodyCommand& command) {
   const int nv = dyn.nv(), nrho = contacts_.num_rho();
-  EqualityRows rows;
-  rows.name = "dynamics";
   const int me = static_cast<int>(eq_rows_.size());
-  rows.A.resize(me, nv + nrho);
-  rows.b.resize(me);
+  EqualityRows& rows = formulation_.add_equality(me);
+  rows.name = "dynamics";
   for (int k = 0; k < me; ++k) {
     const int row = eq_rows_[k];
     rows.A.row(k).head(nv) = M_rows_.row(k);
@@ -181,12 +209,13 @@ void WholeBodyCore::add_dynamics_rows(const RobotDynamics& dyn, const WholeBodyC
       rows.b[k] = 0.0;
     }
   }
-  formulation_.add_equality(rows);
 }
 
 void WholeBodyCore::set_bounds(const WholeBodyCommand& command) {
   const int nv = static_cast<int>(formulation_.size()) - contacts_.num_rho();
-  Eigen::VectorXd lower(formulation_.size()), upper(formulation_.size());
+  Eigen::VectorXd &lower = lower_, &upper = upper_;
+  lower.resize(formulation_.size());
+  upper.resize(formulation_.size());
   lower.head(nv).setConstant(-std::numeric_limits<double>::infinity());
   upper.setConstant(std::numeric_limits<double>::infinity());
   for (int i = 0; i < contacts_.size(); ++i) {
@@ -198,15 +227,16 @@ void WholeBodyCore::set_bounds(const WholeBodyCommand& command) {
 }
 
 void WholeBodyCore::inverse_dynamics(const RobotDynamics& dyn, const WholeBodyCommand& command, WholeBodyOutput& out,
-                                     WholeBodyDiagnostics& diag) const {
+                                     WholeBodyDiagnostics& diag) {
   const int nv = dyn.nv(), nrho = contacts_.num_rho();
   out.vdot = result_.x.head(nv);
   out.rho = result_.x.tail(nrho);
   diag.equality_residual = formulation_.equality_residual(result_.x);
-  for (const TaskRows& t : formulation_.tasks())
-    diag.task_costs.emplace_back(t.name, formulation_.task_cost(t, result_.x));
-  out.contact_forces = contacts_.forces(out.rho);
-  std::vector<PointForce> forces;
+  for (const TaskRows* t : formulation_.tasks())
+    diag.task_costs.emplace_back(t->name, formulation_.task_cost(*t, result_.x));
+  contacts_.forces(out.rho, out.contact_forces);
+  std::vector<PointForce>& forces = point_forces_;
+  forces.clear();
   out.foot_force[0].setZero();
   out.foot_force[1].setZero();
   for (int i = 0; i < contacts_.size(); ++i) {
@@ -214,7 +244,7 @@ void WholeBodyCore::inverse_dynamics(const RobotDynamics& dyn, const WholeBodyCo
     forces.push_back({p.link, p.position, out.contact_forces[i]});
     out.foot_force[p.foot] += out.contact_forces[i];
   }
-  Eigen::VectorXd tau_v;
+  Eigen::VectorXd& tau_v = tau_v_;
   dyn.inverse_dynamics(out.vdot, forces, tau_v);
   diag.id_base_residual = tau_v.head<6>().cwiseAbs().maxCoeff();
   out.tau.resize(model_.num_joints());

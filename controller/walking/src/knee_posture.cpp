@@ -17,8 +17,9 @@ void WalkingLayer::set_posture(const RobotStateInput& state, const RobotDynamics
   const double dt =
       last_tick_ >= 0 ? std::max(0.0, static_cast<double>(state.tick - last_tick_) * state.tick_period) : 0.0;
   last_tick_ = state.tick;
-  p.extra.resize(0);
+  // No extra while standing: its buffer waits in extra_store_ (swapped, never freed).
   if (!status_.walking) {
+    if (p.extra.size() != 0) p.extra.swap(extra_store_);
     for (int s = 0; s < 2; ++s) {
       if (knee_joint_[s] < 0) continue;
       knee_target_[s] = state.q[knee_joint_[s]];  // a walk starts from where the knee is
@@ -27,7 +28,8 @@ void WalkingLayer::set_posture(const RobotStateInput& state, const RobotDynamics
     return;
   }
   const KneeParameters& kp = p_.knee;
-  p.extra = Eigen::VectorXd::Zero(dyn.nv());
+  if (p.extra.size() == 0) p.extra.swap(extra_store_);
+  p.extra.setZero(dyn.nv());
   for (int s = 0; s < 2; ++s) {
     const int k = knee_joint_[s];
     if (k < 0) continue;

@@ -16,16 +16,17 @@ Eigen::Vector2d closest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector
 }
 }  // namespace
 
-void SupportPolygon::set(const std::vector<Eigen::Vector2d>& points) {
-  std::vector<Eigen::Vector2d> p = points;
+void SupportPolygon::convex_hull(const Points& points, Points& sorted, Points& work, Points& hull) {
+  Points& p = sorted;
+  p.assign(points.begin(), points.end());
   std::sort(p.begin(), p.end(),
             [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  hull_.clear();
   if (p.size() < 3) {
-    hull_ = p;
+    hull.assign(p.begin(), p.end());
     return;
   }
-  std::vector<Eigen::Vector2d> h(2 * p.size());
+  Points& h = work;
+  h.resize(2 * p.size());
   size_t k = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
@@ -35,9 +36,15 @@ void SupportPolygon::set(const std::vector<Eigen::Vector2d>& points) {
     while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
     h[k++] = p[i - 1];
   }
-  h.resize(k - 1);
-  hull_ = h;
+  hull.assign(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(k - 1));
 }
+
+void SupportPolygon::reserve(size_t points) {
+  for (Points* p : {&hull_, &sorted_, &shrunk_, &inner_}) p->reserve(points);
+  work_.reserve(2 * points);
+}
+
+void SupportPolygon::set(const Points& points) { convex_hull(points, sorted_, work_, hull_); }
 
 Eigen::Vector2d SupportPolygon::centroid() const {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
@@ -45,13 +52,15 @@ Eigen::Vector2d SupportPolygon::centroid() const {
   return hull_.empty() ? c : c / static_cast<double>(hull_.size());
 }
 
-double SupportPolygon::inside_distance(const Eigen::Vector2d& p) const {
-  if (hull_.size() < 3) return hull_.empty() ? -std::numeric_limits<double>::infinity() : -(p - hull_[0]).norm();
+double SupportPolygon::inside_distance(const Eigen::Vector2d& p) const { return inside_distance(hull_, p); }
+
+double SupportPolygon::inside_distance(const Points& hull, const Eigen::Vector2d& p) {
+  if (hull.size() < 3) return hull.empty() ? -std::numeric_limits<double>::infinity() : -(p - hull[0]).norm();
   double dmin = std::numeric_limits<double>::infinity();
   bool inside = true;
-  for (size_t i = 0; i < hull_.size(); ++i) {
-    const Eigen::Vector2d& a = hull_[i];
-    const Eigen::Vector2d& b = hull_[(i + 1) % hull_.size()];
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
     if (cross(a, b, p) < 0) inside = false;
     dmin = std::min(dmin, (closest_on_segment(a, b, p) - p).norm());
   }
@@ -62,18 +71,18 @@ Eigen::Vector2d SupportPolygon::clamp(const Eigen::Vector2d& p, double margin) c
   if (hull_.empty()) return p;
   if (inside_distance(p) >= margin) return p;
   const Eigen::Vector2d c = centroid();
-  std::vector<Eigen::Vector2d> shrunk;
+  shrunk_.clear();
   for (const auto& v : hull_) {
     const Eigen::Vector2d d = c - v;
     const double n = d.norm();
-    shrunk.push_back(n > margin ? Eigen::Vector2d(v + margin * d / n) : c);
+    shrunk_.push_back(n > margin ? Eigen::Vector2d(v + margin * d / n) : c);
   }
-  const SupportPolygon inner(shrunk);
-  if (inner.vertices().size() < 3) return c;
-  if (inner.inside_distance(p) >= 0) return p;
+  const Points& h = inner_;
+  convex_hull(shrunk_, sorted_, work_, inner_);
+  if (h.size() < 3) return c;
+  if (inside_distance(h, p) >= 0) return p;
   Eigen::Vector2d best = c;
   double dbest = std::numeric_limits<double>::infinity();
-  const auto& h = inner.vertices();
   for (size_t i = 0; i < h.size(); ++i) {
     const Eigen::Vector2d q = closest_on_segment(h[i], h[(i + 1) % h.size()], p);
     if ((q - p).norm() < dbest) {

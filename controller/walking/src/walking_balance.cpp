@@ -25,7 +25,8 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
   st.com_velocity = dyn.com_velocity();
   st.have_measured_cmp = measured_cmp(state, st.com, 50.0, st.measured_cmp);
   const Vector6 momentum = dyn.centroidal().A * dyn.v();
-  std::vector<Eigen::Vector2d> support_points;
+  std::vector<Eigen::Vector2d>& support_points = support_points_;
+  support_points.clear();
   Eigen::Vector2d support_centre = Eigen::Vector2d::Zero();
   int n_centre = 0;
   // A foot being unloaded counts for the CMP ever closer to the other foot,
@@ -55,7 +56,8 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
     support_centre += position.head<2>();
   }
   if (n_centre > 0) support_centre /= static_cast<double>(n_centre);
-  const SupportPolygon support(support_points);
+  SupportPolygon& support = support_;
+  support.set(support_points);
 
   const BalanceSet& set = st.walking ? p_.balance.walking : p_.balance.standing;
   IcpReference ref;

@@ -55,6 +55,13 @@ WalkingLayer::WalkingLayer(const model::RobotModel& model, const ControllerParam
   chest_des_ = poses[chest_link_].linear();
   nominal_com_height_ = model::centre_of_mass(model_, poses).z();
   static const char* prefix[2] = {"l_leg_", "r_leg_"};
+  // The per-tick scratch, sized once: every sole point, a wrench goal per foot.
+  const size_t points = model_.contacts.size();
+  support_points_.reserve(points);
+  support_.reserve(points);
+  spare_goals_.resize(2);
+  for (ContactWrenchGoal& g : spare_goals_) g.points.reserve(points);
+  extra_store_.resize(model_.num_joints() + 6);
   for (int side = 0; side < 2; ++side) {
     knee_joint_[side] = model_.find_joint(std::string(prefix[side]) + "kny");
     hip_pitch_joint_[side] = model_.find_joint(std::string(prefix[side]) + "hpy");
@@ -74,6 +81,7 @@ WalkingLayer::WalkingLayer(const model::RobotModel& model, const ControllerParam
 }
 
 void WalkingLayer::update(const RobotStateInput& state, const RobotDynamics& dyn, WholeBodyCommand& out) {
+  out.wrench_goals.reserve(spare_goals_.size() + out.wrench_goals.size());
   if (!have_holds_) latch_holds(state, dyn);
   update_modes(state, dyn);
   update_toe_tips(state, dyn);

@@ -103,9 +103,12 @@ int WalkingLayer::trailing_foot() const {
 }
 
 void WalkingLayer::distribute_load(double t, const RobotDynamics& dyn, WholeBodyCommand& out) {
-  out.wrench_goals.clear();
+  size_t goals = 0;
   status_.load_share[0] = status_.load_share[1] = 0.0;
-  if (!p_.load.enabled) return;
+  if (!p_.load.enabled) {
+    keep_goals(out, goals);
+    return;
+  }
   const bool contact[2] = {in_contact(feet_[0].mode()), in_contact(feet_[1].mode())};
   Eigen::Vector3d cop[2];
   const Eigen::Vector2d cmp = status_.icp.cmp;
@@ -137,8 +140,9 @@ void WalkingLayer::distribute_load(double t, const RobotDynamics& dyn, WholeBody
   static const char* names[2] = {"left_wrench", "right_wrench"};
   for (int side = 0; side < 2; ++side) {
     if (!contact[side]) continue;
-    ContactWrenchGoal g;
+    ContactWrenchGoal& g = next_goal(out, goals);
     g.name = names[side];
+    g.points.clear();
     for (size_t i = 0; i < model_.contacts.size(); ++i)
       if (model_.contacts[i].foot == side && out.contacts[i].active) g.points.push_back(static_cast<int>(i));
     if (g.points.empty()) continue;
@@ -150,7 +154,29 @@ void WalkingLayer::distribute_load(double t, const RobotDynamics& dyn, WholeBody
     g.force_weight = Eigen::Vector3d::Constant(p_.load.force_weight);
     g.cop = cop[side];
     g.cop_weight = p_.load.cop_weight;
-    out.wrench_goals.push_back(g);
+    ++goals;
+  }
+  keep_goals(out, goals);
+}
+
+// Goals are refilled in place, and those not needed this tick wait in
+// spare_goals_: their point lists keep their storage.
+ContactWrenchGoal& WalkingLayer::next_goal(WholeBodyCommand& out, size_t index) {
+  if (out.wrench_goals.size() == index) {
+    if (spare_goals_.empty()) {
+      out.wrench_goals.emplace_back();
+    } else {
+      out.wrench_goals.push_back(std::move(spare_goals_.back()));
+      spare_goals_.pop_back();
+    }
+  }
+  return out.wrench_goals[index];
+}
+
+void WalkingLayer::keep_goals(WholeBodyCommand& out, size_t count) {
+  while (out.wrench_goals.size() > count) {
+    spare_goals_.push_back(std::move(out.wrench_goals.back()));
+    out.wrench_goals.pop_back();
   }
 }
 

@@ -52,6 +52,7 @@ class ContactSet {
   void generalized_force_map(int nv, Eigen::MatrixXd& JtQ) const;
   // World force on each point from the multipliers.
   std::vector<Eigen::Vector3d> forces(const Eigen::VectorXd& rho) const;
+  void forces(const Eigen::VectorXd& rho, std::vector<Eigen::Vector3d>& f) const;  // into f, its storage kept
 
  private:
   std::vector<ContactPointState> points_;

@@ -117,6 +117,8 @@ class RobotDynamics {
   // built from the joint axes (no Simbody call); rows angular, linear.  At
   // the link origin it and frame_bias are kept until the next set_state.
   void frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const;
+  // The same at the link origin, as kept until the next set_state.
+  const Matrix6X& origin_jacobian(int link) const;
   // Jdot v of that frame (Simbody calcBiasForFrameJacobian).
   Vector6 frame_bias(int link, const Eigen::Vector3d& point) const;
   // Simbody's own frame Jacobian, for tests.
@@ -159,6 +161,7 @@ class RobotDynamics {
   mutable std::vector<Vector6> link_bias_;       // origin Jdot v per link
   mutable std::vector<char> link_valid_;         // bit 0: Jacobian, bit 1: bias
   mutable Eigen::VectorXd bias_, column_h_;
+  mutable Matrix3X shift_;  // centroidal_momentum_matrix's scratch
   mutable bool have_bias_ = false;
   mutable Centroidal centroidal_;
   mutable bool have_centroidal_ = false;

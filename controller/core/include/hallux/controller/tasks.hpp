@@ -24,34 +24,39 @@ struct TaskRows {
   int width() const { return identity ? static_cast<int>(b.size()) : static_cast<int>(J.cols()); }
 };
 
+// Scratch of the task builders below: sized on first use, reused after, so
+// building a task allocates nothing once its shape has been seen.
+struct TaskScratch {
+  Matrix6X J;              // a frame Jacobian away from the link origin
+  Eigen::RowVectorXd row;  // one product row
+  Eigen::VectorXd a;       // the privileged acceleration
+};
+
+// Each builder writes `t` in place (its buffers kept when the shape is unchanged).
+
 // Angular acceleration of `link` that drives its orientation to R_des:
 // alpha = kp log(R_des R') - kd omega;  rows J_w vdot = alpha - Jdot_w v.
-TaskRows orientation_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Matrix3d& R_des,
-                          double kp, double kd, double weight);
+void orientation_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Matrix3d& R_des,
+                      double kp, double kd, double weight, TaskRows& t);
 
 // Spatial acceleration of `link` (origin) following X_des with feed-forward:
 // alpha = kp log(R_des R') - kd omega,  a = a_ff + kp (p_des - p) + kd (v_des - v).
 // A swing foot on its trajectory.
-TaskRows link_pose_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Isometry3d& X_des,
-                        const Eigen::Vector3d& v_des, const Eigen::Vector3d& a_ff, double kp, double kd, double weight);
+void link_pose_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Isometry3d& X_des,
+                    const Eigen::Vector3d& v_des, const Eigen::Vector3d& a_ff, double kp, double kd, double weight,
+                    TaskRows& t);
 
 // A point on `link` (link frame) held at `hold` (world) with zero linear
 // acceleration, and the link's angular acceleration held to zero about the
 // link's own x and z axes (roll and yaw) with its pitch about y left free:
 // the paper's toe-off constraint (a point on the toe axis), and the flat
 // foot's rotation about the front edge of its sole.
-TaskRows pivot_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Vector3d& point,
-                    const Eigen::Vector3d& hold, double kp, double kd, double weight);
-
-// Spatial acceleration of `link` (origin) = kp (X_hold - X) - kd * twist: a
-// foot in contact held where it landed (X_hold).  In contact the foot cannot
-// accelerate, so the position term turns into internal forces that push a
-// creeping foot back.
-TaskRows still_link_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Isometry3d& hold,
-                         double kp, double kd, double weight);
+void pivot_task(const std::string& name, const RobotDynamics& dyn, int link, const Eigen::Vector3d& point,
+                const Eigen::Vector3d& hold, double kp, double kd, double weight, TaskScratch& scratch, TaskRows& t);
 
 // Centroidal momentum rate A vdot + Adot v = hdot_des (angular; linear).
-TaskRows momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des, const Vector6& weights);
+void momentum_rate_task(const Matrix6X& A, const Vector6& Adot_v, const Vector6& hdot_des, const Vector6& weights,
+                        TaskRows& t);
 
 // Joint-space privileged acceleration qdd_p = kp (q_nom - q) - kd qd per
 // joint (model order), on the joints only (the base part is zero; passive toe
@@ -64,15 +69,28 @@ struct PrivilegedPosture {
   Eigen::VectorXd extra;      // nv, may be empty
   Eigen::VectorXd weight;     // nv
 };
-TaskRows privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPosture& target, const Eigen::MatrixXd& N);
+void privileged_posture_task(const RobotDynamics& dyn, const PrivilegedPosture& target, const Eigen::MatrixXd& N,
+                             TaskScratch& scratch, TaskRows& t);
 // The acceleration itself (nv), before projection, at the dynamics' state.
-Eigen::VectorXd privileged_acceleration(const RobotDynamics& dyn, const PrivilegedPosture& target);
+void privileged_acceleration(const RobotDynamics& dyn, const PrivilegedPosture& target, Eigen::VectorXd& a);
 
 // w ||x_block||^2 over `size` variables starting at `col`.
-TaskRows regularisation_task(const std::string& name, int col, int size, double weight);
+void regularisation_task(const std::string& name, int col, int size, double weight, TaskRows& t);
 
-// N = I - J^+ J with a damped pseudo-inverse J^+ = J'(JJ' + lambda^2 I)^-1.
-void null_space_projector(const Eigen::MatrixXd& J, double lambda, Eigen::MatrixXd& N);
+// Scratch of null_space_projector, sized once for up to `max_rows` task rows.
+class NullSpaceWorkspace {
+ public:
+  void reserve(int max_rows, int cols);
+  // N = I - J^+ J with a damped pseudo-inverse J^+ = J'(JJ' + lambda^2 I)^-1,
+  // J the first `rows` rows of the stacked task Jacobian (rows() x cols).
+  void projector(int rows, double lambda, Eigen::MatrixXd& N);
+  // The stacked task Jacobian's storage: `rows` x cols, packed like a MatrixXd.
+  Eigen::Map<Eigen::MatrixXd, Eigen::Aligned16> J(int rows);
+
+ private:
+  int max_rows_ = 0, cols_ = 0;
+  Eigen::VectorXd J_, G_, B_;  // storage of the packed matrices
+};
 
 // Rotation vector of R (axis * angle), the SO(3) log.
 Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R);

@@ -49,7 +49,7 @@ class WholeBodyCore {
   void add_dynamics_rows(const RobotDynamics& dyn, const WholeBodyCommand& command);
   void set_bounds(const WholeBodyCommand& command);
   void inverse_dynamics(const RobotDynamics& dyn, const WholeBodyCommand& command, WholeBodyOutput& out,
-                        WholeBodyDiagnostics& diagnostics) const;
+                        WholeBodyDiagnostics& diagnostics);
 
   const model::RobotModel& model_;
   CoreParameters parameters_;
@@ -60,9 +60,12 @@ class WholeBodyCore {
   qp::QpResult result_;
   std::vector<int> passive_joints_;
   std::vector<int> eq_rows_;  // rows of v in the dynamics equality: the base's six, then the passive joints'
-  // per-tick scratch
-  Eigen::MatrixXd M_rows_, JtQ_, J_motion_, N_;
-  Eigen::VectorXd h_;
+  // per-tick scratch, sized once
+  Eigen::MatrixXd M_rows_, JtQ_, N_;
+  Eigen::VectorXd h_, lower_, upper_, tau_v_;
+  TaskScratch scratch_;
+  NullSpaceWorkspace null_space_;
+  std::vector<PointForce> point_forces_;
 };
 
 }  // namespace hallux::controller

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "hallux/controller/controller_parameters.hpp"
 #include "hallux/controller/icp_feedback.hpp"
@@ -73,6 +74,8 @@ class WalkingLayer {
   int trailing_foot() const;
   Eigen::Vector3d cop_reference(int side, bool exit, const RobotDynamics& dyn) const;
   void distribute_load(double t, const RobotDynamics& dyn, WholeBodyCommand& out);
+  ContactWrenchGoal& next_goal(WholeBodyCommand& out, size_t index);
+  void keep_goals(WholeBodyCommand& out, size_t count);
   void update_toe_tips(const RobotStateInput& state, const RobotDynamics& dyn);
   double foot_force_bound(int side) const;
 
@@ -107,6 +110,11 @@ class WalkingLayer {
   double touchdown_time_[2] = {-1e9, -1e9};             // s, when each foot last landed
   Eigen::Vector2d last_cmp_ = Eigen::Vector2d::Zero();  // last tick's desired CMP (toe-off readiness)
   WalkingStatus status_;
+  // per-tick scratch, kept so that a tick allocates nothing
+  std::vector<Eigen::Vector2d> support_points_;
+  SupportPolygon support_;
+  Eigen::VectorXd extra_store_;
+  std::vector<ContactWrenchGoal> spare_goals_;
 };
 
 }  // namespace hallux::controller
