@@ -1,5 +1,7 @@
 #include "hallux/controller/walking_controller.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <stdexcept>
 
@@ -11,6 +13,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
 }
 
 model::RobotPose checked_nominal(const model::RobotModel& model, const model::RobotPose* nominal) {
@@ -34,6 +42,7 @@ WalkingController::WalkingController(const model::RobotModel& model, const Contr
       fallback_(model_, nominal_, parameters_.gravity, parameters_.fallback) {}
 
 const ControllerOutput& WalkingController::update(const RobotStateInput& state) {
+  const double cpu0 = thread_cpu_us();
   const auto t0 = Clock::now();
   dyn_.set_state(state.base, state.base_omega, state.base_velocity, state.q, state.qd);
   const auto t1 = Clock::now();
@@ -54,6 +63,7 @@ const ControllerOutput& WalkingController::update(const RobotStateInput& state) 
   out_.dynamics_us = micros(t0, t1);
   out_.walking_us = micros(t1, t2);
   out_.total_us = micros(t0, Clock::now());
+  out_.total_cpu_us = thread_cpu_us() - cpu0;
   return out_;
 }
 

@@ -28,6 +28,7 @@ struct ControllerOutput {
   std::string status = "none";  // "optimal" or why the fallback hold ran
   Eigen::VectorXd tau, q_des, kp, kd;
   double dynamics_us = 0.0, walking_us = 0.0, total_us = 0.0;  // wall time of the tick's parts
+  double total_cpu_us = 0.0;  // the tick's thread CPU time (without time the core ran other work)
 };
 
 class WalkingController {
