@@ -17,6 +17,7 @@ ControllerNode::ControllerNode(lcm::LCM& lcm, WalkingController& controller, con
       options_(options),
       decoder_(controller.model()),
       plan_decoder_(controller.model()),
+      actuated_(controller.model().actuated_joints()),
       run_(options.run_id),
       inbox_(lcm, [this](const std::string& text) { warn(last_state_tick_, 0, "bad_message", text); }) {
   run_.on_foreign = [this](int64_t other) {
@@ -111,25 +112,31 @@ void ControllerNode::answer(int64_t tick, int64_t utime, const RobotStateInput& 
   const ControllerOutput& out = controller_.update(state);
   const WholeBodyDiagnostics& diag = controller_.diagnostics();
   const model::RobotModel& m = controller_.model();
-  joint_command_t cmd;
+  // Filled in place: the command is also the answer to a re-sent state, and
+  // its names and arrays keep their storage from one tick to the next.
+  joint_command_t& cmd = last_command_;
   cmd.run_id = run_.run_id();
   cmd.tick = tick;
   cmd.utime = utime;
   cmd.source = "hallux-controller";
-  for (int j : m.actuated_joints()) {
-    cmd.joint_name.push_back(m.joints[j].name);
-    cmd.tau.push_back(out.tau[j]);
-    cmd.q_des.push_back(out.q_des[j]);
-    cmd.qd_des.push_back(0.0);
-    cmd.kp.push_back(out.kp[j]);
-    cmd.kd.push_back(out.kd[j]);
+  const std::vector<int>& actuated = actuated_;
+  const size_t n = actuated.size();
+  for (auto* v : {&cmd.tau, &cmd.q_des, &cmd.qd_des, &cmd.kp, &cmd.kd}) v->resize(n);
+  cmd.joint_name.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int j = actuated[i];
+    cmd.joint_name[i] = m.joints[j].name;
+    cmd.tau[i] = out.tau[j];
+    cmd.q_des[i] = out.q_des[j];
+    cmd.qd_des[i] = 0.0;
+    cmd.kp[i] = out.kp[j];
+    cmd.kd[i] = out.kd[j];
   }
-  cmd.num_joints = static_cast<int32_t>(cmd.joint_name.size());
+  cmd.num_joints = static_cast<int32_t>(n);
   const WalkingStatus& walking = controller_.walking();
   for (int s = 0; s < 2; ++s)
     cmd.knee_state[s] = walking.walking ? static_cast<int8_t>(walking.knee_state[s]) : static_cast<int8_t>(-1);
   lcm_.publish(options_.command_channel, &cmd);
-  last_command_ = cmd;
   ++sent_;
   if (!out.qp_ok) {
     ++fallbacks_;

@@ -72,7 +72,9 @@ class Inbox {
   template <class Msg>
   struct Typed : Entry {
     void deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel) override {
-      Msg msg;
+      // Decoded into the same message each time: every field is overwritten,
+      // and its strings and arrays keep their storage from one message to the next.
+      Msg& msg = msg_;
       const std::string error = safe_decode(rbuf->data, static_cast<size_t>(rbuf->data_size), msg);
       if (!error.empty()) {
         this->inbox->reject(channel, std::string(Msg::getTypeName()) + " " + error);
@@ -87,6 +89,7 @@ class Inbox {
       }
     }
     std::function<void(const Msg&)> handler;
+    Msg msg_;
   };
 
   void add(const std::string& channel, std::unique_ptr<Entry> entry, RunFilter accept) {

@@ -20,6 +20,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "hallux/controller/walking_controller.hpp"
 #include "hallux/inbox.hpp"
@@ -72,6 +73,7 @@ class ControllerNode {
   ControllerNodeOptions options_;
   StateDecoder decoder_;
   WalkingPlanDecoder plan_decoder_;
+  std::vector<int> actuated_;     // the command's joints, model indices
   joint_command_t last_command_;  // answer to a re-sent state
   RobotStateInput state_;
   // Decoded plans by tick: the newest kKeptPlans (a state needs one of the last few).
