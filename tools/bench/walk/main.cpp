@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -31,7 +32,13 @@ namespace {
 using namespace hallux;
 namespace fs = std::filesystem;
 
-void in_process(const walk::WalkOptions& options) {
+// One run's figures: microseconds of wall time per tick and the real-time factor.
+struct RunFigures {
+  double us_per_tick = 0.0, real_time = 0.0;
+  bool ok = false;
+};
+
+RunFigures in_process(const walk::WalkOptions& options) {
   walk::WalkOptions o = options;
   o.record_ticks = false;
   const walk::WalkResult r = walk::run_walk(o);
@@ -42,11 +49,12 @@ void in_process(const walk::WalkOptions& options) {
               t.wall, t.real_time_factor(), t.ticks_per_second(), t.ticks > 0 ? t.wall / t.ticks * 1e6 : 0.0);
   std::printf("  plant %.1f %%, planner %.1f %%, controller %.1f %%, messaging %.1f %%, recording %.1f %%\n",
               t.plant * w, t.planner * w, t.controller * w, t.messaging * w, t.recording * w);
+  return {t.ticks > 0 ? t.wall / t.ticks * 1e6 : 0.0, t.real_time_factor(), t.ticks > 0};
 }
 
 // Runs tools/hallux with its output in `out_file`; samples its children's CPU.
-int three_processes(const walk::WalkOptions& o, double duration, const std::string& bin, bool log,
-                    const std::string& extra_plant_args) {
+RunFigures three_processes(const walk::WalkOptions& o, double duration, const std::string& bin, bool log,
+                           const std::string& extra_plant_args) {
   const fs::path dir = fs::temp_directory_path() / ("hallux-bench-walk-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string out_file = (dir / "launcher.txt").string();
@@ -134,12 +142,12 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
   if (!std::regex_search(output, m, end_line)) {
     std::printf("  no end line from hallux-plant; its output:\n%s\n", output.c_str());
     fs::remove_all(dir);
-    return rc;
+    return {};
   }
   const double t = std::stod(m[2]), wall = std::stod(m[3]);
   const double plant = std::stod(m[5]) + std::stod(m[6]);
   const double planner = cpu.cpu_since_mark("hallux-planner"), controller = cpu.cpu_since_mark("hallux-controller");
-  const double logger = cpu.cpu_since_mark("lcm-logger");
+  const double logger = cpu.cpu_since_mark("lcm-logger") + cpu.cpu_since_mark("hallux-logger");
   const double w = wall > 0 ? 100.0 / wall : 0.0;
   std::printf(
       "  %s at t=%.3f s; %.2f s wall in the plant's loop (%.2f s with start-up): %.2fx real time, "
@@ -151,10 +159,17 @@ int three_processes(const walk::WalkOptions& o, double duration, const std::stri
       "controller %.1f %%%s; the rest, %.1f %% (wall - plant - controller: messaging, waking up, waiting "
       "for the CPU; the planner runs beside the controller)\n",
       plant * w, std::stod(m[7]) * w, planner * w, controller * w,
-      log ? (", lcm-logger " + std::to_string(static_cast<int>(logger * w + 0.5)) + " %").c_str() : "",
+      log ? (", logger " + std::to_string(static_cast<int>(logger * w + 0.5)) + " %").c_str() : "",
       std::max(0.0, 100.0 - (plant + controller) * w));
   fs::remove_all(dir);
-  return rc;
+  return {wall / std::max(t * 1000, 1.0) * 1e6, t / std::max(wall, 1e-9), rc == 0};
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t k = v.size() / 2;
+  return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
 }
 
 }  // namespace
@@ -167,12 +182,16 @@ int main(int argc, char** argv) {
   walk::WalkCli cli;
   std::string bin = std::string(HALLUX_BINARY_DIR) + "/bin", plant_args;
   bool only_one = false, only_three = false, no_log = false;
+  int repeat = 1;
   walk::add_walk_options(app, cli);
   app.add_option("--bin", bin, "where hallux-plant, -planner, -controller are")->capture_default_str();
   app.add_flag("--one-process", only_one, "only the in-process run");
   app.add_flag("--three-processes", only_three, "only the three-process run");
   app.add_flag("--no-log", no_log, "three processes without lcm-logger");
   app.add_option("--plant-args", plant_args, "more hallux-plant options for the three-process run");
+  app.add_option("--repeat", repeat, "runs of each, one process and three taking turns; then their medians")
+      ->check(CLI::Range(1, 99))
+      ->capture_default_str();
   HALLUX_CLI_PARSE(app, argc, argv);
   try {
     if (walk::finish_walk_options(cli)) return 0;
@@ -182,8 +201,29 @@ int main(int argc, char** argv) {
     const double duration = walk::walk_duration(o, p);
     std::printf("hallux-bench-walk: %s model, %d steps, plan ends at %.3f s, run %.3f s\n", o.model.c_str(), p.steps,
                 p.end_time, duration);
-    if (!only_three) in_process(o);
-    if (!only_one) three_processes(o, duration, bin, !no_log, plant_args);
+    std::vector<double> one_us, three_us, one_rt, three_rt;
+    for (int k = 0; k < repeat; ++k) {
+      if (repeat > 1) std::printf("run %d of %d\n", k + 1, repeat);
+      if (!only_three) {
+        const RunFigures f = in_process(o);
+        if (f.ok) one_us.push_back(f.us_per_tick), one_rt.push_back(f.real_time);
+      }
+      if (!only_one) {
+        const RunFigures f = three_processes(o, duration, bin, !no_log, plant_args);
+        if (f.ok) three_us.push_back(f.us_per_tick), three_rt.push_back(f.real_time);
+      }
+    }
+    if (repeat > 1) {
+      std::printf("median of %d runs:", repeat);
+      if (!one_us.empty())
+        std::printf(" one process %.0f us per tick (%.2fx real time)", median(one_us), median(one_rt));
+      if (!three_us.empty())
+        std::printf("%s three processes %.0f us per tick (%.2fx real time)", one_us.empty() ? "" : ";",
+                    median(three_us), median(three_rt));
+      if (!one_us.empty() && !three_us.empty())
+        std::printf("; three processes add %.0f us a tick", median(three_us) - median(one_us));
+      std::printf("\n");
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hallux-bench-walk: %s\n", e.what());
