@@ -16,27 +16,34 @@ struct Standing : ::testing::TestWithParam<std::string> {
   model::StandingPoseResult standing = model::solve_standing_pose(model, {});
   Eigen::VectorXd ff = model::static_standing_torques(model, standing.pose, options.gravity);
   void SetUp() override { plant.reset(standing.pose); }
+
+  // Under the joint hold: 0.5 s for the contact to settle (sub-millimetre
+  // penetration), then the largest pelvis height drift and foot slip over `ticks`.
+  struct HoldMotion {
+    double drift = 0.0, slip = 0.0;  // m
+  };
+  HoldMotion hold_and_measure(plant::Plant& p, int ticks) const {
+    for (int k = 0; k < 500; ++k) p.step(test::hold_torques(p, standing.pose.q, ff));
+    const double z0 = p.link_pose(0).translation().z();
+    const Eigen::Vector3d foot0[2] = {p.link_pose(model.foot_link[0]).translation(),
+                                      p.link_pose(model.foot_link[1]).translation()};
+    HoldMotion m;
+    for (int k = 0; k < ticks; ++k) {
+      p.step(test::hold_torques(p, standing.pose.q, ff));
+      m.drift = std::max(m.drift, std::abs(p.link_pose(0).translation().z() - z0));
+      for (int s = 0; s < 2; ++s)
+        m.slip = std::max(m.slip, (p.link_pose(model.foot_link[s]).translation() - foot0[s]).head<2>().norm());
+    }
+    return m;
+  }
 };
 
 TEST_P(Standing, HoldsFiveSecondsWithoutDriftOrSlip) {
-  // Let the contact settle (sub-millimetre penetration), then measure.
-  for (int k = 0; k < 500; ++k) plant.step(test::hold_torques(plant, standing.pose.q, ff));
-  const double z0 = plant.link_pose(0).translation().z();
-  const Eigen::Vector3d foot0[2] = {plant.link_pose(model.foot_link[0]).translation(),
-                                    plant.link_pose(model.foot_link[1]).translation()};
-  double worst_drift = 0.0, worst_slip = 0.0;
-  for (int k = 0; k < 5000; ++k) {
-    plant.step(test::hold_torques(plant, standing.pose.q, ff));
-    worst_drift = std::max(worst_drift, std::abs(plant.link_pose(0).translation().z() - z0));
-    for (int s = 0; s < 2; ++s) {
-      const Eigen::Vector3d d = plant.link_pose(model.foot_link[s]).translation() - foot0[s];
-      worst_slip = std::max(worst_slip, d.head<2>().norm());
-    }
-  }
-  RecordProperty("pelvis_drift_m", std::to_string(worst_drift));
-  RecordProperty("foot_slip_m", std::to_string(worst_slip));
-  EXPECT_LT(worst_drift, 0.01) << "pelvis height drift over 5 s";
-  EXPECT_LT(worst_slip, 0.005) << "foot slip over 5 s";
+  const HoldMotion m = hold_and_measure(plant, 5000);
+  RecordProperty("pelvis_drift_m", std::to_string(m.drift));
+  RecordProperty("foot_slip_m", std::to_string(m.slip));
+  EXPECT_LT(m.drift, 0.01) << "pelvis height drift over 5 s";
+  EXPECT_LT(m.slip, 0.005) << "foot slip over 5 s";
   EXPECT_GT(plant.link_pose(0).translation().z(), 0.8);
 }
 
@@ -165,23 +172,13 @@ TEST(StandingFlat, ExplicitContactAtOneTickDiverges) {
 // The one-tick step (springs implicit, 1 ms) holds standing within the same
 // bounds as the default step (HoldsFiveSecondsWithoutDriftOrSlip).
 TEST_P(Standing, OneTickImplicitStepHoldsWithoutDriftOrSlip) {
-  plant::PlantOptions reference = options;
-  reference.implicit_stiffness = true;
-  plant::Plant p(model, reference);
+  plant::PlantOptions one_tick = options;
+  one_tick.implicit_stiffness = true;
+  plant::Plant p(model, one_tick);
   p.reset(standing.pose);
-  for (int k = 0; k < 500; ++k) p.step(test::hold_torques(p, standing.pose.q, ff));
-  const double z0 = p.link_pose(0).translation().z();
-  const Eigen::Vector3d foot0[2] = {p.link_pose(model.foot_link[0]).translation(),
-                                    p.link_pose(model.foot_link[1]).translation()};
-  double worst_drift = 0.0, worst_slip = 0.0;
-  for (int k = 0; k < 2000; ++k) {
-    p.step(test::hold_torques(p, standing.pose.q, ff));
-    worst_drift = std::max(worst_drift, std::abs(p.link_pose(0).translation().z() - z0));
-    for (int s = 0; s < 2; ++s)
-      worst_slip = std::max(worst_slip, (p.link_pose(model.foot_link[s]).translation() - foot0[s]).head<2>().norm());
-  }
-  EXPECT_LT(worst_drift, 0.01) << "pelvis height drift over 2 s";
-  EXPECT_LT(worst_slip, 0.005) << "foot slip over 2 s";
+  const HoldMotion m = hold_and_measure(p, 2000);
+  EXPECT_LT(m.drift, 0.01) << "pelvis height drift over 2 s";
+  EXPECT_LT(m.slip, 0.005) << "foot slip over 2 s";
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Standing, ::testing::Values("atlas_v3_flat.urdf", "atlas_v3_toe.urdf"),

@@ -20,12 +20,17 @@ bool in_contact(FootMode m) { return m == FootMode::Support || m == FootMode::To
 
 }  // namespace
 
+// Whether the plan's transfer is moving the load off `side` while the other
+// foot stands (never unload the only foot on the ground).
+bool WalkingLayer::transfer_unloads(int side) const {
+  return status_.walking && command_.support == PlanSupport::Double && command_.unloading_side == side &&
+         in_contact(feet_[1 - side].mode());
+}
+
 // How far the current transfer has unloaded `side`: 0 loaded .. 1 unloaded.
 double WalkingLayer::unload_fraction(int side) const {
   const LoadParameters& l = p_.load;
-  if (!l.enabled || !status_.walking || command_.support != PlanSupport::Double || command_.unloading_side != side ||
-      command_.transfer_phase < 0.0 || !in_contact(feet_[1 - side].mode()))
-    return 0.0;  // never unload the only foot on the ground
+  if (!l.enabled || command_.transfer_phase < 0.0 || !transfer_unloads(side)) return 0.0;
   const double span = std::max(l.unload_end - l.unload_start, 1e-6);
   const double by_clock = smoothstep((command_.transfer_phase - l.unload_start) / span);
   return std::min(by_clock, unload_limit_[side]);
@@ -38,9 +43,7 @@ void WalkingLayer::update_unload_limits(const RobotDynamics& dyn) {
   const LoadParameters& l = p_.load;
   for (int side = 0; side < 2; ++side) {
     unload_limit_[side] = 1.0;
-    if (!l.follow_cmp || !status_.walking || command_.support != PlanSupport::Double ||
-        command_.unloading_side != side || !in_contact(feet_[1 - side].mode()))
-      continue;
+    if (!l.follow_cmp || !transfer_unloads(side)) continue;
     const Eigen::Vector2d a = cop_reference(side, true, dyn).head<2>();
     const Eigen::Vector2d d = cop_reference(1 - side, false, dyn).head<2>() - a;
     if (d.squaredNorm() < 1e-9) continue;

@@ -68,6 +68,7 @@ class WalkingLayer {
   void set_passive_toes(const RobotStateInput& state, WholeBodyCommand& out) const;
   void set_regularisation(int nv, const RobotDynamics& dyn, WholeBodyCommand& out) const;
   double toe_angle_bound(int side, double load, double stiffness) const;
+  bool transfer_unloads(int side) const;
   double unload_fraction(int side) const;
   double ramp_in_fraction(int side, double t) const;
   void bound_foot_forces(WholeBodyCommand& out) const;
