@@ -129,14 +129,33 @@ TEST(Record, ResultsCsvHasOneRowPerWalkInSweepOrder) {
 
 TEST(Record, SweepListGuardsResumeAndNamesMissingWalks) {
   const fs::path dir = temp_dir("list");
-  write_sweep_list(dir.string(), kWalks);
-  write_sweep_list(dir.string(), kWalks);  // the same sweep again: a resume
+  write_sweep_list(dir.string(), kWalks, "0123456789abcdef");
+  write_sweep_list(dir.string(), kWalks, "0123456789abcdef");  // the same sweep again: a resume
   const std::vector<WalkSpec> other = expand(
       {"toe", "flat"}, {parse_axis("step_length=0.4,0.6"), parse_axis("toe_stiffness=30,300")}, {{"steps", "3"}});
-  EXPECT_NE(error_of([&] { write_sweep_list(dir.string(), other); }).find("holds another sweep"), std::string::npos);
+  EXPECT_NE(error_of([&] { write_sweep_list(dir.string(), other, "0123456789abcdef"); }).find("holds another sweep"),
+            std::string::npos);
+  // The same walks by another build: their results would mix two builds' outcomes.
+  const std::string rebuilt = error_of([&] { write_sweep_list(dir.string(), kWalks, "fedcba9876543210"); });
+  EXPECT_NE(rebuilt.find("another build of hallux-sweep-walk (fingerprint 0123456789abcdef, this one "
+                         "fedcba9876543210)"),
+            std::string::npos)
+      << rebuilt;
   std::vector<WalkRecord> some;
   for (int i : {0, 1, 2, 4, 5, 6}) some.push_back(record_of(kWalks[i], 0.0));
   EXPECT_EQ(missing_walks(dir.string(), some), (std::vector<std::string>{kWalks[3].name(), kWalks[7].name()}));
+}
+
+TEST(Record, BuildFingerprintTellsFilesApart) {
+  const fs::path dir = temp_dir("fingerprint");
+  const fs::path a = dir / "a", b = dir / "b", c = dir / "c";
+  std::ofstream(a) << std::string(100000, 'x');
+  std::ofstream(b) << std::string(100000, 'x');
+  std::ofstream(c) << std::string(99999, 'x') << 'y';
+  EXPECT_EQ(build_fingerprint(a.string()), build_fingerprint(b.string()));
+  EXPECT_NE(build_fingerprint(a.string()), build_fingerprint(c.string()));
+  EXPECT_EQ(build_fingerprint(a.string()).size(), 16u);
+  EXPECT_NE(error_of([&] { build_fingerprint((dir / "missing").string()); }).find("cannot read"), std::string::npos);
 }
 
 TEST(Record, HeatmapsPutTheModelsSideBySide) {

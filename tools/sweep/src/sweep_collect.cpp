@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "hallux/walk_report/gnuplot_draw.hpp"
 
@@ -76,6 +78,15 @@ std::string result_path(const std::string& out_dir, const std::string& name) {
 namespace {
 std::string list_path(const std::string& out_dir) { return (fs::path(out_dir) / "sweep.txt").string(); }
 const char* const kListHeader = "# hallux-sweep: the walks of this directory (index name model settings)";
+const char* const kBuildPrefix = "# build: hallux-sweep-walk ";
+
+// The build recorded in DIR/sweep.txt, or "" (a list written before builds were recorded).
+std::string read_build(const std::string& out_dir) {
+  std::ifstream in(list_path(out_dir));
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(kBuildPrefix, 0) == 0) return line.substr(std::string(kBuildPrefix).size());
+  return "";
+}
 
 std::vector<std::string> read_list(const std::string& out_dir) {
   std::vector<std::string> lines;
@@ -92,18 +103,41 @@ std::string list_line(const WalkSpec& w) {
 }
 }  // namespace
 
-void write_sweep_list(const std::string& out_dir, const std::vector<WalkSpec>& walks) {
+std::string build_fingerprint(const std::string& program) {
+  std::ifstream in(program, std::ios::binary);
+  if (!in) throw SweepError("cannot read '" + program + "' to fingerprint the build");
+  std::uint64_t hash = 14695981039346656037ull;
+  std::vector<char> buffer(1 << 16);
+  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      hash ^= static_cast<unsigned char>(buffer[static_cast<size_t>(i)]);
+      hash *= 1099511628211ull;
+    }
+  }
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+void write_sweep_list(const std::string& out_dir, const std::vector<WalkSpec>& walks, const std::string& build) {
   std::vector<std::string> lines;
   for (const WalkSpec& w : walks) lines.push_back(list_line(w));
   std::error_code ec;
   if (fs::exists(list_path(out_dir), ec)) {
-    if (read_list(out_dir) == lines) return;
-    throw SweepError("'" + out_dir +
-                     "' holds another sweep (its sweep.txt lists other walks or settings): give "
-                     "another --out, or delete the directory to start again");
+    if (read_list(out_dir) != lines)
+      throw SweepError("'" + out_dir +
+                       "' holds another sweep (its sweep.txt lists other walks or settings): give "
+                       "another --out, or delete the directory to start again");
+    const std::string recorded = read_build(out_dir);
+    if (recorded == build) return;
+    throw SweepError("'" + out_dir + "' holds the results of another build of hallux-sweep-walk (" +
+                     (recorded.empty() ? std::string("not recorded") : "fingerprint " + recorded) + ", this one " +
+                     build +
+                     "): resuming would mix its outcomes with this build's; give another --out, or delete the "
+                     "directory to start again");
   }
   std::ofstream out(list_path(out_dir));
-  out << kListHeader << "\n";
+  out << kListHeader << "\n" << kBuildPrefix << build << "\n";
   for (const std::string& l : lines) out << l << "\n";
   if (!out.flush()) throw SweepError("cannot write '" + list_path(out_dir) + "'");
 }

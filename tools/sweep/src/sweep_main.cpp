@@ -131,8 +131,8 @@ int main(int argc, char** argv) {
     const std::vector<sweep::WalkSpec> walks = sweep::expand(models, axes, settings);
     const std::string out = fs::absolute(out_dir).lexically_normal().string();
     fs::create_directories(sweep::walks_dir(out));
-    sweep::write_sweep_list(out, walks);
     const std::string program = walk_program();
+    sweep::write_sweep_list(out, walks, sweep::build_fingerprint(program));
 
     std::vector<sweep::Job> pending;
     std::vector<const sweep::WalkSpec*> pending_walks;

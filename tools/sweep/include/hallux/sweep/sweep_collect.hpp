@@ -15,10 +15,16 @@ namespace hallux::sweep {
 std::string walks_dir(const std::string& out_dir);
 std::string result_path(const std::string& out_dir, const std::string& name);
 
-// DIR/sweep.txt: the sweep's walks, one a line (index, name, model,
-// settings).  SweepError when DIR already lists other walks or settings (a
-// resume must be the same sweep).
-void write_sweep_list(const std::string& out_dir, const std::vector<WalkSpec>& walks);
+// A checksum of the program that runs the walks (FNV-1a over its bytes: it
+// tells builds apart, it is no security hash), so a resume can tell whether
+// the results already in a directory came from the same build.
+std::string build_fingerprint(const std::string& program);
+
+// DIR/sweep.txt: the build that runs the walks (`build`, a fingerprint) and
+// the sweep's walks, one a line (index, name, model, settings).  SweepError
+// when DIR already lists other walks or settings, or its results came from
+// another build (a resume must be the same sweep, walked by the same code).
+void write_sweep_list(const std::string& out_dir, const std::vector<WalkSpec>& walks, const std::string& build);
 // Names of the walks DIR/sweep.txt lists that have no record in `records`
 // (none when there is no sweep.txt).
 std::vector<std::string> missing_walks(const std::string& out_dir, const std::vector<WalkRecord>& records);
