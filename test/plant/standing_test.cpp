@@ -128,7 +128,7 @@ TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   const double default_rate = largest_standing_joint_rate(model, options);
   std::printf(
       "[ measured ] largest joint rate standing at 0.5 ms: %.4f rad/s implicit, %.4f rad/s explicit contact; "
-      "at the default step (%.3f ms, explicit): %.4f rad/s\n",
+      "at the default step (%.3f ms): %.4f rad/s\n",
       implicit_rate, explicit_rate, plant.integrator_step() * 1e3, default_rate);
   // What is left is the slow settling sway under the joint hold (~0.1 rad/s).
   EXPECT_LT(implicit_rate, 0.3) << "rad/s";
@@ -140,13 +140,13 @@ TEST_P(Standing, ImplicitContactDampingStopsFootChatterAtHalfAMillisecond) {
   }
 }
 
-// The default step: a third of the tick; one tick with the springs implicit,
-// 0.25 ms with the toe stepped explicitly.
-TEST_P(Standing, DefaultStepIsAThirdOfTheTick) {
-  EXPECT_NEAR(plant.integrator_step(), 1e-3 / 3.0, 1e-12);
-  plant::PlantOptions implicit_stiffness = options;
-  implicit_stiffness.implicit_stiffness = true;
-  EXPECT_DOUBLE_EQ(plant::Plant(model, implicit_stiffness).integrator_step(), 1e-3);
+// The default step: one tick (the springs implicit); a third of the tick
+// with the springs explicit, 0.25 ms with the toe stepped explicitly.
+TEST_P(Standing, DefaultStepIsOneTick) {
+  EXPECT_DOUBLE_EQ(plant.integrator_step(), 1e-3);
+  plant::PlantOptions explicit_stiffness = options;
+  explicit_stiffness.implicit_stiffness = false;
+  EXPECT_NEAR(plant::Plant(model, explicit_stiffness).integrator_step(), 1e-3 / 3.0, 1e-12);
   plant::PlantOptions explicit_toe = options;
   explicit_toe.implicit_toe = false;
   EXPECT_DOUBLE_EQ(plant::Plant(model, explicit_toe).integrator_step(), 0.25e-3);
@@ -169,12 +169,13 @@ TEST(StandingFlat, ExplicitContactAtOneTickDiverges) {
   }) << "the explicit contact held at 1 ms: retest whether the implicit step is needed";
 }
 
-// The one-tick step (springs implicit, 1 ms) holds standing within the same
-// bounds as the default step (HoldsFiveSecondsWithoutDriftOrSlip).
-TEST_P(Standing, OneTickImplicitStepHoldsWithoutDriftOrSlip) {
-  plant::PlantOptions one_tick = options;
-  one_tick.implicit_stiffness = true;
-  plant::Plant p(model, one_tick);
+// The reference step (springs explicit, a third of a tick) holds standing
+// within the same bounds as the default one-tick step
+// (HoldsFiveSecondsWithoutDriftOrSlip).
+TEST_P(Standing, ReferenceStepHoldsWithoutDriftOrSlip) {
+  plant::PlantOptions reference = options;
+  reference.implicit_stiffness = false;
+  plant::Plant p(model, reference);
   p.reset(standing.pose);
   const HoldMotion m = hold_and_measure(p, 2000);
   EXPECT_LT(m.drift, 0.01) << "pelvis height drift over 2 s";

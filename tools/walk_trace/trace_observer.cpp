@@ -12,7 +12,8 @@ const char* kCsvHeader =
     "kstate_l,kstate_r,mode_l,mode_r,fz_l,fz_r,fx_l,fx_r,plant_fz_l,plant_fz_r,toe_l,toe_r,foot_lx,foot_lz,"
     "foot_rx,foot_rz,pelvis_z,qp_ok,tau_max,tau_max_joint,vdot_max,measured_cmp_x,measured_cmp_y,plant_toe_fz_l,"
     "plant_toe_fz_r,toe_rate_l,toe_rate_r,tau_aky_l,tau_aky_r,qp_iterations,active_set,swing_side,swing_phase,"
-    "swing_des_x,swing_des_z,swing_des_vz,transfer_phase,load_share_l,load_share_r,foot_pitch_l,foot_pitch_r\n";
+    "swing_des_x,swing_des_z,swing_des_vz,transfer_phase,load_share_l,load_share_r,foot_pitch_l,foot_pitch_r,"
+    "cmd_toe_fz_l,cmd_toe_fz_r,cmd_cop_dx_l,cmd_cop_dx_r,cmd_cmp_x\n";
 }  // namespace
 
 TraceObserver::TraceObserver(const model::RobotModel& robot, int print_every, const std::string& csv_path)
@@ -86,6 +87,22 @@ void TraceObserver::write_csv_row(const walk::TickView& v) {
     const Eigen::Vector3d forward = v.plant.link_pose(robot_.foot_link[s]).linear().col(0);
     c << ',' << std::asin(std::clamp(-forward.z(), -1.0, 1.0));
   }
+  // The QP's force on each toe link and its CoP ahead of the foot link's origin.
+  double toe_fz[2] = {0, 0}, fz[2] = {0, 0}, moment_x[2] = {0, 0};
+  const auto& points = v.controller.core().contacts().points();
+  for (size_t i = 0; i < points.size() && i < wb.contact_forces.size(); ++i) {
+    const int s = robot_.contacts[i].foot;
+    const double f = wb.contact_forces[i].z();
+    if (robot_.contacts[i].on_toe) toe_fz[s] += f;
+    fz[s] += f;
+    moment_x[s] += f * points[i].position.x();
+  }
+  const double origin_x[2] = {fl.x(), fr.x()};
+  for (int s = 0; s < 2; ++s) c << ',' << toe_fz[s];
+  for (int s = 0; s < 2; ++s) c << ',' << (fz[s] > 1.0 ? moment_x[s] / fz[s] - origin_x[s] : 0.0);
+  // The CMP of the QP's net contact force (ground at z = 0).
+  const Eigen::Vector3d net = wb.foot_force[0] + wb.foot_force[1];
+  c << ',' << (net.z() > 1.0 ? w.com.x() - net.x() / net.z() * w.com.z() : 0.0);
   c << '\n';
 }
 

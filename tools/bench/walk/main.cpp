@@ -38,13 +38,18 @@ struct RunFigures {
   bool ok = false;
 };
 
+const char* plant_step_name(const walk::WalkOptions& o) {
+  return o.plant.implicit_stiffness ? "one-tick plant step" : "reference plant step, springs explicit at 1/3 ms";
+}
+
 RunFigures in_process(const walk::WalkOptions& options) {
   walk::WalkOptions o = options;
   o.record_ticks = false;
   const walk::WalkResult r = walk::run_walk(o);
   const walk::WalkTiming& t = r.timing;
   const double w = t.wall > 0 ? 100.0 / t.wall : 0.0;
-  std::printf("one process (memq://, lockstep): %s -- %s\n", walk::to_string(r.end), r.message.c_str());
+  std::printf("one process (memq://, lockstep, %s): %s -- %s\n", plant_step_name(o), walk::to_string(r.end),
+              r.message.c_str());
   std::printf("  %.3f s simulated in %.2f s wall: %.2fx real time, %.0f ticks/s, %.0f us per tick\n", t.simulated,
               t.wall, t.real_time_factor(), t.ticks_per_second(), t.ticks > 0 ? t.wall / t.ticks * 1e6 : 0.0);
   std::printf("  plant %.1f %%, planner %.1f %%, controller %.1f %%, messaging %.1f %%, recording %.1f %%\n",
@@ -61,7 +66,8 @@ RunFigures three_processes(const walk::WalkOptions& o, double duration, const st
   std::ostringstream plant_args, gait_file;
   plant_args.precision(17);
   plant_args << "--fall-height " << o.fall_height << " --slide-limit " << o.slide_limit << " --toe-stiffness "
-             << o.plant.toe_stiffness << " --toe-damping " << o.plant.toe_damping << ' ' << extra_plant_args;
+             << o.plant.toe_stiffness << " --toe-damping " << o.plant.toe_damping
+             << (o.plant.implicit_stiffness ? "" : " --explicit-stiffness") << ' ' << extra_plant_args;
   // The controller's parameters as a config file, so the controller process runs the runner's.
   const std::string controller_path = (dir / "controller.cfg").string();
   {
@@ -181,7 +187,7 @@ int main(int argc, char** argv) {
       "Prints figures, asserts nothing. CPU shares of the processes come from /proc (10 ms resolution)."};
   walk::WalkCli cli;
   std::string bin = std::string(HALLUX_BINARY_DIR) + "/bin", plant_args;
-  bool only_one = false, only_three = false, no_log = false;
+  bool only_one = false, only_three = false, no_log = false, other_step = false;
   int repeat = 1;
   walk::add_walk_options(app, cli);
   app.add_option("--bin", bin, "where hallux-plant, -planner, -controller are")->capture_default_str();
@@ -189,6 +195,9 @@ int main(int argc, char** argv) {
   app.add_flag("--three-processes", only_three, "only the three-process run");
   app.add_flag("--no-log", no_log, "three processes without lcm-logger");
   app.add_option("--plant-args", plant_args, "more hallux-plant options for the three-process run");
+  app.add_flag("--other-step", other_step,
+               "also run the one-process walk at the other plant step (the reference step beside the default "
+               "one-tick step, or the one-tick step beside --explicit-stiffness) and print the ratio");
   app.add_option("--repeat", repeat, "runs of each, one process and three taking turns; then their medians")
       ->check(CLI::Range(1, 99))
       ->capture_default_str();
@@ -201,17 +210,32 @@ int main(int argc, char** argv) {
     const double duration = walk::walk_duration(o, p);
     std::printf("hallux-bench-walk: %s model, %d steps, plan ends at %.3f s, run %.3f s\n", o.model.c_str(), p.steps,
                 p.end_time, duration);
-    std::vector<double> one_us, three_us, one_rt, three_rt;
+    walk::WalkOptions other = o;
+    other.plant.implicit_stiffness = !o.plant.implicit_stiffness;
+    other.plant.integrator_step = 0.0;
+    std::vector<double> one_us, three_us, one_rt, three_rt, other_us, other_rt;
     for (int k = 0; k < repeat; ++k) {
       if (repeat > 1) std::printf("run %d of %d\n", k + 1, repeat);
       if (!only_three) {
         const RunFigures f = in_process(o);
         if (f.ok) one_us.push_back(f.us_per_tick), one_rt.push_back(f.real_time);
       }
+      if (other_step && !only_three) {
+        const RunFigures f = in_process(other);
+        if (f.ok) other_us.push_back(f.us_per_tick), other_rt.push_back(f.real_time);
+      }
       if (!only_one) {
         const RunFigures f = three_processes(o, duration, bin, !no_log, plant_args);
         if (f.ok) three_us.push_back(f.us_per_tick), three_rt.push_back(f.real_time);
       }
+    }
+    if (!one_us.empty() && !other_us.empty()) {
+      const bool asked_one_tick = o.plant.implicit_stiffness;
+      const double one_tick_rt = median(asked_one_tick ? one_rt : other_rt);
+      const double reference_rt = median(asked_one_tick ? other_rt : one_rt);
+      std::printf("one process, %s / %s: %.2fx the real-time factor (%.2fx against %.2fx)\n",
+                  plant_step_name(asked_one_tick ? o : other), plant_step_name(asked_one_tick ? other : o),
+                  one_tick_rt / std::max(reference_rt, 1e-9), one_tick_rt, reference_rt);
     }
     if (repeat > 1) {
       std::printf("median of %d runs:", repeat);

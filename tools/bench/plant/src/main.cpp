@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
       "hallux-bench-plant: runs the plant standing under the joint hold (hallux-hold's law and\n"
       "gains) in-process without LCM and prints the real-time factor, microseconds per 1 ms tick\n"
       "(p50/p99) of Plant::step and of fill_state, and the integrator substep, beside the same for the\n"
-      "other step (the one-tick step, springs implicit, beside the default reference step: springs\n"
-      "explicit at 1/3 ms; or the reference beside --implicit-stiffness) and the ratio. --node also runs\n"
+      "other step (the reference step, springs explicit at 1/3 ms, beside the default one-tick step,\n"
+      "springs implicit; or the one-tick step beside --explicit-stiffness) and the ratio. --node also runs\n"
       "PlantNode (lockstep) + HoldNode over memq:// and prints that loop's real-time factor."};
   std::string model = "both";
   bench::BenchOptions o;
@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
       ->check(hallux::cli::Positive);
   app.add_flag("--check", check, "also check that changed torques are applied, never stale (exit 2 if not)");
   app.add_flag("!--no-reference", reference,
-               "do not also run the other step (the one-tick step beside the default reference step, or the reference "
-               "beside --implicit-stiffness)");
+               "do not also run the other step (the reference step beside the default one-tick step, or the one-tick "
+               "step beside --explicit-stiffness)");
   app.add_flag("--node", node, "also run the memq PlantNode + HoldNode loop");
   app.add_flag("--node-only", node_only, "run only the memq loop");
   HALLUX_CLI_PARSE(app, argc, argv);

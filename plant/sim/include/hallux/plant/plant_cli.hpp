@@ -25,7 +25,7 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
       ->capture_default_str()
       ->check(cli::NonNegative);
   app.add_option("--integrator-step", p.integrator_step,
-                 "plant step, s; 0 = automatic (a third of the tick; one tick with --implicit-stiffness; 0.25 ms with "
+                 "plant step, s; 0 = automatic (one tick; a third of it with --explicit-stiffness; 0.25 ms with "
                  "--explicit-toe or stribeck); at most the 1 ms tick, at least 10 us")
       ->capture_default_str()
       ->check(cli::ZeroOrInRange(kMinIntegratorStep, 1e-3));
@@ -35,9 +35,9 @@ inline void add_plant_options(CLI::App& app, PlantOptions& p) {
   app.add_flag("--implicit-contact", p.implicit_contact,
                "step the feet's contact damping (Hunt-Crossley, stiction damper) linearly implicitly too (~46 us a "
                "tick; lets the toe model stand at 0.5 ms, see PlantOptions::implicit_contact)");
-  app.add_flag("--implicit-stiffness", p.implicit_stiffness,
-               "step the contact springs, toe springs and limit stops linearly implicitly too, one 1 ms step a tick "
-               "(the default steps them explicitly at a third of the tick)");
+  app.add_flag("--implicit-stiffness,!--explicit-stiffness", p.implicit_stiffness,
+               "the default: the contact springs, toe springs and limit stops stepped linearly implicitly, one 1 ms "
+               "step a tick; --explicit-stiffness: the reference step, those springs explicit at a third of the tick");
   static const std::map<std::string, FrictionModel> models{{"stiction", FrictionModel::Stiction},
                                                            {"stribeck", FrictionModel::Stribeck}};
   app.add_option("--friction-model", c.friction,

@@ -35,12 +35,12 @@ struct ContactOptions {
 struct PlantOptions {
   std::string model_path;  // URDF
   double gravity = 9.81;   // m/s^2
-  // s, fixed-step semi-explicit Euler; 0 = automatic: a third of a tick
-  // with the implicit toe step and stiction friction (the explicit contact
-  // springs resolve the impacts there: at 0.5 ms their peaks grew 1.7x and a
-  // toe touchdown diverged, docs/RESULTS.md), one tick with the implicit
-  // stiffness too; else 0.25 ms.  Shortened if
-  // need be to divide the tick, so each tick ends on its boundary.
+  // s, fixed-step semi-explicit Euler; 0 = automatic: one tick with the
+  // implicit stiffness, toe step and stiction friction; a third of a tick
+  // with the springs explicit (they resolve the impacts there: at 0.5 ms
+  // their peaks grew 1.7x and a toe touchdown diverged, docs/RESULTS.md);
+  // else 0.25 ms.  Shortened if need be to divide the tick, so each tick
+  // ends on its boundary.
   double integrator_step = 0.0;
   // Step the toe joints' velocity-dependent forces linearly implicitly
   // (Plant::implicit_damping_correction): the toe damper, the limit stop and
@@ -58,11 +58,12 @@ struct PlantOptions {
   // holds: the feet's and toe links' contact (Hertz normal law and
   // Hunt-Crossley damping, stiction spring and damper, each link as one
   // 6x6 spatial stiffness and damping) and the toe springs and limit stops
-  // (stiction contact only; it includes implicit_contact).  Off (the
-  // default): the springs are explicit and need a third of a tick.  Not the
-  // default: the toe model's fore-aft force peaks move 11-12 % against the
-  // 1/3 ms step, and its tick costs the same (docs/RESULTS.md).
-  bool implicit_stiffness = false;
+  // (stiction contact only; it includes implicit_contact).  The default:
+  // every number of the paper's walk within 10 % of the explicit springs at
+  // a third of a tick (the reference, implicit_stiffness = false), whose
+  // one-tick force spike on the flat foot has not converged
+  // (docs/RESULTS.md).
+  bool implicit_stiffness = true;
   double tick = 1e-3;  // s, one control tick
   // The toe springs, tau = -k q - b qd, published in ROBOT_STATE (the
   // controller plans with them).
