@@ -9,6 +9,8 @@ add_dependencies(controller_process_tests hallux-plant hallux-controller)
 hallux_gtest(controller_push_tests SOURCES push_test.cpp LIBS hallux_walk_run LABELS controller)
 # Knee state machine and foot modes on a synthetic gait.
 hallux_gtest(controller_walking_state_tests SOURCES walking_state_test.cpp LIBS hallux_controller LABELS controller)
+# ICP feedback on hand-made states.
+hallux_gtest(controller_icp_feedback_tests SOURCES icp_feedback_test.cpp LIBS hallux_controller LABELS controller)
 # The controller's parameter table (config files, assignments, errors).
 hallux_gtest(controller_parameter_tests SOURCES parameter_table_test.cpp LIBS hallux_controller LABELS controller)
 # The whole-body core driven by hand-made commands.

@@ -8,7 +8,7 @@ IcpFeedbackResult icp_feedback(const Eigen::Vector3d& com, const Eigen::Vector3d
                                const Eigen::Vector3d& L, double mass, double gravity, const IcpReference& ref,
                                const SupportPolygon& support, const IcpGains& gains) {
   IcpFeedbackResult r;
-  const double z = std::max(com.z(), 0.1);
+  const double z = std::max(com.z() - ref.ground_height, 0.1);
   r.omega = std::sqrt(gravity / z);
   const Eigen::Vector2d x = com.head<2>(), xd = com_velocity.head<2>();
   r.icp = x + xd / r.omega;

@@ -28,6 +28,7 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
   std::vector<Eigen::Vector2d>& support_points = support_points_;
   support_points.clear();
   Eigen::Vector2d support_centre = Eigen::Vector2d::Zero();
+  double support_height = 0.0;
   int n_centre = 0;
   // A foot being unloaded counts for the CMP ever closer to the other foot,
   // so by the end of the transfer the CMP is where the load can go.
@@ -54,8 +55,12 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
     // pose's CoM); over the toe hinges instead, the toe model's feet slipped
     // 2 cm in 10 s.
     support_centre += position.head<2>();
+    support_height += position.z();
   }
-  if (n_centre > 0) support_centre /= static_cast<double>(n_centre);
+  if (n_centre > 0) {
+    support_centre /= static_cast<double>(n_centre);
+    ground_height_ = support_height / n_centre;  // kept through a flight phase
+  }
   SupportPolygon& support = support_;
   support.set(support_points);
 
@@ -65,9 +70,10 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
     ref = command_.icp;
     if (ref.com_height <= 0.0) ref.com_height = nominal_com_height_;
   } else {
-    ref.icp = support_centre;  // follows the feet, so a foot's creep is not fought
-    ref.com_height = nominal_com_height_;
+    ref.icp = support_centre;                               // follows the feet, so a foot's creep is not fought
+    ref.com_height = nominal_com_height_ + ground_height_;  // over the ground it stands on (a step, a block)
   }
+  ref.ground_height = ground_height_;
   st.icp_reference = ref.icp;
   IcpGains gains;
   gains.k_icp = set.k_icp;

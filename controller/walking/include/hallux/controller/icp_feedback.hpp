@@ -19,7 +19,8 @@ struct IcpGains {
 struct IcpReference {
   Eigen::Vector2d icp = Eigen::Vector2d::Zero();
   Eigen::Vector2d icp_velocity = Eigen::Vector2d::Zero();
-  double com_height = 0.0;  // CoM height above the ground, m
+  double com_height = 0.0;     // CoM height (world z), m: the height reference
+  double ground_height = 0.0;  // world z of the ground the feet stand on (the CMP's plane), m
 };
 
 struct IcpFeedbackResult {
@@ -30,7 +31,8 @@ struct IcpFeedbackResult {
   Vector6 hdot_des = Vector6::Zero();  // angular (about CoM); linear, horizontal only (the caller sets z)
 };
 
-// com, com_velocity: world; L: angular momentum about the CoM; ground at z = 0.
+// com, com_velocity: world; L: angular momentum about the CoM; the pendulum's
+// height is the CoM's above ref.ground_height.
 // The vertical momentum rate is the caller's (balance.hpp).
 IcpFeedbackResult icp_feedback(const Eigen::Vector3d& com, const Eigen::Vector3d& com_velocity,
                                const Eigen::Vector3d& L, double mass, double gravity, const IcpReference& ref,

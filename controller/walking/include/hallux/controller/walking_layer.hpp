@@ -114,6 +114,7 @@ class WalkingLayer {
   long long last_tick_ = -1;
   double touchdown_time_[2] = {-1e9, -1e9};             // s, when each foot last landed
   Eigen::Vector2d last_cmp_ = Eigen::Vector2d::Zero();  // last tick's desired CMP (toe-off readiness)
+  double ground_height_ = 0.0;                          // m, mean world z of the sole points on the ground
   WalkingStatus status_;
   // per-tick scratch, kept so that a tick allocates nothing
   std::vector<Eigen::Vector2d> support_points_;
