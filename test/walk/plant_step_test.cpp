@@ -1,7 +1,7 @@
-// The plant's one-tick step (--implicit-stiffness: one linearly implicit 1 ms
-// step a tick) against the default reference step (explicit contact and toe
-// springs at 1/3 ms): the paper's walk completes at both, and
-// hallux-walk-report's numbers of the two runs agree.
+// The plant's default one-tick step (one linearly implicit 1 ms step a tick)
+// against the reference step (--explicit-stiffness: explicit contact and toe
+// springs at 1/3 ms) and the finest, 0.25 ms: the paper's walk completes at
+// each, and hallux-walk-report's numbers of the runs agree.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,11 +63,14 @@ TEST_P(PlantStep, OneTickStepMatchesTheReferenceStep) {
   within("lift-off load [BW]", s.max_liftoff_load_bw, sr.max_liftoff_load_bw, 0.10);
   within("RMS from people, vertical [BW]", s.rms_vertical_bw, sr.rms_vertical_bw, 0.10);
   within("RMS from people, fore-aft [BW]", s.rms_fore_aft_bw, sr.rms_fore_aft_bw, 0.10);
-  // The fore-aft peaks are a tenth of the weight: the reference itself moves
-  // 5-9 % of them between 1/3 and 1/4 ms (docs/RESULTS.md), so 15 %; the toe
-  // model's move 11-12 %, which keeps the one-tick step from being the default.
-  within("mean stance braking peak [BW]", s.mean_points.braking.value, sr.mean_points.braking.value, 0.15);
-  within("mean stance propulsion peak [BW]", s.mean_points.propulsive.value, sr.mean_points.propulsive.value, 0.15);
+  // The fore-aft peaks are a tenth of the weight and the toe model's move
+  // with the smallest change: measuring the pendulum's height from the soles
+  // (a millimetre's difference) moved its propulsion at 1/3 ms from 0.136 to
+  // 0.107 BW (0.125 at 0.25 ms).  So against the finest step, at 15 %.
+  const walk_report::StanceSummary& sf = fine.stance;
+  within("mean stance braking peak [BW]", s.mean_points.braking.value, sf.mean_points.braking.value, 0.15, "0.25 ms");
+  within("mean stance propulsion peak [BW]", s.mean_points.propulsive.value, sf.mean_points.propulsive.value, 0.15,
+         "0.25 ms");
   // The gait.
   within("2nd knee peak, mean [rad]", m.knee_peak_mean, ref.knee_peak_mean, 0.10);
   within("CoM height range [m]", m.com_z_range, ref.com_z_range, 0.10);
