@@ -1,7 +1,7 @@
 // A push mid-walk that fells the walk on its planned footholds is recovered
 // when the planner moves the next footholds with the ICP error (the gait key
-// step_adjust): 150 N for 0.2 s sideways on the pelvis at t = 4 s, the
-// toe model, both directions.
+// step_adjust): 175 N for 0.2 s sideways on the pelvis at t = 4 s, the
+// toe model, both directions (150 N no longer fells the planned steps).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,7 +44,7 @@ TEST_P(PushRecovery, SidewaysPushFellsThePlannedStepsAndAnAdjustedStepRecoversIt
   EXPECT_LT(std::abs(adjusted.feet[0].position.x() - adjusted.feet[1].position.x()), 0.1);
 }
 
-INSTANTIATE_TEST_SUITE_P(Lateral, PushRecovery, ::testing::Values(150.0, -150.0));
+INSTANTIATE_TEST_SUITE_P(Lateral, PushRecovery, ::testing::Values(175.0, -175.0));
 
 }  // namespace
 }  // namespace hallux

@@ -35,8 +35,15 @@ TEST_P(Stance, LoadHandedOverBrakingThenPropulsion) {
     EXPECT_GE(st.points.f2.value, 1.0) << which;
     EXPECT_LT(st.points.braking.value, -0.08) << which;
     EXPECT_LT(st.points.braking.percent, 30.0) << which;
-    EXPECT_GT(st.points.propulsive.value, 0.05) << which;
+    // People push off with 0.10-0.20 BW; the flat foot used to with 0.05-0.09.
+    EXPECT_GE(st.points.propulsive.value, 0.10) << which;
     EXPECT_GT(st.points.propulsive.percent, 50.0) << which;
+  }
+  // The flat foot's stance is within the human targets (docs/RESULTS.md); the
+  // toe model's is not yet (raw peaks ~1.9 BW, 0.16 BW RMS from people).
+  if (o.model == "flat") {
+    EXPECT_LE(s.max_raw_bw, 1.5) << "largest raw vertical force, BW";
+    EXPECT_LE(s.rms_vertical_bw, 0.15) << "mean stance's RMS from the human mean, BW";
   }
   test::fs::remove_all(dir);
 }

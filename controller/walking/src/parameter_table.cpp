@@ -69,6 +69,7 @@ class Builder {
   }
   void balance_set(const std::string& section, BalanceSet& b) {
     real(section + ".k_icp", b.k_icp, 0, 100, "", "ICP feedback gain: the ICP error decays at omega (1 + k)");
+    real(section + ".w_momentum_xy", b.w_momentum_xy, 0, kInf, "N^-2", "weight of the horizontal momentum rows");
     real(section + ".w_momentum_z", b.w_momentum_z, 0, kInf, "N^-2", "weight of the vertical momentum row");
     boolean(section + ".hold_height", b.hold_height,
             "PD on the CoM height to the reference; false: the knees set it, its rate is only damped");
@@ -89,7 +90,6 @@ void add_core_and_balance(Builder& b, ControllerParameters& p) {
   b.integer("qp_max_iterations", p.core.qp_max_iterations, 1, 1e6, "active-set iterations before the QP fails");
   b.balance_set("standing", p.balance.standing);
   b.balance_set("walking", p.balance.walking);
-  b.real("balance.w_linear_momentum", p.balance.w_linear_momentum, 0, kInf, "N^-2", "horizontal momentum rows");
   b.real("balance.w_angular_momentum", p.balance.w_angular_momentum, 0, kInf, "(N m)^-2", "angular momentum rows");
   b.real("balance.k_angular", p.balance.k_angular, 0, kInf, "1/s", "angular momentum rate = -k L");
   b.real("balance.cmp_margin", p.balance.cmp_margin, 0, 0.2, "m", "desired CMP kept this far inside the support");

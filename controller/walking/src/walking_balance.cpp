@@ -83,7 +83,7 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
   last_cmp_ = st.icp.cmp_unclamped;
 
   out.momentum_weight << Eigen::Vector3d::Constant(p_.balance.w_angular_momentum),
-      Eigen::Vector3d::Constant(p_.balance.w_linear_momentum);
+      Eigen::Vector3d::Constant(set.w_momentum_xy);
   out.momentum_weight[5] = set.w_momentum_z;
   out.momentum_rate = st.icp.hdot_des;
   out.momentum_rate[5] = vertical_momentum_rate(set, mass_, ref.com_height, st.com, st.com_velocity);

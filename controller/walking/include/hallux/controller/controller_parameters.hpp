@@ -25,22 +25,26 @@ struct TaskGains {
 // One named set of balance parameters: the controller uses `standing`
 // without a walking plan and `walking` while it follows one.
 struct BalanceSet {
-  double k_icp = 2.0;         // 1: the ICP error decays at omega (1 + k_icp)
-  double w_momentum_z = 0.1;  // N^-2: weight of the vertical linear momentum row
-  bool hold_height = true;    // PD to the reference CoM height; false: the knees set it, vertical velocity only damped
-  double kp_height = 100.0;   // 1/s^2, with hold_height
-  double kd_height = 20.0;    // 1/s
+  double k_icp = 2.0;          // 1: the ICP error decays at omega (1 + k_icp)
+  double w_momentum_xy = 0.1;  // N^-2: weight of the horizontal linear momentum rows
+  double w_momentum_z = 0.1;   // N^-2: weight of the vertical linear momentum row
+  bool hold_height = true;     // PD to the reference CoM height; false: the knees set it, vertical velocity only damped
+  double kp_height = 100.0;    // 1/s^2, with hold_height
+  double kd_height = 20.0;     // 1/s
 };
 
 struct BalanceParameters {
   BalanceSet standing;  // guess, tuned on pushes
   // IHMC's parallel ICP gain (2.0 lost the ICP after touchdowns with stiff
   // toes); the paper leaves the height free, and a light damping of the
-  // vertical velocity keeps a toe-off from asking 2.7 m g (guess).
-  BalanceSet walking{2.5, 0.01, false, 0.0, 10.0};
-  // N^-2 and (N m)^-2: 1 m/s^2 of CoM error on 150 kg costs ~2e3, below a
-  // foot slipping by 1 m/s^2 (guess).
-  double w_linear_momentum = 0.1;
+  // vertical velocity keeps a toe-off from asking 2.7 m g (guess).  The
+  // horizontal rows outweigh the pelvis, chest and swing-foot tasks: at 0.1
+  // the QP's own CMP sat 8-10 cm ahead of the desired one in late single
+  // support, the ICP fell behind and the leading foot was loaded late; 3
+  // and a vertical 0.03 are where the paper's walk, 0.8 m steps and the
+  // 0.15 m drop all hold (docs/RESULTS.md; a sweep, not a derivation).
+  BalanceSet walking{2.5, 3.0, 0.03, false, 0.0, 10.0};
+  // (N m)^-2: the angular momentum rows (guess).
   double w_angular_momentum = 0.01;
   double k_angular = 5.0;    // 1/s, angular momentum rate = -k L (guess)
   double cmp_margin = 0.01;  // m kept inside the support polygon
