@@ -75,6 +75,8 @@ class Builder {
             "PD on the CoM height to the reference; false: the knees set it, its rate is only damped");
     real(section + ".kp_height", b.kp_height, 0, kInf, "1/s^2", "CoM height stiffness (with hold_height)");
     real(section + ".kd_height", b.kd_height, 0, kInf, "1/s", "CoM vertical velocity damping");
+    real(section + ".toe_cmp_share", b.toe_cmp_share, 0, 1, "",
+         "how far past its hinge a supporting toe link's sole point counts for the CMP (0 hinge, 1 the point)");
   }
 
  private:

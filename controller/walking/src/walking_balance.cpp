@@ -25,6 +25,7 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
   st.com_velocity = dyn.com_velocity();
   st.have_measured_cmp = measured_cmp(state, st.com, 50.0, st.measured_cmp);
   const Vector6 momentum = dyn.centroidal().A * dyn.v();
+  const BalanceSet& set = st.walking ? p_.balance.walking : p_.balance.standing;
   std::vector<Eigen::Vector2d>& support_points = support_points_;
   support_points.clear();
   Eigen::Vector2d support_centre = Eigen::Vector2d::Zero();
@@ -44,11 +45,11 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
     const Eigen::Vector3d position = contact_point_position(X, local);
     ++n_centre;
     // A toe point in full support can only push as hard as the toe spring
-    // holds it: for the CMP it counts at the toe hinge (a CMP on the toe tips
-    // bent the toes up and the feet slid).
+    // holds it: for the CMP it counts between the toe hinge and itself
+    // (toe_cmp_share of the way).
     Eigen::Vector2d point = position.head<2>();
     if (c.on_toe && feet_[c.foot].mode() == FootMode::Support)
-      point = (X * Eigen::Vector3d(0.0, local.y(), local.z())).head<2>();
+      point = (X * Eigen::Vector3d(set.toe_cmp_share * local.x(), local.y(), local.z())).head<2>();
     if (unload[c.foot] > 0.0) point += unload[c.foot] * (refuge[c.foot] - point);
     support_points.push_back(point);
     // The standing ICP goes over the mean of the sole points (the standing
@@ -64,7 +65,6 @@ void WalkingLayer::balance(const RobotStateInput& state, const RobotDynamics& dy
   SupportPolygon& support = support_;
   support.set(support_points);
 
-  const BalanceSet& set = st.walking ? p_.balance.walking : p_.balance.standing;
   IcpReference ref;
   if (st.walking) {
     ref = command_.icp;

@@ -31,6 +31,10 @@ struct BalanceSet {
   bool hold_height = true;     // PD to the reference CoM height; false: the knees set it, vertical velocity only damped
   double kp_height = 100.0;    // 1/s^2, with hold_height
   double kd_height = 20.0;     // 1/s
+  // How far past its hinge a toe link's sole point in full support counts
+  // for the CMP, as a share of its distance from the hinge (0: at the
+  // hinge; standing on the tips bent the toes up and the feet slid).
+  double toe_cmp_share = 0.0;
 };
 
 struct BalanceParameters {
@@ -43,7 +47,9 @@ struct BalanceParameters {
   // support, the ICP fell behind and the leading foot was loaded late; 3
   // and a vertical 0.03 are where the paper's walk, 0.8 m steps and the
   // 0.15 m drop all hold (docs/RESULTS.md; a sweep, not a derivation).
-  BalanceSet walking{2.5, 3.0, 0.03, false, 0.0, 10.0};
+  // Walking lets the CMP onto the toe links (0.6): at the hinge the toe
+  // model could not brake past 0.8 m/s (0.3 still fell; guess).
+  BalanceSet walking{2.5, 3.0, 0.03, false, 0.0, 10.0, 0.6};
   // (N m)^-2: the angular momentum rows (guess).
   double w_angular_momentum = 0.01;
   double k_angular = 5.0;    // 1/s, angular momentum rate = -k L (guess)
