@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
     walk::WalkOptions other = o;
     other.plant.implicit_stiffness = !o.plant.implicit_stiffness;
     other.plant.integrator_step = 0.0;
-    std::vector<double> one_us, three_us, one_rt, three_rt, other_us, other_rt;
+    std::vector<double> one_us, three_us, one_rt, three_rt, other_rt;
     for (int k = 0; k < repeat; ++k) {
       if (repeat > 1) std::printf("run %d of %d\n", k + 1, repeat);
       if (!only_three) {
@@ -222,14 +222,14 @@ int main(int argc, char** argv) {
       }
       if (other_step && !only_three) {
         const RunFigures f = in_process(other);
-        if (f.ok) other_us.push_back(f.us_per_tick), other_rt.push_back(f.real_time);
+        if (f.ok) other_rt.push_back(f.real_time);
       }
       if (!only_one) {
         const RunFigures f = three_processes(o, duration, bin, !no_log, plant_args);
         if (f.ok) three_us.push_back(f.us_per_tick), three_rt.push_back(f.real_time);
       }
     }
-    if (!one_us.empty() && !other_us.empty()) {
+    if (!one_rt.empty() && !other_rt.empty()) {
       const bool asked_one_tick = o.plant.implicit_stiffness;
       const double one_tick_rt = median(asked_one_tick ? one_rt : other_rt);
       const double reference_rt = median(asked_one_tick ? other_rt : one_rt);

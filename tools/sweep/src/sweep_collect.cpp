@@ -80,20 +80,23 @@ std::string list_path(const std::string& out_dir) { return (fs::path(out_dir) / 
 const char* const kListHeader = "# hallux-sweep: the walks of this directory (index name model settings)";
 const char* const kBuildPrefix = "# build: hallux-sweep-walk ";
 
-// The build recorded in DIR/sweep.txt, or "" (a list written before builds were recorded).
-std::string read_build(const std::string& out_dir) {
-  std::ifstream in(list_path(out_dir));
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind(kBuildPrefix, 0) == 0) return line.substr(std::string(kBuildPrefix).size());
-  return "";
-}
+// DIR/sweep.txt as written: the build it records ("" for a list written
+// before builds were recorded) and its walk lines.
+struct SweepList {
+  std::string build;
+  std::vector<std::string> walks;
+};
 
-std::vector<std::string> read_list(const std::string& out_dir) {
-  std::vector<std::string> lines;
+SweepList read_list(const std::string& out_dir) {
+  SweepList list;
   std::ifstream in(list_path(out_dir));
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] != '#') lines.push_back(line);
-  return lines;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(kBuildPrefix, 0) == 0)
+      list.build = line.substr(std::string(kBuildPrefix).size());
+    else if (!line.empty() && line[0] != '#')
+      list.walks.push_back(line);
+  }
+  return list;
 }
 
 std::string list_line(const WalkSpec& w) {
@@ -124,15 +127,15 @@ void write_sweep_list(const std::string& out_dir, const std::vector<WalkSpec>& w
   for (const WalkSpec& w : walks) lines.push_back(list_line(w));
   std::error_code ec;
   if (fs::exists(list_path(out_dir), ec)) {
-    if (read_list(out_dir) != lines)
+    const SweepList recorded = read_list(out_dir);
+    if (recorded.walks != lines)
       throw SweepError("'" + out_dir +
                        "' holds another sweep (its sweep.txt lists other walks or settings): give "
                        "another --out, or delete the directory to start again");
-    const std::string recorded = read_build(out_dir);
-    if (recorded == build) return;
+    if (recorded.build == build) return;
     throw SweepError("'" + out_dir + "' holds the results of another build of hallux-sweep-walk (" +
-                     (recorded.empty() ? std::string("not recorded") : "fingerprint " + recorded) + ", this one " +
-                     build +
+                     (recorded.build.empty() ? std::string("not recorded") : "fingerprint " + recorded.build) +
+                     ", this one " + build +
                      "): resuming would mix its outcomes with this build's; give another --out, or delete the "
                      "directory to start again");
   }
@@ -146,7 +149,7 @@ std::vector<std::string> missing_walks(const std::string& out_dir, const std::ve
   std::set<std::string> have;
   for (const WalkRecord& r : records) have.insert(r.walk.name());
   std::vector<std::string> missing;
-  for (const std::string& line : read_list(out_dir)) {
+  for (const std::string& line : read_list(out_dir).walks) {
     std::istringstream words(line);
     std::string index, name;
     words >> index >> name;

@@ -59,10 +59,11 @@ struct PlantOptions {
   // Hunt-Crossley damping, stiction spring and damper, each link as one
   // 6x6 spatial stiffness and damping) and the toe springs and limit stops
   // (stiction contact only; it includes implicit_contact).  The default:
-  // every number of the paper's walk within 10 % of the explicit springs at
-  // a third of a tick (the reference, implicit_stiffness = false), whose
-  // one-tick force spike on the flat foot has not converged
-  // (docs/RESULTS.md).
+  // the paper's walk's numbers within 10 % of the explicit springs at a
+  // third of a tick (the reference, implicit_stiffness = false) but the
+  // raw force peak and the toe model's fore-aft peaks, where the reference
+  // itself has not converged: those are within 10-15 % of 0.25 ms
+  // (test PlantStep, docs/RESULTS.md).
   bool implicit_stiffness = true;
   double tick = 1e-3;  // s, one control tick
   // The toe springs, tau = -k q - b qd, published in ROBOT_STATE (the
