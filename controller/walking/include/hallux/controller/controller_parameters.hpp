@@ -103,7 +103,11 @@ struct ToeOffParameters {
   // is pulled back by a one-sided joint task (`limit`), which the QP meets by
   // pitching the foot.  A feasibility bound, not a toe trajectory (guess).
   double load_share = 0.7;
-  TaskGains limit{100.0, 400.0, 40.0};  // guess
+  // Light (10): at 100 the task, switching on, outweighed the momentum rows,
+  // the trailing foot's force halved in one tick and chattered, and the CoM
+  // sank through double support; without it the trailing toe left the
+  // ground carrying 0.07 BW (guess).
+  TaskGains limit{10.0, 400.0, 40.0};
 };
 
 // How the load passes between the feet.  The desired CMP splits the net
