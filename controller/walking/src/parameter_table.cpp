@@ -164,6 +164,10 @@ void add_load(Builder& b, LoadParameters& l) {
             "an unloading toe link too lightly pressed to hold its spring flat pivots on its tip");
   b.real("load.toe_tip_margin", l.toe_tip_margin, 0, 10, "",
          "share of the holdable toe torque (force bound x lever) past which the toe link pivots on its tip");
+  b.real("load.heel_share", l.heel_share, 0, 1, "",
+         "share of the weight a foot in single support keeps behind its pivot line (least force)");
+  b.real("load.heel_release", l.heel_release, 0, 1, "m",
+         "the least force fades out as the desired CMP comes this close to the pivot line");
 }
 
 void add_toe_off(Builder& b, ToeOffParameters& t) {

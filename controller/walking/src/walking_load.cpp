@@ -106,6 +106,34 @@ void WalkingLayer::bound_foot_forces(WholeBodyCommand& out) const {
     for (size_t i = 0; i < model_.contacts.size(); ++i)
       if (model_.contacts[i].foot == side && out.contacts[i].active) out.contacts[i].rho_max = bound;
   }
+  keep_heels_loaded(per_basis, out);
+}
+
+bool WalkingLayer::behind_pivot(size_t contact) const {
+  const model::ContactPoint& c = model_.contacts[contact];
+  if (model_.toe_link[c.foot] >= 0) return !c.on_toe;
+  return c.sole_point().x() < pivot_x_[c.foot] - 1e-6;
+}
+
+// The least force on a single-support foot's points behind its pivot line;
+// the desired CMP is the last tick's (balance runs after the bounds).
+void WalkingLayer::keep_heels_loaded(double per_basis, WholeBodyCommand& out) const {
+  const LoadParameters& l = p_.load;
+  if (!status_.walking || !(l.heel_share > 0.0)) return;
+  for (int side = 0; side < 2; ++side) {
+    if (feet_[side].mode() != FootMode::Support || in_contact(feet_[1 - side].mode())) continue;
+    const Eigen::Vector3d cmp(last_cmp_.x(), last_cmp_.y(), 0.0);
+    const double to_pivot = pivot_x_[side] - (foot_hold_[side].inverse() * cmp).x();
+    const double fade = l.heel_release > 0.0 ? std::clamp(to_pivot / l.heel_release, 0.0, 1.0) : 1.0;
+    int heel = 0;
+    for (size_t i = 0; i < model_.contacts.size(); ++i)
+      heel += model_.contacts[i].foot == side && out.contacts[i].active && behind_pivot(i);
+    if (heel == 0 || fade <= 0.0) continue;
+    const double least = fade * l.heel_share * mass_ * p_.gravity * per_basis / (kBasisPerContact * heel);
+    for (size_t i = 0; i < model_.contacts.size(); ++i)
+      if (model_.contacts[i].foot == side && out.contacts[i].active && behind_pivot(i))
+        out.contacts[i].rho_min = std::min(std::max(out.contacts[i].rho_min, least), out.contacts[i].rho_max);
+  }
 }
 
 // Where a foot's CoP is wanted in a transfer: the trailing foot's exit (the

@@ -69,6 +69,8 @@ class WalkingLayer {
   void set_regularisation(int nv, const RobotDynamics& dyn, WholeBodyCommand& out) const;
   double toe_angle_bound(int side, double load, double stiffness) const;
   bool transfer_unloads(int side) const;
+  bool behind_pivot(size_t contact) const;
+  void keep_heels_loaded(double per_basis, WholeBodyCommand& out) const;
   double unload_fraction(int side) const;
   double ramp_in_fraction(int side, double t) const;
   void bound_foot_forces(WholeBodyCommand& out) const;
