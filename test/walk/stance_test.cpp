@@ -39,12 +39,11 @@ TEST_P(Stance, LoadHandedOverBrakingThenPropulsion) {
     EXPECT_GE(st.points.propulsive.value, 0.10) << which;
     EXPECT_GT(st.points.propulsive.percent, 50.0) << which;
   }
-  // The flat foot's stance is within the human targets (docs/RESULTS.md); the
-  // toe model's is not yet (raw peaks ~1.9 BW, 0.16 BW RMS from people).
-  if (o.model == "flat") {
-    EXPECT_LE(s.max_raw_bw, 1.5) << "largest raw vertical force, BW";
-    EXPECT_LE(s.rms_vertical_bw, 0.15) << "mean stance's RMS from the human mean, BW";
-  }
+  // Both models' stance is within the human targets (docs/RESULTS.md): no
+  // raw peak above 1.5 BW anywhere after the start (the first steps from rest
+  // included), the mean stance within 0.15 BW RMS of people's.
+  EXPECT_LE(s.max_raw_bw, 1.5) << "largest raw vertical force, BW";
+  EXPECT_LE(s.rms_vertical_bw, 0.15) << "mean stance's RMS from the human mean, BW";
   test::fs::remove_all(dir);
 }
 
