@@ -139,10 +139,11 @@ struct LoadParameters {
   bool toe_tip = true;
   double toe_tip_margin = 0.8;
   // A foot in single support keeps this share of the weight on its sole
-  // points behind the pivot line (toe hinge or front edge) as a least force,
-  // so it cannot pivot there unasked: with its heel free, the QP met the toe
-  // model's first swing by pushing the CoP onto the toe link, the spring
-  // gave, and the heel rose and slapped down at 1.9 BW.  The least force
+  // points behind the pivot line (toe hinge or front edge), each point its
+  // part as a least force, so it cannot pivot there unasked: without it the
+  // QP met the toe model's first swing by pushing the CoP onto the toe link
+  // with the heel's rear points unloaded, the spring gave, and the heel rose
+  // and slapped down at 1.9 BW.  The least force
   // fades out as the last desired CMP comes within heel_release of the
   // pivot line, where the balance needs the front (guess; at 0.03 m the fast
   // walk ran ahead and fell).

@@ -1,0 +1,91 @@
+// A foot in single support keeps part of the weight on its heel part
+// (load.heel_share, a least force on each heel point) while the desired CMP
+// is behind its toe hinge, so it cannot pivot onto its toe link unasked.  On
+// the toe model's paper walk every stance heel point carries its part;
+// without the least force a heel point goes unloaded (the first step from
+// rest then slapped the heel down at 1.9 BW).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+#include "hallux/walk/walk_runner.hpp"
+
+namespace hallux {
+namespace {
+
+struct HeelWatch {
+  // Smallest (heel point force x heel points - the least force asked), BW.
+  double least_margin_bw = 1e9;
+  double worst_time = -1.0;
+  long long ticks = 0;  // single-support ticks with the least force asked
+  Eigen::Vector2d last_cmp = Eigen::Vector2d::Zero();
+};
+
+constexpr double kShare = 0.1;     // BW (load.heel_share)
+constexpr double kRelease = 0.08;  // m (load.heel_release)
+
+// In single support, the QP's normal force on the stance foot's heel-part
+// points against the least force the layer asks for (kShare, faded as the
+// last tick's desired CMP comes within kRelease of the toe hinge).
+HeelWatch watch_heels(double heel_share, bool& completed) {
+  walk::WalkOptions o;
+  o.model = "toe";
+  o.record_ticks = false;
+  o.controller.load.heel_share = heel_share;
+  auto watch = std::make_shared<HeelWatch>();
+  o.observers.push_back([watch](const walk::TickView& v) {
+    const controller::WalkingStatus& st = v.controller.walking();
+    const Eigen::Vector2d cmp = watch->last_cmp;
+    watch->last_cmp = st.icp.cmp_unclamped;
+    if (!st.walking) return;
+    const model::RobotModel& m = v.plant.model();
+    const double weight = m.total_mass() * 9.81;
+    for (int side = 0; side < 2; ++side) {
+      const controller::FootMode other = st.foot_mode[1 - side];
+      if (st.foot_mode[side] != controller::FootMode::Support ||
+          (other != controller::FootMode::Swing && other != controller::FootMode::Landing))
+        continue;
+      const Eigen::Isometry3d foot = v.plant.link_pose(m.foot_link[side]);
+      const double hinge = m.joints[m.toe_joint[side]].origin.translation().x();
+      const double behind = hinge - (foot.inverse() * Eigen::Vector3d(cmp.x(), cmp.y(), 0.0)).x();
+      const double asked = kShare * std::clamp(behind / kRelease, 0.0, 1.0);
+      if (asked <= 0.0) continue;
+      // Each heel-part point carries its share of the least force.
+      int points = 0;
+      double least = 1e9;
+      const std::vector<Eigen::Vector3d>& f = v.controller.whole_body().contact_forces;
+      for (size_t i = 0; i < m.contacts.size() && i < f.size(); ++i)
+        if (m.contacts[i].foot == side && !m.contacts[i].on_toe) {
+          ++points;
+          least = std::min(least, f[i].z());
+        }
+      if (points == 0) continue;
+      const double margin = (least * points) / weight - asked;
+      if (margin < watch->least_margin_bw) watch->worst_time = v.state.time;
+      watch->least_margin_bw = std::min(watch->least_margin_bw, margin);
+      ++watch->ticks;
+    }
+  });
+  const walk::WalkResult r = walk::run_walk(o);
+  completed = r.end == walk::WalkEnd::Completed;
+  return *watch;
+}
+
+TEST(HeelLoad, SingleSupportKeepsTheHeelLoadedWhileTheCmpIsBehindTheHinge) {
+  bool completed = false;
+  const HeelWatch kept = watch_heels(kShare, completed);
+  ASSERT_TRUE(completed);
+  ASSERT_GT(kept.ticks, 1000) << "single-support ticks";
+  // The foot's pose is the plant's, not the layer's latched hold: a few
+  // thousandths of a BW either way.
+  EXPECT_GE(kept.least_margin_bw, -0.005)
+      << "each heel point carries its share of the least force, at t = " << kept.worst_time;
+  const HeelWatch free = watch_heels(0.0, completed);
+  EXPECT_LT(free.least_margin_bw, -0.05) << "without the least force a heel point goes unloaded, at t = "
+                                         << free.worst_time;
+}
+
+}  // namespace
+}  // namespace hallux
