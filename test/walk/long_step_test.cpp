@@ -9,11 +9,10 @@
 #include <tuple>
 
 #include "hallux/walk/walk_runner.hpp"
+#include "walk_checks.hpp"
 
 namespace hallux {
 namespace {
-
-constexpr double kFinalTolerance = 0.05;  // m, as the paper's walk
 
 class LongSteps : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
 
@@ -24,13 +23,9 @@ TEST_P(LongSteps, CompleteWhereThePlanEnds) {
   o.record_ticks = false;
   o.gait.step_length = length;
   const walk::WalkResult r = walk::run_walk(o);
-  ASSERT_STREQ(walk::to_string(r.end), "completed") << o.model << ": " << r.message;
-  EXPECT_GE(r.end_time, r.plan_end_time + 1.0) << "ran past the plan's end";
-  for (int side = 0; side < 2; ++side)
-    EXPECT_LT(r.foot_error(side), kFinalTolerance) << o.model << " side " << side << ": " << r.message;
+  ASSERT_NO_FATAL_FAILURE(test::expect_completed_where_planned(r, o.model));
   // 5 steps from feet together: the plan ends 5 step lengths ahead.
   EXPECT_GT(r.feet[0].position.x(), 5.0 * length - 0.1) << o.model;
-  EXPECT_GT(r.base.translation().z(), 0.7) << o.model << ": standing at the end";
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, LongSteps,

@@ -10,12 +10,12 @@
 
 #include "hallux/terrain/terrain_spec.hpp"
 #include "hallux/walk/walk_runner.hpp"
+#include "walk_checks.hpp"
 
 namespace hallux {
 namespace {
 
 constexpr double kBlock = 0.15;           // m
-constexpr double kFinalTolerance = 0.05;  // m, as the paper's walk
 constexpr double kStandingPelvis = 0.86;  // m above the ground: the paper's walk ends at 0.88
 
 class Step : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
@@ -27,10 +27,8 @@ TEST_P(Step, FeetEndOnTheOtherLevelStandingTall) {
   o.record_ticks = false;
   o.plant.terrain = terrain::parse_terrain("step:1.25:" + std::to_string(height));
   const walk::WalkResult r = walk::run_walk(o);
-  ASSERT_STREQ(walk::to_string(r.end), "completed") << o.model << ": " << r.message;
-  EXPECT_GE(r.end_time, r.plan_end_time + 1.0) << "ran past the plan's end";
+  ASSERT_NO_FATAL_FAILURE(test::expect_completed_where_planned(r, o.model, height));
   for (int side = 0; side < 2; ++side) {
-    EXPECT_LT(r.foot_error(side), kFinalTolerance) << o.model << " side " << side << ": " << r.message;
     EXPECT_GT(r.feet[side].position.x(), 1.25 + 0.1) << o.model << " side " << side << ": past the edge";
     EXPECT_NEAR(r.feet[side].position.z() - r.replanned_final[side].position.z(), 0.0, 0.01)
         << o.model << " side " << side;

@@ -143,10 +143,10 @@ struct LoadParameters {
   // part as a least force, so it cannot pivot there unasked: without it the
   // QP met the toe model's first swing by pushing the CoP onto the toe link
   // with the heel's rear points unloaded, the spring gave, and the heel rose
-  // and slapped down at 1.9 BW.  The least force
-  // fades out as the last desired CMP comes within heel_release of the
-  // pivot line, where the balance needs the front (guess; at 0.03 m the fast
-  // walk ran ahead and fell).
+  // and slapped down at 1.9 BW.  The least force fades out as the last
+  // desired CMP comes within heel_release of the pivot line, where the
+  // balance needs the front (guess; at 0.03 m the fast walk ran ahead and
+  // fell).
   double heel_share = 0.1;
   double heel_release = 0.08;  // m
 };
