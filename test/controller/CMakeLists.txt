@@ -16,6 +16,7 @@ hallux_gtest(controller_parameter_tests SOURCES parameter_table_test.cpp LIBS ha
 # The whole-body core driven by hand-made commands.
 hallux_gtest(controller_core_tests SOURCES whole_body_core_test.cpp LIBS hallux_controller LABELS controller)
 hallux_gtest(controller_toe_spring_tests SOURCES toe_spring_test.cpp LIBS hallux_controller hallux_plant LABELS controller)
+hallux_gtest(controller_effort_guard_tests SOURCES effort_guard_test.cpp LIBS hallux_controller hallux_plant LABELS controller)
 # ControllerNode's plans by tick and run filter, over memq://.
 hallux_gtest(controller_node_tests SOURCES plan_by_tick_test.cpp
              LIBS hallux_controller_node hallux_plant LABELS controller)

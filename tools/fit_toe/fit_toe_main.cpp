@@ -15,6 +15,7 @@
 #include "grf/error.hpp"
 #include "grf_plot.hpp"
 #include "hallux/cli/number_checks.hpp"
+#include "hallux/controller/controller_cli.hpp"
 
 namespace ft = hallux::fit_toe;
 namespace grf = hallux::grf;
@@ -99,6 +100,8 @@ int main(int argc, char** argv) {
       ->check(cli::NonNegative);
   app.add_flag("--flat", flat, "also walk the flat-foot model and report its cost on the same reference");
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
+  hallux::controller::ControllerCli controller;
+  hallux::controller::add_controller_options(app, controller);
   HALLUX_CLI_PARSE(app, argc, argv);
   fo.central = !forward;
   so.samples = gopt.samples;
@@ -106,8 +109,10 @@ int main(int argc, char** argv) {
   try {
     gopt.foot = grf::parse_foot(foot, "--foot");
     gopt.body_mass_kg = mass;
+    if (hallux::controller::finish_controller_options(controller)) return 0;
     hallux::walk::WalkOptions walk;
     walk.model = model;
+    walk.controller = controller.parameters;
     walk.gait.steps = steps;
     ft::validate(fo);
     const ft::SimulationSetup setup = ft::make_simulation_setup(walk, 0, so);

@@ -99,6 +99,8 @@ void add_core_and_balance(Builder& b, ControllerParameters& p) {
   b.real("w_vdot_passive", p.w_vdot_passive, 0, kInf, "", "passive (toe) joint acceleration regularisation");
   b.real("w_rho", p.w_rho, 0, kInf, "N^-2", "contact force multiplier regularisation");
   b.real("rho_min", p.rho_min, 0, kInf, "N", "least force per friction-cone basis vector of a pushing contact");
+  b.real("max_effort_ratio", p.max_effort_ratio, 0, kInf, "",
+         "a QP answer asking a joint for more than this times its URDF effort limit goes to the fallback hold");
 }
 
 void add_body_and_feet(Builder& b, ControllerParameters& p) {
@@ -180,6 +182,8 @@ void add_toe_off(Builder& b, ToeOffParameters& t) {
   b.real("toe_off.load_share", t.load_share, 0, 1, "",
          "share of the load-bound toe angle past which the toe is pulled back");
   b.gains("toe_limit", t.limit, "toe-off bound on the toe angle");
+  b.real("toe_off.limit_fade", t.limit_fade, 0, 1, "",
+         "share of the tip pivot's threshold from which the toe-off bound's weight fades out (1: no fade)");
 }
 
 }  // namespace

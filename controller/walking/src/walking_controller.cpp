@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "hallux/model/standing_pose.hpp"
@@ -50,6 +51,10 @@ const ControllerOutput& WalkingController::update(const RobotStateInput& state) 
   const auto t2 = Clock::now();
   out_.qp_ok = core_.solve(dyn_, command_, whole_body_, diagnostics_);
   out_.status = whole_body_.status;
+  if (out_.qp_ok && !within_effort(whole_body_.tau)) {
+    out_.qp_ok = false;
+    out_.status = "over effort";
+  }
   if (out_.qp_ok) {
     out_.tau = whole_body_.tau;
     out_.q_des = state.q;
@@ -65,6 +70,16 @@ const ControllerOutput& WalkingController::update(const RobotStateInput& state) 
   out_.total_us = micros(t0, Clock::now());
   out_.total_cpu_us = thread_cpu_us() - cpu0;
   return out_;
+}
+
+// Whether every actuated joint's torque stays within max_effort_ratio of its
+// URDF effort limit (passive joints have none).
+bool WalkingController::within_effort(const Eigen::VectorXd& tau) const {
+  for (int j = 0; j < model_.num_joints(); ++j) {
+    const double effort = model_.joints[j].effort;
+    if (effort > 0.0 && !(std::abs(tau[j]) <= parameters_.max_effort_ratio * effort)) return false;
+  }
+  return true;
 }
 
 }  // namespace hallux::controller

@@ -72,6 +72,18 @@ double WalkingLayer::toe_angle_bound(int side, double load, double stiffness) co
   return std::min(p_.toe_off.max_angle, load * toe_lever_[side] / std::max(stiffness, 1e-6));
 }
 
+// 1 until the toe spring's torque reaches toe_off.limit_fade of the tip
+// pivot's threshold (update_toe_tips: margin x force bound x lever), falling
+// smoothly to 0 at the threshold, where the pivot takes over.
+double WalkingLayer::toe_limit_fade(int side, const RobotStateInput& state) const {
+  const double fade = p_.toe_off.limit_fade;
+  if (!(fade < 1.0)) return 1.0;
+  const double threshold = p_.load.toe_tip_margin * foot_force_bound(side) * toe_lever_[side];
+  const double torque = state.toe_stiffness * std::abs(state.q[model_.toe_joint[side]]);
+  const double x = std::clamp((torque / threshold - fade) / (1.0 - fade), 0.0, 1.0);
+  return 1.0 - x * x * (3.0 - 2.0 * x);
+}
+
 // One-sided: inside the bound the toe angle is free and emerges from the QP
 // and the spring, as in the paper.
 void WalkingLayer::add_toe_limit_tasks(const RobotStateInput& state, WholeBodyCommand& out) const {
@@ -83,12 +95,14 @@ void WalkingLayer::add_toe_limit_tasks(const RobotStateInput& state, WholeBodyCo
         toe_angle_bound(s, p_.toe_off.load_share * std::max(0.0, state.vertical_load(s)), state.toe_stiffness);
     const double q = state.q[toe], qd = state.qd[toe];
     if (q > -cap) continue;
+    const double weight = g.weight * toe_limit_fade(s, state);
+    if (!(weight > 0.0)) continue;
     MotionTask limit;
     limit.kind = MotionTask::Kind::JointAcceleration;
     limit.name = s == 0 ? "left_toe_limit" : "right_toe_limit";
     limit.joint = toe;
     limit.joint_acceleration = g.kp * (-cap - q) - g.kd * qd;
-    limit.weight = g.weight;
+    limit.weight = weight;
     out.motion.push_back(limit);
   }
 }

@@ -108,6 +108,12 @@ struct ToeOffParameters {
   // sank through double support; without it the trailing toe left the
   // ground carrying 0.07 BW (guess).
   TaskGains limit{10.0, 400.0, 40.0};
+  // The bound's weight fades out as an unloading toe link nears its tip
+  // pivot (load.toe_tip_margin), from this share of the pivot's threshold on
+  // (1: no fade).  Without it the task, at ~4e4 the QP's largest cost, went
+  // in one tick as the pivot started, and the leading foot took 0.6 BW in
+  // that tick (guess).
+  double limit_fade = 0.6;
 };
 
 // How the load passes between the feet.  The desired CMP splits the net
@@ -175,6 +181,10 @@ struct ControllerParameters {
   double w_vdot_passive = 1e-8;
   double w_rho = 1e-5;   // contact force multipliers (IHMC)
   double rho_min = 0.0;  // N per basis vector of a contact that may push
+  // An answer asking a joint for more than this many times its URDF effort
+  // limit is dropped for the fallback hold: falling, the QP once asked 1900x
+  // and the plant's state blew up (it clamps at 3x; walks peak at 1.3-2.6x).
+  double max_effort_ratio = 10.0;
   FallbackGains fallback;
 };
 

@@ -61,6 +61,8 @@ class WalkingController {
   const WholeBodyDiagnostics& diagnostics() const { return diagnostics_; }
 
  private:
+  bool within_effort(const Eigen::VectorXd& tau) const;
+
   model::RobotModel model_;
   ControllerParameters parameters_;
   model::RobotPose nominal_;
