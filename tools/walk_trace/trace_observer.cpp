@@ -88,7 +88,7 @@ void TraceObserver::write_csv_row(const walk::TickView& v) {
     c << ',' << std::asin(std::clamp(-forward.z(), -1.0, 1.0));
   }
   // The QP's force on each toe link and its CoP ahead of the foot link's origin.
-  double toe_fz[2] = {0, 0}, fz[2] = {0, 0}, moment_x[2] = {0, 0};
+  double toe_fz[2] = {0, 0}, fz[2] = {0, 0}, moment_x[2] = {0, 0}, height = 0.0;
   const auto& points = v.controller.core().contacts().points();
   for (size_t i = 0; i < points.size() && i < wb.contact_forces.size(); ++i) {
     const int s = robot_.contacts[i].foot;
@@ -96,13 +96,16 @@ void TraceObserver::write_csv_row(const walk::TickView& v) {
     if (robot_.contacts[i].on_toe) toe_fz[s] += f;
     fz[s] += f;
     moment_x[s] += f * points[i].position.x();
+    height += f * points[i].position.z();
   }
   const double origin_x[2] = {fl.x(), fr.x()};
   for (int s = 0; s < 2; ++s) c << ',' << toe_fz[s];
   for (int s = 0; s < 2; ++s) c << ',' << (fz[s] > 1.0 ? moment_x[s] / fz[s] - origin_x[s] : 0.0);
-  // The CMP of the QP's net contact force (ground at z = 0).
+  // The CMP of the QP's net contact force, on the plane of its points (their
+  // force-weighted height: terrain is not at z = 0).
   const Eigen::Vector3d net = wb.foot_force[0] + wb.foot_force[1];
-  c << ',' << (net.z() > 1.0 ? w.com.x() - net.x() / net.z() * w.com.z() : 0.0);
+  const double pushing = fz[0] + fz[1], ground = pushing > 1.0 ? height / pushing : 0.0;
+  c << ',' << (net.z() > 1.0 ? w.com.x() - net.x() / net.z() * (w.com.z() - ground) : 0.0);
   c << '\n';
 }
 
