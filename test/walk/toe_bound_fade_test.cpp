@@ -1,8 +1,10 @@
-// The toe-off bound's weight fades out as an unloading toe link nears its tip
-// pivot (toe_off.limit_fade), so the pivot's start does not move the load
-// between the feet in one tick.  Without the fade the bound, the QP's
-// largest cost, went in the tick the pivot started and the leading foot's
-// commanded force rose 0.6 BW in that tick.
+// The toe-off bound's weight rises in as the toe angle nears the bound
+// (toe_off.limit_onset) and fades out as an unloading toe link nears its tip
+// pivot (toe_off.limit_fade), so neither the bound's start nor the pivot's
+// moves the load between the feet in one tick.  Without the fade the bound,
+// the QP's largest cost, went in the tick the pivot started and the leading
+// foot's commanded force rose 0.6 BW in that tick; without the onset the
+// bound's start cut a foot's force by 0.4 BW in one tick.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,11 +30,11 @@ bool pushes(controller::FootMode m) { return m == controller::FootMode::Support 
 // Over the toe model's paper walk, while walking: the largest one-tick change
 // of either foot's commanded vertical force, counting only ticks where both
 // feet keep their mode and neither landed in the last 20 ms.
-JumpWatch watch_jumps(double limit_fade, bool& completed) {
+JumpWatch watch_jumps(const controller::ToeOffParameters& toe_off, bool& completed) {
   walk::WalkOptions o;
   o.model = "toe";
   o.record_ticks = false;
-  o.controller.toe_off.limit_fade = limit_fade;
+  o.controller.toe_off = toe_off;
   auto w = std::make_shared<JumpWatch>();
   o.observers.push_back([w](const walk::TickView& v) {
     const controller::WalkingStatus& st = v.controller.walking();
@@ -60,16 +62,31 @@ JumpWatch watch_jumps(double limit_fade, bool& completed) {
   return *w;
 }
 
+const controller::ToeOffParameters kDefault = controller::ControllerParameters{}.toe_off;
+
+// Item 1 of a walking stance: no commanded jump above 0.3 BW outside a touchdown.
+TEST(ToeBoundFade, NoOneTickJumpAboveAThirdOfTheWeight) {
+  bool completed = false;
+  const JumpWatch smooth = watch_jumps(kDefault, completed);
+  ASSERT_TRUE(completed);
+  EXPECT_LT(smooth.largest_bw, 0.3) << "largest one-tick change at t = " << smooth.at;
+  controller::ToeOffParameters at_once = kDefault;
+  at_once.limit_onset = 0.0;
+  const JumpWatch sudden = watch_jumps(at_once, completed);
+  ASSERT_TRUE(completed);
+  EXPECT_GT(sudden.largest_bw, 0.35) << "with the bound at full weight from its start, at t = " << sudden.at;
+  std::printf("[ measured ] largest one-tick change %.3f BW at t = %.3f s (the bound at once: %.3f BW at %.3f s)\n",
+              smooth.largest_bw, smooth.at, sudden.largest_bw, sudden.at);
+}
+
 TEST(ToeBoundFade, TheTipPivotDoesNotMoveTheLoadInOneTick) {
   bool completed = false;
-  const JumpWatch faded = watch_jumps(controller::ControllerParameters{}.toe_off.limit_fade, completed);
-  ASSERT_TRUE(completed);
-  EXPECT_LT(faded.largest_bw, 0.45) << "largest one-tick change at t = " << faded.at;
-  const JumpWatch sudden = watch_jumps(1.0, completed);
+  controller::ToeOffParameters unfaded = kDefault;
+  unfaded.limit_fade = 1.0;
+  const JumpWatch sudden = watch_jumps(unfaded, completed);
   ASSERT_TRUE(completed);
   EXPECT_GT(sudden.largest_bw, 0.55) << "without the fade, at t = " << sudden.at;
-  std::printf("[ measured ] largest one-tick change %.3f BW at t = %.3f s (without the fade %.3f BW at %.3f s)\n",
-              faded.largest_bw, faded.at, sudden.largest_bw, sudden.at);
+  std::printf("[ measured ] without the fade %.3f BW at %.3f s\n", sudden.largest_bw, sudden.at);
 }
 
 }  // namespace

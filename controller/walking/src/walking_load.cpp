@@ -72,6 +72,12 @@ double WalkingLayer::foot_force_bound(int side) const {
   return scale * p_.load.max_force * mass_ * p_.gravity;
 }
 
+// The toe spring's torque past which an unloading toe link pivots on its
+// tip: a share of what its force bound can hold at its lever.
+double WalkingLayer::toe_tip_threshold(int side) const {
+  return p_.load.toe_tip_margin * (foot_force_bound(side) * toe_lever_[side]);
+}
+
 // A toe link whose bounded force, pressing at its lever, cannot hold the
 // spring's torque flat (N lever < k |theta|) pivots on its tip instead: the
 // spring then returns the toe while the foot rolls over the tip.
@@ -83,8 +89,7 @@ void WalkingLayer::update_toe_tips(const RobotStateInput& state, const RobotDyna
       continue;
     }
     if (on_toe_tip_[side] || !p_.load.toe_tip) continue;
-    const double held = foot_force_bound(side) * toe_lever_[side];
-    if (state.toe_stiffness * std::abs(state.q[joint]) > p_.load.toe_tip_margin * held) {
+    if (state.toe_stiffness * std::abs(state.q[joint]) > toe_tip_threshold(side)) {
       on_toe_tip_[side] = true;
       toe_tip_hold_[side] = dyn.link_pose(model_.toe_link[side]);
     }

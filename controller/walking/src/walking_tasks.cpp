@@ -73,14 +73,22 @@ double WalkingLayer::toe_angle_bound(int side, double load, double stiffness) co
 }
 
 // 1 until the toe spring's torque reaches toe_off.limit_fade of the tip
-// pivot's threshold (update_toe_tips: margin x force bound x lever), falling
+// pivot's threshold (toe_tip_threshold), falling
 // smoothly to 0 at the threshold, where the pivot takes over.
 double WalkingLayer::toe_limit_fade(int side, const RobotStateInput& state) const {
   const double fade = p_.toe_off.limit_fade;
   if (!(fade < 1.0)) return 1.0;
-  const double threshold = p_.load.toe_tip_margin * foot_force_bound(side) * toe_lever_[side];
+  const double threshold = toe_tip_threshold(side);
   const double torque = state.toe_stiffness * std::abs(state.q[model_.toe_joint[side]]);
   const double x = std::clamp((torque / threshold - fade) / (1.0 - fade), 0.0, 1.0);
+  return 1.0 - x * x * (3.0 - 2.0 * x);
+}
+
+// 1 at or past the bound, falling smoothly to 0 as the toe angle's gap to
+// the bound (gap > 0: inside) grows to toe_off.limit_onset.
+double WalkingLayer::toe_limit_onset(double gap) const {
+  if (!(gap > 0.0)) return 1.0;
+  const double x = std::clamp(gap / p_.toe_off.limit_onset, 0.0, 1.0);
   return 1.0 - x * x * (3.0 - 2.0 * x);
 }
 
@@ -94,14 +102,16 @@ void WalkingLayer::add_toe_limit_tasks(const RobotStateInput& state, WholeBodyCo
     const double cap =
         toe_angle_bound(s, p_.toe_off.load_share * std::max(0.0, state.vertical_load(s)), state.toe_stiffness);
     const double q = state.q[toe], qd = state.qd[toe];
-    if (q > -cap) continue;
-    const double weight = g.weight * toe_limit_fade(s, state);
+    if (q > -cap + p_.toe_off.limit_onset) continue;
+    const double gap = q + cap;
+    const double weight = g.weight * toe_limit_fade(s, state) * toe_limit_onset(gap);
     if (!(weight > 0.0)) continue;
     MotionTask limit;
     limit.kind = MotionTask::Kind::JointAcceleration;
     limit.name = s == 0 ? "left_toe_limit" : "right_toe_limit";
     limit.joint = toe;
     limit.joint_acceleration = g.kp * (-cap - q) - g.kd * qd;
+    if (gap > 0.0) limit.joint_acceleration = -g.kd * qd;  // approaching: damp only
     limit.weight = weight;
     out.motion.push_back(limit);
   }

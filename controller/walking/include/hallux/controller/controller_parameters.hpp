@@ -114,6 +114,12 @@ struct ToeOffParameters {
   // in one tick as the pivot started, and the leading foot took 0.6 BW in
   // that tick (guess).
   double limit_fade = 0.6;
+  // The bound's weight rises from 0 as the toe angle comes within this much
+  // of the bound, the task damping the bending's rate on the way (0: the
+  // task starts at the bound at full weight).  Starting at full weight the
+  // task's -kd qd demand cut both feet's commanded force by 0.6 BW in one
+  // tick, ~55 ms after each touchdown (guess; 0.005-0.04 all smooth it).
+  double limit_onset = 0.02;  // rad
 };
 
 // How the load passes between the feet.  The desired CMP splits the net

@@ -68,7 +68,9 @@ class WalkingLayer {
   void set_passive_toes(const RobotStateInput& state, WholeBodyCommand& out) const;
   void set_regularisation(int nv, const RobotDynamics& dyn, WholeBodyCommand& out) const;
   double toe_angle_bound(int side, double load, double stiffness) const;
+  double toe_tip_threshold(int side) const;
   double toe_limit_fade(int side, const RobotStateInput& state) const;
+  double toe_limit_onset(double gap) const;
   bool transfer_unloads(int side) const;
   bool behind_pivot(size_t contact) const;
   void keep_heels_loaded(double per_basis, WholeBodyCommand& out) const;
