@@ -184,8 +184,9 @@ void add_toe_off(Builder& b, ToeOffParameters& t) {
   b.gains("toe_limit", t.limit, "toe-off bound on the toe angle");
   b.real("toe_off.limit_fade", t.limit_fade, 0, 1, "",
          "share of the tip pivot's threshold from which the toe-off bound's weight fades out (1: no fade)");
-  b.real("toe_off.limit_onset", t.limit_onset, 0, 0.5, "rad",
-         "the toe-off bound's weight rises from 0 as the toe angle comes this close to the bound (0: full at the bound)");
+  b.real(
+      "toe_off.limit_onset", t.limit_onset, 0, 0.5, "rad",
+      "the toe-off bound's weight rises from 0 as the toe angle comes this close to the bound (0: full at the bound)");
 }
 
 }  // namespace
