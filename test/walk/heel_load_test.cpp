@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "hallux/walk/walk_runner.hpp"
+#include "paper_walk_watch.hpp"
 
 namespace hallux {
 namespace {
@@ -30,12 +30,10 @@ constexpr double kRelease = 0.08;  // m (load.heel_release)
 // points against the least force the layer asks for (kShare, faded as the
 // last tick's desired CMP comes within kRelease of the toe hinge).
 HeelWatch watch_heels(double heel_share, bool& completed) {
-  walk::WalkOptions o;
-  o.model = "toe";
-  o.record_ticks = false;
-  o.controller.load.heel_share = heel_share;
+  controller::ControllerParameters p;
+  p.load.heel_share = heel_share;
   auto watch = std::make_shared<HeelWatch>();
-  o.observers.push_back([watch](const walk::TickView& v) {
+  completed = test::watch_paper_walk("toe", p, [watch](const walk::TickView& v) {
     const controller::WalkingStatus& st = v.controller.walking();
     const Eigen::Vector2d cmp = watch->last_cmp;
     watch->last_cmp = st.icp.cmp_unclamped;
@@ -68,8 +66,6 @@ HeelWatch watch_heels(double heel_share, bool& completed) {
       ++watch->ticks;
     }
   });
-  const walk::WalkResult r = walk::run_walk(o);
-  completed = r.end == walk::WalkEnd::Completed;
   return *watch;
 }
 

@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "hallux/walk/walk_runner.hpp"
+#include "paper_walk_watch.hpp"
 
 namespace hallux {
 namespace {
@@ -31,12 +31,10 @@ bool pushes(controller::FootMode m) { return m == controller::FootMode::Support 
 // of either foot's commanded vertical force, counting only ticks where both
 // feet keep their mode and neither landed in the last 20 ms.
 JumpWatch watch_jumps(const controller::ToeOffParameters& toe_off, bool& completed) {
-  walk::WalkOptions o;
-  o.model = "toe";
-  o.record_ticks = false;
-  o.controller.toe_off = toe_off;
+  controller::ControllerParameters p;
+  p.toe_off = toe_off;
   auto w = std::make_shared<JumpWatch>();
-  o.observers.push_back([w](const walk::TickView& v) {
+  completed = test::watch_paper_walk("toe", p, [w](const walk::TickView& v) {
     const controller::WalkingStatus& st = v.controller.walking();
     const model::RobotModel& m = v.plant.model();
     const double weight = m.total_mass() * 9.81, t = v.state.time;
@@ -58,7 +56,6 @@ JumpWatch watch_jumps(const controller::ToeOffParameters& toe_off, bool& complet
       w->last_mode[s] = st.foot_mode[s];
     }
   });
-  completed = walk::run_walk(o).end == walk::WalkEnd::Completed;
   return *w;
 }
 

@@ -13,7 +13,7 @@ const char* kCsvHeader =
     "foot_rx,foot_rz,pelvis_z,qp_ok,tau_max,tau_max_joint,vdot_max,measured_cmp_x,measured_cmp_y,plant_toe_fz_l,"
     "plant_toe_fz_r,toe_rate_l,toe_rate_r,tau_aky_l,tau_aky_r,qp_iterations,active_set,swing_side,swing_phase,"
     "swing_des_x,swing_des_z,swing_des_vz,transfer_phase,load_share_l,load_share_r,foot_pitch_l,foot_pitch_r,"
-    "cmd_toe_fz_l,cmd_toe_fz_r,cmd_cop_dx_l,cmd_cop_dx_r,cmd_cmp_x\n";
+    "cmd_toe_fz_l,cmd_toe_fz_r,cmd_cop_dx_l,cmd_cop_dx_r,cmd_cmp_x,plant_fx_l,plant_fx_r\n";
 }  // namespace
 
 TraceObserver::TraceObserver(const model::RobotModel& robot, int print_every, const std::string& csv_path)
@@ -106,6 +106,7 @@ void TraceObserver::write_csv_row(const walk::TickView& v) {
   const Eigen::Vector3d net = wb.foot_force[0] + wb.foot_force[1];
   const double pushing = fz[0] + fz[1], ground = pushing > 1.0 ? height / pushing : 0.0;
   c << ',' << (net.z() > 1.0 ? w.com.x() - net.x() / net.z() * (w.com.z() - ground) : 0.0);
+  for (int s = 0; s < 2; ++s) c << ',' << fw.foot[s][0] + fw.toe[s][0];
   c << '\n';
 }
 

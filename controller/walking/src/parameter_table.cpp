@@ -185,6 +185,9 @@ void add_toe_off(Builder& b, ToeOffParameters& t) {
   b.real("toe_off.limit_fade", t.limit_fade, 0, 1, "",
          "share of the tip pivot's threshold from which the toe-off bound's weight fades out (1: no fade)");
   b.real(
+      "toe_off.front_row_release", t.front_row_release, 0, 1.6, "rad",
+      "toe model: the heel part's front row may push in toe-off until the toe bends this far (0: the toe link alone)");
+  b.real(
       "toe_off.limit_onset", t.limit_onset, 0, 0.5, "rad",
       "the toe-off bound's weight rises from 0 as the toe angle comes this close to the bound (0: full at the bound)");
 }

@@ -85,9 +85,10 @@ void WalkingLayer::update(const RobotStateInput& state, const RobotDynamics& dyn
   if (!have_holds_) latch_holds(state, dyn);
   update_modes(state, dyn);
   update_toe_tips(state, dyn);
+  update_front_rows(state);
   update_unload_limits(dyn);
   set_contacts(out);
-  bound_foot_forces(out);
+  bound_foot_forces(state, out);
   balance(state, dyn, out);
   distribute_load(state.time, dyn, out);
   out.motion.clear();
@@ -166,7 +167,7 @@ void WalkingLayer::set_contacts(WholeBodyCommand& out) const {
         else if (on_toe_tip_[c.foot])
           cc.active = c.on_toe && c.sole_point().x() > toe_tip_[c.foot].x() - 1e-6;
         else
-          cc.active = c.on_toe;
+          cc.active = c.on_toe || (front_row_keep_[c.foot] > 0.0 && in_front_row(i));
         break;
       case FootMode::Swing:
       case FootMode::Landing: cc.active = false; break;

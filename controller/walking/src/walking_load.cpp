@@ -98,20 +98,62 @@ void WalkingLayer::update_toe_tips(const RobotStateInput& state, const RobotDyna
 
 // Each active point of a foot may carry its share of the foot's bound: a
 // basis vector's normal component is 1/sqrt(1 + mu^2).
-void WalkingLayer::bound_foot_forces(WholeBodyCommand& out) const {
+// A toe-off foot's front row is left out of the split: the toe link alone
+// keeps what the tip pivot's threshold assumes it can hold.
+void WalkingLayer::bound_foot_forces(const RobotStateInput& state, WholeBodyCommand& out) const {
   if (!p_.load.enabled) return;
   const double per_basis = std::sqrt(1.0 + p_.core.mu * p_.core.mu);
   for (int side = 0; side < 2; ++side) {
     const double force = foot_force_bound(side);
+    const bool row = front_row_keep_[side] > 0.0;
     int active = 0;
     for (size_t i = 0; i < model_.contacts.size(); ++i)
-      active += model_.contacts[i].foot == side && out.contacts[i].active;
+      active += model_.contacts[i].foot == side && out.contacts[i].active && !(row && in_front_row(i));
     if (active == 0 || !std::isfinite(force)) continue;
     const double bound = force * per_basis / (kBasisPerContact * active);
     for (size_t i = 0; i < model_.contacts.size(); ++i)
       if (model_.contacts[i].foot == side && out.contacts[i].active) out.contacts[i].rho_max = bound;
   }
   keep_heels_loaded(per_basis, out);
+  bound_front_rows(state, per_basis, out);
+}
+
+// The heel part's sole points on its front edge (toe model).
+bool WalkingLayer::in_front_row(size_t contact) const {
+  const model::ContactPoint& c = model_.contacts[contact];
+  return !c.on_toe && c.sole_point().x() > front_edge_[c.foot].x() - 1e-6;
+}
+
+void WalkingLayer::update_front_rows(const RobotStateInput& state) {
+  const double release = p_.toe_off.front_row_release;
+  for (int side = 0; side < 2; ++side) {
+    const int joint = model_.toe_joint[side];
+    front_row_keep_[side] = 0.0;
+    if (!(release > 0.0) || joint < 0 || feet_[side].mode() != FootMode::ToeOff || on_toe_tip_[side]) continue;
+    const double x = std::clamp(std::abs(state.q[joint]) / release, 0.0, 1.0);
+    front_row_keep_[side] = 1.0 - x * x * (3.0 - 2.0 * x);
+  }
+}
+
+// A toe-off foot's front row carries at most what the plant measures on the
+// heel part, and the toe link's share of the foot's bound times what is left
+// of the row: the heel's rise lifts the row off the ground.
+void WalkingLayer::bound_front_rows(const RobotStateInput& state, double per_basis, WholeBodyCommand& out) const {
+  for (int side = 0; side < 2; ++side) {
+    if (!(front_row_keep_[side] > 0.0)) continue;
+    int row = 0, toe = 0;
+    for (size_t i = 0; i < model_.contacts.size(); ++i) {
+      if (model_.contacts[i].foot != side || !out.contacts[i].active) continue;
+      row += in_front_row(i);
+      toe += model_.contacts[i].on_toe;
+    }
+    if (row == 0 || toe == 0) continue;
+    const double share = std::min(foot_force_bound(side), p_.load.max_force * mass_ * p_.gravity) / toe;
+    const double measured = std::max(0.0, state.foot_wrench[side][2]) / row;
+    const double bound = std::min(front_row_keep_[side] * share, measured) * per_basis / kBasisPerContact;
+    for (size_t i = 0; i < model_.contacts.size(); ++i)
+      if (model_.contacts[i].foot == side && out.contacts[i].active && in_front_row(i)) out.contacts[i].rho_max = bound;
+  }
 }
 
 bool WalkingLayer::behind_pivot(size_t contact) const {

@@ -120,6 +120,13 @@ struct ToeOffParameters {
   // task's -kd qd demand cut both feet's commanded force by 0.6 BW in one
   // tick, ~55 ms after each touchdown (guess; 0.005-0.04 all smooth it).
   double limit_onset = 0.02;  // rad
+  // Toe model: the heel part's front row of sole points (just behind the toe
+  // hinge, where a person's metatarsal heads are) may still push in toe-off,
+  // as much as the plant measures on the heel part and less as the toe bends
+  // to this angle (0: the toe link alone).  On the toe link alone the switch
+  // to toe-off turned the trailing foot's push into a pull (152 to -33 N)
+  // while the toe bent far enough to hold the load (guess; 0.1-0.3 alike).
+  double front_row_release = 0.2;  // rad
 };
 
 // How the load passes between the feet.  The desired CMP splits the net

@@ -76,7 +76,10 @@ class WalkingLayer {
   void keep_heels_loaded(double per_basis, WholeBodyCommand& out) const;
   double unload_fraction(int side) const;
   double ramp_in_fraction(int side, double t) const;
-  void bound_foot_forces(WholeBodyCommand& out) const;
+  void bound_foot_forces(const RobotStateInput& state, WholeBodyCommand& out) const;
+  bool in_front_row(size_t contact) const;
+  void bound_front_rows(const RobotStateInput& state, double per_basis, WholeBodyCommand& out) const;
+  void update_front_rows(const RobotStateInput& state);
   int trailing_foot() const;
   Eigen::Vector3d cop_reference(int side, bool exit, const RobotDynamics& dyn) const;
   void distribute_load(double t, const RobotDynamics& dyn, WholeBodyCommand& out);
@@ -110,6 +113,8 @@ class WalkingLayer {
   // on its tip (latched until lift-off), held where the pivot started.
   bool on_toe_tip_[2] = {false, false};
   Eigen::Isometry3d toe_tip_hold_[2];
+  // What is left of a toe-off foot's front row (toe_off.front_row_release), 0 to 1.
+  double front_row_keep_[2] = {0.0, 0.0};
   // The most a transfer may have unloaded each foot, from last tick's ICP
   // lag and desired CMP (1: no limit).
   double unload_limit_[2] = {1.0, 1.0};
