@@ -1,6 +1,9 @@
 #pragma once
 // The paper's walk in one process with a controller setting and one tick
 // observer: the set-up the stance tests share.
+#include <string>
+#include <utility>
+
 #include "hallux/walk/walk_runner.hpp"
 
 namespace hallux::test {

@@ -73,8 +73,8 @@ double WalkingLayer::toe_angle_bound(int side, double load, double stiffness) co
 }
 
 // 1 until the toe spring's torque reaches toe_off.limit_fade of the tip
-// pivot's threshold (toe_tip_threshold), falling
-// smoothly to 0 at the threshold, where the pivot takes over.
+// pivot's threshold (toe_tip_threshold), falling smoothly to 0 at the
+// threshold, where the pivot takes over.
 double WalkingLayer::toe_limit_fade(int side, const RobotStateInput& state) const {
   const double fade = p_.toe_off.limit_fade;
   if (!(fade < 1.0)) return 1.0;
