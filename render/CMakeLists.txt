@@ -18,7 +18,7 @@ add_library(hallux_render STATIC
   src/video_pipe.cpp
   src/state_pose.cpp
   src/frame_renderer.cpp
-  src/session.cpp
+  src/render_run.cpp
   src/log_input.cpp
   src/live_input.cpp
   src/options.cpp

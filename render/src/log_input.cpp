@@ -22,7 +22,7 @@ bool decode(const lcm_log::LogEvent& ev, Msg& msg, std::map<std::string, long>& 
 }
 }  // namespace
 
-void run_log(const std::string& path, const Channels& channels, Session& session, std::ostream& log,
+void run_log(const std::string& path, const Channels& channels, RenderRun& render_run, std::ostream& log,
              const volatile std::sig_atomic_t* stop) {
   std::unique_ptr<lcm_log::LogReader> file;
   try {
@@ -48,14 +48,14 @@ void run_log(const std::string& path, const Channels& channels, Session& session
     if (ev.channel == channels.state) {
       if (!decode(ev, state, bad, log)) continue;
       ++decoded_states;
-      session.on_state(state);
-      if (session.done()) break;
+      render_run.on_state(state);
+      if (render_run.done()) break;
     } else if (ev.channel == channels.plan) {
-      if (decode(ev, plan, bad, log)) session.on_plan(plan);
+      if (decode(ev, plan, bad, log)) render_run.on_plan(plan);
     } else if (ev.channel == channels.footsteps) {
-      if (decode(ev, steps, bad, log)) session.on_footsteps(steps);
+      if (decode(ev, steps, bad, log)) render_run.on_footsteps(steps);
     } else if (ev.channel == channels.terrain) {
-      if (decode(ev, ground, bad, log)) session.on_terrain(ground);
+      if (decode(ev, ground, bad, log)) render_run.on_terrain(ground);
     }
   }
   for (const std::string& p : file->problems()) log << "hallux-render: warning: " << p << "\n";

@@ -108,7 +108,7 @@ int integer(const std::string& flag, const std::string& v, int lo, int hi) {
 
 AppOptions parse_args(const std::vector<std::string>& args) {
   AppOptions a;
-  SessionOptions& s = a.session;
+  RenderRunOptions& s = a.render_run;
   RenderOptions& r = s.render;
   for (size_t i = 0; i < args.size(); ++i) {
     std::string flag = args[i], value;
@@ -247,19 +247,19 @@ AppOptions parse_args(const std::vector<std::string>& args) {
 }
 
 int run_app(const AppOptions& a, std::ostream& log, const volatile std::sig_atomic_t* stop) {
-  Session session(a.session, log);
+  RenderRun render_run(a.render_run, log);
   std::string why;
   if (!a.log_file.empty()) {
-    run_log(a.log_file, a.channels, session, log, stop);
+    run_log(a.log_file, a.channels, render_run, log, stop);
   } else {
     lcm::LCM bus(a.live.url);
     if (!bus.good())
       throw RenderError("cannot open LCM '" + (a.live.url.empty() ? std::string("(default URL)") : a.live.url) +
                         "'; udpm:// needs a multicast route (ip route add 224.0.0.0/4 dev lo) or "
                         "give another --lcm-url");
-    why = run_live(bus, a.live, a.channels, session, log, stop);
+    why = run_live(bus, a.live, a.channels, render_run, log, stop);
   }
-  const SessionSummary sum = session.finish();
+  const RenderRunSummary sum = render_run.finish();
   if (a.log_file.empty()) {
     log << "hallux-render: live run ended: " << why << "\n";
     if (sum.states_seen == 0) {
@@ -273,7 +273,7 @@ int run_app(const AppOptions& a, std::ostream& log, const volatile std::sig_atom
         << sum.t_last << " s); widen the range\n";
     return 1;
   }
-  log << "hallux-render: " << sum.frames << " frames" << (a.session.frames ? " in " + a.session.out_dir : "")
+  log << "hallux-render: " << sum.frames << " frames" << (a.render_run.frames ? " in " + a.render_run.out_dir : "")
       << " from " << sum.states << " states (" << sum.t_first << " .. " << sum.t_last << " s)";
   if (sum.skipped_bad) log << ", " << sum.skipped_bad << " bad states skipped";
   log << "\n";

@@ -115,13 +115,13 @@ TEST(LogFuzz, ReadersReportCorruptLogsAndNeverCrash) {
     for (const std::string& p : run.problems) EXPECT_EQ(p.rfind(path.string(), 0), 0u) << "names the file: " << p;
 #ifdef HALLUX_HAVE_RENDER
     // hallux-render's reader, drawing nothing.
-    render::SessionOptions so;
+    render::RenderRunOptions so;
     so.out_dir = (seed.dir / "render").string();
     so.frames = false;
     std::ostringstream out;
-    render::Session session(so, out);
+    render::RenderRun render_run(so, out);
     try {
-      render::run_log(path.string(), {}, session, out);
+      render::run_log(path.string(), {}, render_run, out);
     } catch (const render::RenderError&) {  // e.g. no state left in the log: said, not crashed
     }
 #endif

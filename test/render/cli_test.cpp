@@ -206,7 +206,7 @@ TEST(RenderCli, LiveEndsOnStopAndRendersWhatArrived) {
   const fs::path dir = scratch("live");
   const auto model = hallux::model::load_urdf(render_test::flat_model());
   AppOptions a = parse_args({"--out", (dir / "out").string(), "--fps", "10", "--idle-timeout", "10"});
-  Session session(a.session, std::cerr);
+  RenderRun render_run(a.render_run, std::cerr);
   lcm::LCM bus("memq://");
   ASSERT_TRUE(bus.good());
   // memq drops messages nobody has subscribed to yet, so publish from a
@@ -221,10 +221,10 @@ TEST(RenderCli, LiveEndsOnStopAndRendersWhatArrived) {
     stop.command = hallux::sim_control_t::STOP;
     bus.publish("SIM_CONTROL", &stop);
   });
-  const std::string why = run_live(bus, a.live, a.channels, session, std::cerr);
+  const std::string why = run_live(bus, a.live, a.channels, render_run, std::cerr);
   sim.join();
   EXPECT_NE(why.find("STOP"), std::string::npos) << why;
-  const SessionSummary sum = session.finish();
+  const RenderRunSummary sum = render_run.finish();
   EXPECT_EQ(sum.states_seen, 31);
   EXPECT_EQ(sum.frames, 4);  // 0, 0.1, 0.2, 0.3 s
   EXPECT_TRUE(fs::exists(dir / "out/frame_000003.png"));
@@ -236,7 +236,7 @@ TEST(RenderCli, LiveEndsOnDurationAndOnIdle) {
   AppOptions a = parse_args({"--out", (dir / "out").string(), "--fps", "10", "--no-frames"});
   lcm::LCM bus("memq://");
   {
-    Session session(a.session, std::cerr);
+    RenderRun render_run(a.render_run, std::cerr);
     std::thread sim([&]() {
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       for (int k = 0; k <= 500; k += 10) {
@@ -248,12 +248,12 @@ TEST(RenderCli, LiveEndsOnDurationAndOnIdle) {
     LiveOptions live;
     live.duration = 0.2;
     live.idle_timeout = 10;  // a safety net: the test must not hang
-    EXPECT_NE(run_live(bus, live, a.channels, session, std::cerr).find("--duration"), std::string::npos);
+    EXPECT_NE(run_live(bus, live, a.channels, render_run, std::cerr).find("--duration"), std::string::npos);
     sim.join();
-    EXPECT_GE(session.elapsed(), 0.2);
-    EXPECT_LT(session.elapsed(), 0.5);  // it stopped, not drained the queue
+    EXPECT_GE(render_run.elapsed(), 0.2);
+    EXPECT_LT(render_run.elapsed(), 0.5);  // it stopped, not drained the queue
   }
-  Session idle(a.session, std::cerr);
+  RenderRun idle(a.render_run, std::cerr);
   LiveOptions live;
   live.idle_timeout = 0.3;
   EXPECT_NE(run_live(bus, live, a.channels, idle, std::cerr).find("no messages"), std::string::npos);

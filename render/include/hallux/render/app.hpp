@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "hallux/render/inputs.hpp"
-#include "hallux/render/session.hpp"
+#include "hallux/render/render_run.hpp"
 
 namespace hallux::render {
 
 struct AppOptions {
-  SessionOptions session;
+  RenderRunOptions render_run;
   Channels channels;
   std::string log_file;  // empty: live
   LiveOptions live;

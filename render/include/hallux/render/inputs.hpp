@@ -1,5 +1,5 @@
 #pragma once
-// The two ways messages reach a Session: an LCM log file read directly
+// The two ways messages reach a RenderRun: an LCM log file read directly
 // (as fast as it renders, no real-time wait), or the live bus (a running
 // simulation, or lcm-logplayer replaying a log).
 
@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "hallux/render/session.hpp"
+#include "hallux/render/render_run.hpp"
 
 namespace lcm {
 class LCM;
@@ -24,10 +24,10 @@ struct Channels {
   std::string terrain = "TERRAIN";
 };
 
-// Reads `path` in order into `session` until its end, session.done() or
+// Reads `path` in order into `render_run` until its end, render_run.done() or
 // *stop.  Throws RenderError for an unreadable file and for a log with no
 // decodable robot_state_t on channels.state (naming the channels it has).
-void run_log(const std::string& path, const Channels& channels, Session& session, std::ostream& log,
+void run_log(const std::string& path, const Channels& channels, RenderRun& render_run, std::ostream& log,
              const volatile std::sig_atomic_t* stop = nullptr);
 
 struct LiveOptions {
@@ -36,10 +36,10 @@ struct LiveOptions {
   double idle_timeout = 0.0;       // s of wall time without messages; 0 = wait forever
 };
 
-// Subscribes on `bus` and feeds `session` until a sim_control_t STOP, *stop
+// Subscribes on `bus` and feeds `render_run` until a sim_control_t STOP, *stop
 // (SIGINT/SIGTERM), --duration, --end or the idle timeout; returns why it
 // ended.  The bus is the caller's (a process's UDP bus, or a test's memq).
-std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& channels, Session& session,
+std::string run_live(lcm::LCM& bus, const LiveOptions& live, const Channels& channels, RenderRun& render_run,
                      std::ostream& log, const volatile std::sig_atomic_t* stop = nullptr);
 
 }  // namespace hallux::render

@@ -32,7 +32,7 @@ struct FilmstripSpec {
   double time(int i) const { return count == 1 ? t0 : t0 + (t1 - t0) * i / (count - 1); }
 };
 
-struct SessionOptions {
+struct RenderRunOptions {
   std::string out_dir = "render-out";
   double fps = 30.0;
   RenderOptions render;
@@ -50,7 +50,7 @@ struct SessionOptions {
   std::optional<terrain::Terrain> terrain;
 };
 
-struct SessionSummary {
+struct RenderRunSummary {
   long states = 0;       // accepted states (inside start..end)
   long states_seen = 0;  // all states on the channel
   long skipped_bad = 0;  // NaN or broken states
@@ -63,11 +63,11 @@ struct SessionSummary {
   double t_first = 0.0, t_last = 0.0;  // of all states seen, s
 };
 
-class Session {
+class RenderRun {
  public:
   // Creates out_dir; throws RenderError.  Progress and warnings go to `log`.
-  Session(SessionOptions options, std::ostream& log);
-  ~Session();
+  RenderRun(RenderRunOptions options, std::ostream& log);
+  ~RenderRun();
 
   void on_state(const robot_state_t& s);
   void on_plan(const walking_plan_t& p) { plan_ = p; }
@@ -82,7 +82,7 @@ class Session {
   long states_seen() const { return summary_.states_seen; }
 
   // Writes the filmstrip, closes the video; returns what was done.
-  SessionSummary finish();
+  RenderRunSummary finish();
 
  private:
   struct Capture {
@@ -94,9 +94,9 @@ class Session {
   void emit_frame(const Image& img);
   void write_filmstrip();
 
-  SessionOptions o_;
+  RenderRunOptions o_;
   std::ostream& log_;
-  SessionSummary summary_;
+  RenderRunSummary summary_;
   bool seen_any_ = false, finished_ = false;
   std::optional<walking_plan_t> plan_;
   std::optional<footstep_plan_t> steps_;

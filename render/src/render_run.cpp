@@ -1,4 +1,4 @@
-#include "hallux/render/session.hpp"
+#include "hallux/render/render_run.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,7 +36,7 @@ FilmstripSpec FilmstripSpec::parse(const std::string& text) {
   return f;
 }
 
-Session::Session(SessionOptions options, std::ostream& log) : o_(std::move(options)), log_(log) {
+RenderRun::RenderRun(RenderRunOptions options, std::ostream& log) : o_(std::move(options)), log_(log) {
   if (o_.terrain) terrain_ = *o_.terrain;
   if (!(o_.fps > 0.0) || o_.fps > 1000.0)
     throw RenderError("--fps " + std::to_string(o_.fps) + " is out of range; give 0 < fps <= 1000");
@@ -54,9 +54,9 @@ Session::Session(SessionOptions options, std::ostream& log) : o_(std::move(optio
   }
 }
 
-Session::~Session() = default;
+RenderRun::~RenderRun() = default;
 
-void Session::on_terrain(const terrain_t& t) {
+void RenderRun::on_terrain(const terrain_t& t) {
   if (o_.terrain) return;
   try {
     terrain_ = terrain::from_message(t);
@@ -68,7 +68,7 @@ void Session::on_terrain(const terrain_t& t) {
   if (renderer_) renderer_->set_terrain(terrain_);
 }
 
-void Session::ensure_renderer(const robot_state_t& s) {
+void RenderRun::ensure_renderer(const robot_state_t& s) {
   if (renderer_) return;
   std::string path = o_.model_path;
   if (path.empty()) {
@@ -95,13 +95,13 @@ void Session::ensure_renderer(const robot_state_t& s) {
   for (const std::string& note : d.notes()) log_ << "hallux-render: note: " << note << "\n";
 }
 
-bool Session::done() const {
+bool RenderRun::done() const {
   if (!o_.end || !seen_any_) return false;
   const bool film_done = !o_.filmstrip || static_cast<int>(captures_.size()) >= o_.filmstrip->count;
   return summary_.t_last > *o_.end && film_done;
 }
 
-void Session::emit_frame(const Image& img) {
+void RenderRun::emit_frame(const Image& img) {
   if (o_.frames) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06d.png", summary_.frames);
@@ -123,7 +123,7 @@ void Session::emit_frame(const Image& img) {
   ++summary_.frames;
 }
 
-void Session::on_state(const robot_state_t& s) {
+void RenderRun::on_state(const robot_state_t& s) {
   if (finished_) return;
   const double t = static_cast<double>(s.utime) * 1e-6;
   if (!seen_any_) summary_.t_first = t;
@@ -175,7 +175,7 @@ void Session::on_state(const robot_state_t& s) {
     captures_.push_back(Capture{links_, overlays, t});
 }
 
-void Session::write_filmstrip() {
+void RenderRun::write_filmstrip() {
   const FilmstripSpec& f = *o_.filmstrip;
   summary_.filmstrip_poses = static_cast<int>(captures_.size());
   if (captures_.empty()) {
@@ -230,7 +230,7 @@ void Session::write_filmstrip() {
   summary_.filmstrip_path = path;
 }
 
-SessionSummary Session::finish() {
+RenderRunSummary RenderRun::finish() {
   if (finished_) return summary_;
   finished_ = true;
   if (o_.filmstrip && renderer_) write_filmstrip();
