@@ -163,7 +163,7 @@ void WalkingLayer::set_contacts(WholeBodyCommand& out) const {
       case FootMode::Support: cc.active = true; break;
       case FootMode::ToeOff:
         if (!model_.has_toes())
-          cc.active = c.sole_point().x() > front_edge_[c.foot].x() - 1e-6;
+          cc.active = on_front_edge(i);
         else if (on_toe_tip_[c.foot])
           cc.active = c.on_toe && c.sole_point().x() > toe_tip_[c.foot].x() - 1e-6;
         else

@@ -7,14 +7,10 @@
 #include <limits>
 
 #include "hallux/controller/walking_layer.hpp"
+#include "smoothstep.hpp"
 
 namespace hallux::controller {
 namespace {
-
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3.0 - 2.0 * x);
-}
 
 bool in_contact(FootMode m) { return m == FootMode::Support || m == FootMode::ToeOff; }
 
@@ -118,10 +114,14 @@ void WalkingLayer::bound_foot_forces(const RobotStateInput& state, WholeBodyComm
   bound_front_rows(state, per_basis, out);
 }
 
+bool WalkingLayer::on_front_edge(size_t contact) const {
+  const model::ContactPoint& c = model_.contacts[contact];
+  return c.sole_point().x() > front_edge_[c.foot].x() - 1e-6;
+}
+
 // The heel part's sole points on its front edge (toe model).
 bool WalkingLayer::in_front_row(size_t contact) const {
-  const model::ContactPoint& c = model_.contacts[contact];
-  return !c.on_toe && c.sole_point().x() > front_edge_[c.foot].x() - 1e-6;
+  return !model_.contacts[contact].on_toe && on_front_edge(contact);
 }
 
 void WalkingLayer::update_front_rows(const RobotStateInput& state) {
@@ -130,8 +130,7 @@ void WalkingLayer::update_front_rows(const RobotStateInput& state) {
     const int joint = model_.toe_joint[side];
     front_row_keep_[side] = 0.0;
     if (!(release > 0.0) || joint < 0 || feet_[side].mode() != FootMode::ToeOff || on_toe_tip_[side]) continue;
-    const double x = std::clamp(std::abs(state.q[joint]) / release, 0.0, 1.0);
-    front_row_keep_[side] = 1.0 - x * x * (3.0 - 2.0 * x);
+    front_row_keep_[side] = 1.0 - smoothstep(std::abs(state.q[joint]) / release);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "hallux/controller/walking_layer.hpp"
 #include "motion_goals.hpp"
+#include "smoothstep.hpp"
 
 namespace hallux::controller {
 
@@ -80,16 +81,14 @@ double WalkingLayer::toe_limit_fade(int side, const RobotStateInput& state) cons
   if (!(fade < 1.0)) return 1.0;
   const double threshold = toe_tip_threshold(side);
   const double torque = state.toe_stiffness * std::abs(state.q[model_.toe_joint[side]]);
-  const double x = std::clamp((torque / threshold - fade) / (1.0 - fade), 0.0, 1.0);
-  return 1.0 - x * x * (3.0 - 2.0 * x);
+  return 1.0 - smoothstep((torque / threshold - fade) / (1.0 - fade));
 }
 
 // 1 at or past the bound, falling smoothly to 0 as the toe angle's gap to
 // the bound (gap > 0: inside) grows to toe_off.limit_onset.
 double WalkingLayer::toe_limit_onset(double gap) const {
   if (!(gap > 0.0)) return 1.0;
-  const double x = std::clamp(gap / p_.toe_off.limit_onset, 0.0, 1.0);
-  return 1.0 - x * x * (3.0 - 2.0 * x);
+  return 1.0 - smoothstep(gap / p_.toe_off.limit_onset);
 }
 
 // One-sided: inside the bound the toe angle is free and emerges from the QP

@@ -77,6 +77,7 @@ class WalkingLayer {
   double unload_fraction(int side) const;
   double ramp_in_fraction(int side, double t) const;
   void bound_foot_forces(const RobotStateInput& state, WholeBodyCommand& out) const;
+  bool on_front_edge(size_t contact) const;
   bool in_front_row(size_t contact) const;
   void bound_front_rows(const RobotStateInput& state, double per_basis, WholeBodyCommand& out) const;
   void update_front_rows(const RobotStateInput& state);
