@@ -190,6 +190,8 @@ void add_toe_off(Builder& b, ToeOffParameters& t) {
   b.real(
       "toe_off.limit_onset", t.limit_onset, 0, 0.5, "rad",
       "the toe-off bound's weight rises from 0 as the toe angle comes this close to the bound (0: full at the bound)");
+  b.real("toe_off.limit_reference_stiffness", t.limit_reference_stiffness, 0, 1e6, "N m/rad",
+         "below this toe stiffness the toe-off bound's weight falls in proportion to it (0: off)");
 }
 
 }  // namespace

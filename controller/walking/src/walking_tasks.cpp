@@ -91,6 +91,13 @@ double WalkingLayer::toe_limit_onset(double gap) const {
   return 1.0 - smoothstep(gap / p_.toe_off.limit_onset);
 }
 
+// 1 at or above toe_off.limit_reference_stiffness, k / reference below.
+double WalkingLayer::toe_limit_stiffness_scale(double stiffness) const {
+  const double reference = p_.toe_off.limit_reference_stiffness;
+  if (!(reference > 0.0) || stiffness >= reference) return 1.0;
+  return std::max(stiffness, 0.0) / reference;
+}
+
 // One-sided: inside the bound the toe angle is free and emerges from the QP
 // and the spring, as in the paper.
 void WalkingLayer::add_toe_limit_tasks(const RobotStateInput& state, WholeBodyCommand& out) const {
@@ -103,7 +110,8 @@ void WalkingLayer::add_toe_limit_tasks(const RobotStateInput& state, WholeBodyCo
     const double q = state.q[toe], qd = state.qd[toe];
     if (q > -cap + p_.toe_off.limit_onset) continue;
     const double gap = q + cap;
-    const double weight = g.weight * toe_limit_fade(s, state) * toe_limit_onset(gap);
+    const double weight =
+        g.weight * toe_limit_stiffness_scale(state.toe_stiffness) * toe_limit_fade(s, state) * toe_limit_onset(gap);
     if (!(weight > 0.0)) continue;
     MotionTask limit;
     limit.kind = MotionTask::Kind::JointAcceleration;

@@ -120,6 +120,14 @@ struct ToeOffParameters {
   // task's -kd qd demand cut both feet's commanded force by 0.6 BW in one
   // tick, ~55 ms after each touchdown (guess; 0.005-0.04 all smooth it).
   double limit_onset = 0.02;  // rad
+  // Below this toe stiffness the bound's weight falls in proportion to the
+  // stiffness (0: the same weight at every stiffness).  A softer toe bends
+  // faster under the same load, and at the full weight the bound's -kd qd
+  // demand outweighed the momentum rows: at 56 N m/rad it took 0.8 BW off
+  // the leading foot within 8 ms, and the plant's force reached 1.68 BW when
+  // it came back.  Linear is a guess: with the square the trailing foot left
+  // the ground at 100-150 N m/rad carrying 0.052-0.054 BW.
+  double limit_reference_stiffness = 300.0;  // N m/rad
   // Toe model: the heel part's front row of sole points (just behind the toe
   // hinge, where a person's metatarsal heads are) may still push in toe-off,
   // as much as the plant measures on the heel part and less as the toe bends

@@ -71,6 +71,7 @@ class WalkingLayer {
   double toe_tip_threshold(int side) const;
   double toe_limit_fade(int side, const RobotStateInput& state) const;
   double toe_limit_onset(double gap) const;
+  double toe_limit_stiffness_scale(double stiffness) const;
   bool transfer_unloads(int side) const;
   bool behind_pivot(size_t contact) const;
   void keep_heels_loaded(double per_basis, WholeBodyCommand& out) const;
