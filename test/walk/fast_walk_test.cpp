@@ -28,5 +28,28 @@ TEST_P(FastWalk, MetrePerSecondStepsCompleteWhereThePlanEnds) {
 
 INSTANTIATE_TEST_SUITE_P(Models, FastWalk, ::testing::Values("toe", "flat"));
 
+// A human-scaled toe spring (56 N m/rad) stops from the fast walk only with
+// its toe links' sole points counted where they are for the CMP: its last
+// stance ends with the ICP past the toe hinge, and counted 0.6 of the way
+// the CMP could not go far enough to bring it back.
+walk::WalkResult fast_soft_toe_walk(double toe_cmp_share) {
+  walk::WalkOptions o;
+  o.model = "toe";
+  o.record_ticks = false;
+  o.plant.toe_stiffness = 56.0;
+  o.gait.step_length = 0.6;
+  o.gait.swing_time = 0.45;
+  o.gait.transfer_time = 0.10;
+  o.controller.balance.walking.toe_cmp_share = toe_cmp_share;
+  return walk::run_walk(o);
+}
+
+TEST(FastWalkSoftToe, StopsWithTheToePointsCountedWhereTheyAre) {
+  const walk::WalkResult r = fast_soft_toe_walk(controller::ControllerParameters{}.balance.walking.toe_cmp_share);
+  ASSERT_NO_FATAL_FAILURE(test::expect_completed_where_planned(r, "toe"));
+  const walk::WalkResult short_of_place = fast_soft_toe_walk(0.6);
+  EXPECT_EQ(short_of_place.end, walk::WalkEnd::Fell) << short_of_place.message;
+}
+
 }  // namespace
 }  // namespace hallux

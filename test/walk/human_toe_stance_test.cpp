@@ -7,6 +7,7 @@
 // leading foot, and the plant's force reached 1.68 BW when it came back.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "hallux/walk/walk_runner.hpp"
@@ -46,8 +47,8 @@ TEST(HumanScaledToe, PaperWalkMeetsTheStanceTargets) {
   }
   EXPECT_LE(s.max_raw_bw, 1.5) << "largest raw vertical force, BW";
   EXPECT_LE(s.rms_vertical_bw, 0.15) << "mean stance's RMS from the human mean, BW";
-  std::printf("[ measured ] %g N m/rad: largest raw vertical force %.2f BW, RMS from people %.3f BW\n",
-              kHumanScaledToe, s.max_raw_bw, s.rms_vertical_bw);
+  std::printf("[ measured ] %g N m/rad: largest raw vertical force %.2f BW, RMS from people %.3f BW\n", kHumanScaledToe,
+              s.max_raw_bw, s.rms_vertical_bw);
 }
 
 TEST(HumanScaledToe, TheFullBoundWeightSpikesTheLeadingFoot) {

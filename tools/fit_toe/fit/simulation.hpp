@@ -10,9 +10,10 @@
 
 namespace hallux::fit_toe {
 
+// The plant's default spring unless given.
 struct ToeSpring {
-  double stiffness = 300.0;  // N m/rad
-  double damping = 0.5;      // N m s/rad
+  double stiffness = plant::PlantOptions{}.toe_stiffness;  // N m/rad
+  double damping = plant::PlantOptions{}.toe_damping;      // N m s/rad
 };
 
 // What every simulation of a fit shares: the walk (model, gait, falls), the

@@ -47,9 +47,11 @@ struct BalanceParameters {
   // support, the ICP fell behind and the leading foot was loaded late; 3
   // and a vertical 0.03 are where the paper's walk, 0.8 m steps and the
   // 0.15 m drop all hold (docs/RESULTS.md; a sweep, not a derivation).
-  // Walking lets the CMP onto the toe links (0.6): at the hinge the toe
-  // model could not brake past 0.8 m/s (0.3 still fell; guess).
-  BalanceSet walking{2.5, 3.0, 0.03, false, 0.0, 10.0, 0.6};
+  // Walking lets the CMP onto the toe links, their sole points where they
+  // are (1): at the hinge the toe model could not brake past 0.8 m/s (0.3
+  // still fell), and at 0.6 a toe spring softer than 300 N m/rad could not
+  // stop the 1.1 m/s walk (its last stance ends with the ICP past the hinge).
+  BalanceSet walking{2.5, 3.0, 0.03, false, 0.0, 10.0, 1.0};
   // (N m)^-2: the angular momentum rows (guess).
   double w_angular_momentum = 0.01;
   double k_angular = 5.0;    // 1/s, angular momentum rate = -k L (guess)
