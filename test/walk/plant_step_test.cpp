@@ -60,7 +60,10 @@ TEST_P(PlantStep, OneTickStepMatchesTheReferenceStep) {
   within("mean stance valley [BW]", s.mean_points.valley.value, sr.mean_points.valley.value, 0.10);
   within("mean stance F2 [BW]", s.mean_points.f2.value, sr.mean_points.f2.value, 0.10);
   within("weakest F2 [BW]", s.min_f2_bw, sr.min_f2_bw, 0.10);
-  within("lift-off load [BW]", s.max_liftoff_load_bw, sr.max_liftoff_load_bw, 0.10);
+  // The lift-off load is a few ticks' force as the foot leaves, a thirtieth
+  // of the weight; it moves 5 % between 1/3 and 0.25 ms (flat 0.044 and
+  // 0.042 BW), so against 0.25 ms.
+  within("lift-off load [BW]", s.max_liftoff_load_bw, fine.stance.max_liftoff_load_bw, 0.10, "0.25 ms");
   within("RMS from people, vertical [BW]", s.rms_vertical_bw, sr.rms_vertical_bw, 0.10);
   within("RMS from people, fore-aft [BW]", s.rms_fore_aft_bw, sr.rms_fore_aft_bw, 0.10);
   // The fore-aft peaks are a tenth of the weight and the toe model's move

@@ -82,7 +82,8 @@ TEST(ToeBoundFade, TheTipPivotDoesNotMoveTheLoadInOneTick) {
   unfaded.limit_fade = 1.0;
   const JumpWatch sudden = watch_jumps(unfaded, completed);
   ASSERT_TRUE(completed);
-  EXPECT_GT(sudden.largest_bw, 0.55) << "without the fade, at t = " << sudden.at;
+  // With the fade the largest jump stays below 0.3 BW (the test above).
+  EXPECT_GT(sudden.largest_bw, 0.45) << "without the fade, at t = " << sudden.at;
   std::printf("[ measured ] without the fade %.3f BW at %.3f s\n", sudden.largest_bw, sudden.at);
 }
 

@@ -146,9 +146,12 @@ struct ToeOffParameters {
 // by a bound on its force that falls to zero, and a foot that has just landed
 // is ramped in (IHMC and TSID hand the load over the same way).
 struct LoadParameters {
-  bool enabled = true;         // hand the load over between the feet in double support
-  double unload_start = 0.45;  // transfer phase where the unloading bound starts to fall (guess)
-  double unload_end = 0.95;    // ... and where it reaches zero: the foot leaves unloaded (guess)
+  bool enabled = true;  // hand the load over between the feet in double support
+  // Transfer phase where the unloading bound starts to fall.  A soft toe
+  // needs the longer ramp: at 0.45 a 30 N m/rad toe, straightening as its
+  // load fell, left the ground at phase 0.93 still carrying 0.2 BW (guess).
+  double unload_start = 0.35;
+  double unload_end = 0.95;  // ... and where it reaches zero: the foot leaves unloaded (guess)
   // When the ICP lags its reference, the unloading waits for the balance: it
   // is held at the desired CMP's progress from the trailing foot's CoP
   // towards the leading foot's (plus cmp_lead), so the trailing foot keeps
