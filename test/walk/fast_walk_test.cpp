@@ -12,15 +12,20 @@
 namespace hallux {
 namespace {
 
-class FastWalk : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(FastWalk, MetrePerSecondStepsCompleteWhereThePlanEnds) {
+walk::WalkOptions fast_walk(const std::string& model) {
   walk::WalkOptions o;
-  o.model = GetParam();
+  o.model = model;
   o.record_ticks = false;
   o.gait.step_length = 0.6;
   o.gait.swing_time = 0.45;
   o.gait.transfer_time = 0.10;
+  return o;
+}
+
+class FastWalk : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FastWalk, MetrePerSecondStepsCompleteWhereThePlanEnds) {
+  const walk::WalkOptions o = fast_walk(GetParam());
   const walk::WalkResult r = walk::run_walk(o);
   ASSERT_NO_FATAL_FAILURE(test::expect_completed_where_planned(r, o.model));
   EXPECT_GT(r.feet[0].position.x(), 5.0 * 0.6 - 0.1) << o.model;
@@ -33,13 +38,8 @@ INSTANTIATE_TEST_SUITE_P(Models, FastWalk, ::testing::Values("toe", "flat"));
 // stance ends with the ICP past the toe hinge, and counted 0.6 of the way
 // the CMP could not go far enough to bring it back.
 walk::WalkResult fast_soft_toe_walk(double toe_cmp_share) {
-  walk::WalkOptions o;
-  o.model = "toe";
-  o.record_ticks = false;
+  walk::WalkOptions o = fast_walk("toe");
   o.plant.toe_stiffness = 56.0;
-  o.gait.step_length = 0.6;
-  o.gait.swing_time = 0.45;
-  o.gait.transfer_time = 0.10;
   o.controller.balance.walking.toe_cmp_share = toe_cmp_share;
   return walk::run_walk(o);
 }

@@ -37,8 +37,7 @@ void WalkingLayer::add_foot_tasks(double t, WholeBodyCommand& out) const {
       case FootMode::Swing: {
         // Blend from the lift-off pose onto the plan (smoothstep of the phase).
         const double blend = p_.feet.swing_blend_phase;
-        const double u = blend > 0.0 ? std::clamp(command_.swing_phase / blend, 0.0, 1.0) : 1.0;
-        const double keep = 1.0 - u * u * (3.0 - 2.0 * u);
+        const double keep = blend > 0.0 ? 1.0 - smoothstep(command_.swing_phase / blend) : 0.0;
         Eigen::Isometry3d target = command_.swing.pose;
         target.translation() += keep * liftoff_dp_[s];
         target.linear() = Eigen::AngleAxisd(keep * liftoff_drot_[s].norm(), liftoff_drot_[s].norm() > 1e-12
