@@ -2,6 +2,7 @@
 # fit: no simulation; fit_sim: real walks (about a minute); fit_long: the
 # synthetic recovery (about 30 walks).
 hallux_gtest(fit_toe_residual_test SOURCES residual_test.cpp LIBS hallux_fit_toe LABELS fit)
+hallux_gtest(fit_toe_identifiability_test SOURCES identifiability_test.cpp LIBS hallux_fit_toe LABELS fit)
 hallux_gtest(fit_toe_simulation_test SOURCES simulation_test.cpp LIBS hallux_fit_toe LABELS fit_sim)
 # Reads the human GRF files of HALLUX_HUMAN_GRF_DIR; skips itself without them.
 hallux_gtest(fit_toe_human_data_test SOURCES human_data_test.cpp LIBS hallux_fit_toe LABELS fit_sim)

@@ -5,7 +5,7 @@ hallux_gtest(walk_run_tests SOURCES runner_test.cpp lockstep_match_test.cpp fall
 add_dependencies(walk_run_tests hallux-plant hallux-planner hallux-controller hallux-log-summary hallux-logger)
 # The paper's full walk, both models (about 35 s); its stance, 0.7 m steps, push recovery.
 hallux_gtest(walk_full_tests SOURCES full_walk_test.cpp repeatable_walk_test.cpp LIBS hallux_walk_run LABELS walk)
-hallux_gtest(walk_stance_tests SOURCES stance_test.cpp heel_load_test.cpp toe_bound_fade_test.cpp toe_off_push_test.cpp human_toe_stance_test.cpp long_step_test.cpp push_recovery_test.cpp step_test.cpp fast_walk_test.cpp LIBS hallux_walk_run hallux_walk_report LABELS walk)
+hallux_gtest(walk_stance_tests SOURCES stance_test.cpp heel_load_test.cpp toe_bound_fade_test.cpp toe_off_push_test.cpp stiff_toe_stance_test.cpp long_step_test.cpp push_recovery_test.cpp step_test.cpp fast_walk_test.cpp LIBS hallux_walk_run hallux_walk_report LABELS walk)
 # The plant's one-tick step against the 1/3 ms and 0.25 ms steps, both models (about a minute each).
 hallux_gtest(walk_plant_step_tests SOURCES plant_step_test.cpp LIBS hallux_walk_run hallux_walk_report LABELS walk)
 # The walk at the one-tick plant step with one gain, spring or time changed: 12 toe walks of about 6 s each.

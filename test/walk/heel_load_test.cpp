@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct HeelWatch {
   double worst_time = -1.0;
   long long ticks = 0;  // single-support ticks with the least force asked
   Eigen::Vector2d last_cmp = Eigen::Vector2d::Zero();
+  // Each foot's pose where it last landed, as the layer latches it.
+  Eigen::Isometry3d hold[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  bool held[2] = {false, false};
+  controller::FootMode last_mode[2] = {controller::FootMode::Support, controller::FootMode::Support};
 };
 
 constexpr double kShare = 0.1;     // BW (load.heel_share)
@@ -35,17 +40,25 @@ HeelWatch watch_heels(double heel_share, bool& completed) {
   auto watch = std::make_shared<HeelWatch>();
   completed = test::watch_paper_walk("toe", p, [watch](const walk::TickView& v) {
     const controller::WalkingStatus& st = v.controller.walking();
+    const model::RobotModel& m = v.plant.model();
     const Eigen::Vector2d cmp = watch->last_cmp;
     watch->last_cmp = st.icp.cmp_unclamped;
+    for (int side = 0; side < 2; ++side) {
+      const controller::FootMode was = watch->last_mode[side], now = st.foot_mode[side];
+      const bool landed = now == controller::FootMode::Support &&
+                          (was == controller::FootMode::Swing || was == controller::FootMode::Landing);
+      if (landed || !watch->held[side]) watch->hold[side] = v.plant.link_pose(m.foot_link[side]);
+      watch->held[side] = true;
+      watch->last_mode[side] = now;
+    }
     if (!st.walking) return;
-    const model::RobotModel& m = v.plant.model();
     const double weight = m.total_mass() * 9.81;
     for (int side = 0; side < 2; ++side) {
       const controller::FootMode other = st.foot_mode[1 - side];
       if (st.foot_mode[side] != controller::FootMode::Support ||
           (other != controller::FootMode::Swing && other != controller::FootMode::Landing))
         continue;
-      const Eigen::Isometry3d foot = v.plant.link_pose(m.foot_link[side]);
+      const Eigen::Isometry3d& foot = watch->hold[side];
       const double hinge = m.joints[m.toe_joint[side]].origin.translation().x();
       const double behind = hinge - (foot.inverse() * Eigen::Vector3d(cmp.x(), cmp.y(), 0.0)).x();
       const double asked = kShare * std::clamp(behind / kRelease, 0.0, 1.0);
@@ -74,10 +87,12 @@ TEST(HeelLoad, SingleSupportKeepsTheHeelLoadedWhileTheCmpIsBehindTheHinge) {
   const HeelWatch kept = watch_heels(kShare, completed);
   ASSERT_TRUE(completed);
   ASSERT_GT(kept.ticks, 1000) << "single-support ticks";
-  // The foot's pose is the plant's, not the layer's latched hold: a few
-  // thousandths of a BW either way.
-  EXPECT_GE(kept.least_margin_bw, -0.005)
-      << "each heel point carries its share of the least force, at t = " << kept.worst_time;
+  // The layer bounds each basis multiplier from below, and the test reads
+  // the fade against the foot's pose at touchdown, as the layer latches it.
+  EXPECT_GE(kept.least_margin_bw, -1e-4) << "each heel point carries its share of the least force, at t = "
+                                         << kept.worst_time;
+  std::printf("[ measured ] least heel margin %.5f BW at t = %.3f s over %lld ticks\n", kept.least_margin_bw,
+              kept.worst_time, kept.ticks);
   const HeelWatch free = watch_heels(0.0, completed);
   EXPECT_LT(free.least_margin_bw, -0.05) << "without the least force a heel point goes unloaded, at t = "
                                          << free.worst_time;

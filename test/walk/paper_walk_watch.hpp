@@ -8,11 +8,12 @@
 
 namespace hallux::test {
 
-// True when the walk completed.
+// True when the walk completed.  `toe_stiffness`: N m/rad, the plant's default unless given.
 inline bool watch_paper_walk(const std::string& model, const controller::ControllerParameters& controller,
-                             walk::TickObserver observer) {
+                             walk::TickObserver observer, double toe_stiffness = plant::PlantOptions{}.toe_stiffness) {
   walk::WalkOptions o;
   o.model = model;
+  o.plant.toe_stiffness = toe_stiffness;
   o.record_ticks = false;
   o.controller = controller;
   o.observers.push_back(std::move(observer));

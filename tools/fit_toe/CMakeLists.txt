@@ -10,7 +10,7 @@ hallux_warnings(hallux-grf-profile)
 # hallux_walk_run is defined later (tools/walk_run); CMake resolves the name at generate time.
 add_library(hallux_fit_toe STATIC
   fit/robot_profile.cpp fit/simulation.cpp fit/residual.cpp fit/evaluator.cpp fit/fit.cpp
-  fit/fit_plot.cpp fit/human_reference.cpp)
+  fit/fit_plot.cpp fit/human_reference.cpp fit/identifiability.cpp)
 target_include_directories(hallux_fit_toe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hallux_fit_toe PUBLIC hallux_grf hallux_walk_run Ceres::ceres Threads::Threads)
 hallux_warnings(hallux_fit_toe)

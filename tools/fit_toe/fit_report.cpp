@@ -1,5 +1,7 @@
 #include "fit_report.hpp"
 
+#include "fit/identifiability.hpp"
+
 #include <fstream>
 #include <stdexcept>
 
@@ -27,8 +29,15 @@ void write_fit_report(const std::string& dir, const HumanReference& human, const
   t << "iterations: " << fit.iterations.size() << "\nsimulations: " << fit.simulations << "\nwall_s: " << fit.wall_s
     << "\nceres: " << fit.ceres_summary << "\ntermination: " << fit.termination << "\n";
   for (const Evaluated& e : fit.scan) t << "scan: k " << e.sim.spring.stiffness << " cost " << e.cost << "\n";
-  if (fit.refined.sim.spring.stiffness > 0.0)
-    t << "refined: k " << fit.refined.sim.spring.stiffness << " cost " << fit.refined.cost << "\n";
+  if (fit.refined) t << "refined: k " << fit.refined->sim.spring.stiffness << " cost " << fit.refined->cost << "\n";
+  if (const std::optional<Identifiability> id = identifiability(fit)) {
+    t << "bound_cost_ratio: k " << id->lower_k << " " << id->lower_ratio << " k " << id->upper_k << " "
+      << id->upper_ratio << " (each must be >= " << kIdentifiedCostRatio << ")\n"
+      << "identified: " << (id->identified ? "yes" : "no") << "\n";
+  } else {
+    t << "identified: unknown (the scan has fewer than two walks)\n";
+  }
+  t << "human_scaled_stiffness: " << kHumanScaledStiffnessMin << " " << kHumanScaledStiffnessMax << "\n";
 
   std::ofstream c = open(dir + "/profiles.csv");
   c << "percent,human_vertical,human_fore_aft,start_vertical,start_fore_aft,fitted_vertical,fitted_fore_aft,"

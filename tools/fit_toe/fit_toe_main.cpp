@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       "Ceres least squares over ln(stiffness) [and ln(damping)], bounded, with finite-difference\n"
       "derivatives whose walks run in parallel.  Human profile: the average stance of the GRF\n"
       "files given (OpenSim .mot or CSV, read as hallux-grf-profile reads them), or the built-in\n"
-      "normal-walking reference when none is given.  Writes fit.txt, profiles.csv and fit.png\n"
+      "normal-walking reference when none is given.  Writes fit.txt, profiles.csv, fit.png and cost.png\n"
       "(gnuplot) to --out.  Exit codes: 0 fitted, 1 bad input, 2 the solver failed (the outputs are\n"
       "still written, with Ceres' message).",
       "hallux-fit-toe"};
@@ -141,6 +141,13 @@ int main(int argc, char** argv) {
     std::printf("\nfitted: k %.2f N m/rad, b %.3f N m s/rad; cost %.6g -> %.6g (%s)\n%s\n%d walks in %.0f s wall\n",
                 fit.fitted.stiffness, fit.fitted.damping, fit.at_start.cost, fit.at_fitted.cost,
                 fit.termination.c_str(), fit.ceres_summary.c_str(), fit.simulations, fit.wall_s);
+    const std::optional<ft::Identifiability> id = ft::identifiability(fit);
+    if (id)
+      std::printf("bounds: cost at k %.0f is %.2fx the fitted, at k %.0f %.2fx: %s (each must be >= %.2fx)\n",
+                  id->lower_k, id->lower_ratio, id->upper_k, id->upper_ratio,
+                  id->identified ? "the data pin k" : "the data do not pin k", ft::kIdentifiedCostRatio);
+    std::printf("people's MTP quasi-stiffness scaled to Atlas: %.0f-%.0f N m/rad\n", ft::kHumanScaledStiffnessMin,
+                ft::kHumanScaledStiffnessMax);
     if (!ft::gnuplot_available()) {
       std::fprintf(stderr, "gnuplot not found on PATH, so no fit.png (apt-get install -y gnuplot-nox)\n");
     } else {
@@ -158,8 +165,12 @@ int main(int argc, char** argv) {
       const std::string err = ft::plot_fit_png(out_dir + "/fit.png", human.profile, curves,
                                                "toe spring fit: " + human.description.substr(0, 60));
       if (!err.empty()) throw grf::GrfError("plotting " + out_dir + "/fit.png failed: " + err);
+      if (!fit.scan.empty()) {
+        const std::string cost_err = ft::plot_cost_png(out_dir + "/cost.png", fit, id);
+        if (!cost_err.empty()) throw grf::GrfError("plotting " + out_dir + "/cost.png failed: " + cost_err);
+      }
     }
-    std::printf("wrote %s/fit.txt, profiles.csv, fit.png\n", out_dir.c_str());
+    std::printf("wrote %s/fit.txt, profiles.csv, fit.png%s\n", out_dir.c_str(), fit.scan.empty() ? "" : ", cost.png");
     if (fit.solver_failed) {
       std::fprintf(stderr, "hallux-fit-toe: the solver failed: %s (the fitted values are not a fit; see %s/fit.txt)\n",
                    fit.termination.c_str(), out_dir.c_str());

@@ -127,11 +127,11 @@ void refine_scan(Evaluator& evaluator, const FitOptions& o, FitResult& result, T
   if (!(std::abs(den) > 0.0)) return;
   const double vertex = std::clamp(x2 - 0.5 * num / den, x1, x3);
   const double xv[2] = {vertex, std::log(o.start.damping)};
-  result.refined = evaluator.evaluate(spring_of(xv, o));
+  const Evaluated& refined = result.refined.emplace(evaluator.evaluate(spring_of(xv, o)));
   if (progress)
-    *progress << "refine k " << result.refined.sim.spring.stiffness << "  cost " << result.refined.cost
-              << (result.refined.sim.walked ? "" : "  (fell)") << " (parabola through the best three)\n";
-  if (result.refined.cost < evaluator.evaluate(first).cost) first = result.refined.sim.spring;
+    *progress << "refine k " << refined.sim.spring.stiffness << "  cost " << refined.cost
+              << (refined.sim.walked ? "" : "  (fell)") << " (parabola through the best three)\n";
+  if (refined.cost < evaluator.evaluate(first).cost) first = refined.sim.spring;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // The toe-spring fit: Ceres least squares over ln k (and ln b), with bounds,
 // on residuals from closed-loop walks; derivatives by finite differences whose
 // simulations run in parallel.
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -46,8 +47,8 @@ struct FitIteration {
 struct FitResult {
   ToeSpring start, fitted;
   Evaluated at_start, at_fitted;
-  std::vector<Evaluated> scan;  // the bracket's points, if any
-  Evaluated refined;            // the parabola's vertex through the best three, if evaluated
+  std::vector<Evaluated> scan;       // the bracket's points, if any
+  std::optional<Evaluated> refined;  // the parabola's vertex through the best three, if evaluated
   std::vector<FitIteration> iterations;
   int simulations = 0;
   double wall_s = 0.0;

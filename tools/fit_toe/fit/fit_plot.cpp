@@ -13,6 +13,17 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
+// Runs the script through gnuplot, keeping it beside the PNG.
+std::string run_gnuplot(const std::string& png, const std::string& script) {
+  std::ofstream(png + ".gp") << script;
+  FILE* pipe = popen("gnuplot 2>&1", "w");
+  if (!pipe) return "could not start gnuplot";
+  std::fwrite(script.data(), 1, script.size(), pipe);
+  const int rc = pclose(pipe);
+  if (rc != 0) return "gnuplot exited with status " + std::to_string(rc);
+  return "";
+}
+
 }  // namespace
 
 std::string plot_fit_png(const std::string& png, const grf::Profile& human, const std::vector<Curve>& robot,
@@ -50,14 +61,34 @@ std::string plot_fit_png(const std::string& png, const grf::Profile& human, cons
   panel(4, 5, 1, "fore-aft GRF [BW]  (- braking, + propulsive)");
   g << "unset multiplot\nset output\n";
 
-  const std::string script = g.str();
-  std::ofstream(png + ".gp") << script;
-  FILE* pipe = popen("gnuplot 2>&1", "w");
-  if (!pipe) return "could not start gnuplot";
-  std::fwrite(script.data(), 1, script.size(), pipe);
-  const int rc = pclose(pipe);
-  if (rc != 0) return "gnuplot exited with status " + std::to_string(rc);
-  return "";
+  return run_gnuplot(png, g.str());
+}
+
+std::string plot_cost_png(const std::string& png, const FitResult& fit, const std::optional<Identifiability>& id) {
+  std::ostringstream g;
+  g << "$scan << EOD\n";
+  for (const Evaluated& e : fit.scan)
+    if (e.sim.walked) g << e.sim.spring.stiffness << ' ' << e.cost << '\n';
+  g << "EOD\n$fit << EOD\n" << fit.fitted.stiffness << ' ' << fit.at_fitted.cost << "\nEOD\n";
+  const double fitted = fit.at_fitted.cost, need = kIdentifiedCostRatio * fitted;
+  g << "set terminal pngcairo size 900,520 font 'sans,11'\n"
+    << "set output " << quoted(png) << "\n"
+    << "set title "
+    << quoted(id ? (id->identified ? "the data pin the toe stiffness"
+                                   : "the data do not pin the toe stiffness: a bound's cost is below " +
+                                         std::to_string(kIdentifiedCostRatio).substr(0, 4) + "x the fitted cost")
+                 : "too few walks to judge the fit")
+    << "\nset logscale x\nset grid\nset key top right\nset xlabel 'toe stiffness k [N m/rad]'\n"
+    << "set ylabel 'cost (half the weighted mean squared error, BW^2)'\n"
+    << "set object 1 rect from " << kHumanScaledStiffnessMin << ", graph 0 to " << kHumanScaledStiffnessMax
+    << ", graph 1 fc rgb '#2ca02c' fs transparent solid 0.15 noborder behind\n"
+    << "set label 1 'people, scaled to Atlas' at " << kHumanScaledStiffnessMin * 1.03
+    << ", graph 0.05 tc rgb '#1a7a1a'\nset xrange [15:6000]\n"
+    << "plot $scan using 1:2 with linespoints lw 2 pt 7 lc rgb '#1f77b4' title 'scan', "
+    << "$fit using 1:2 with points pt 9 ps 2.5 lc rgb '#d62728' title 'fitted', " << need
+    << " with lines dt 2 lc rgb '#444444' title '" << kIdentifiedCostRatio << " x fitted cost'\n"
+    << "set output\n";
+  return run_gnuplot(png, g.str());
 }
 
 }  // namespace hallux::fit_toe

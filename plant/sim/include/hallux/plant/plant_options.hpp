@@ -68,7 +68,11 @@ struct PlantOptions {
   double tick = 1e-3;  // s, one control tick
   // The toe springs, tau = -k q - b qd, published in ROBOT_STATE (the
   // controller plans with them).
-  double toe_stiffness = 300.0;         // N m/rad (a guess)
+  // The stiffness is people's MTP quasi-stiffness scaled to Atlas' 147.7 kg:
+  // 0.15-0.37 N m/rad/kg (Kim et al. 2012, peak MTP moment 0.13 N m/kg at
+  // pre-swing; Bojsen-Moller 1979, toe dorsiflexion at push-off), i.e.
+  // 22-56 N m/rad; the top of that range (docs/RESULTS.md).
+  double toe_stiffness = 56.0;          // N m/rad
   double toe_damping = 0.5;             // N m s/rad (a guess)
   double limit_stiffness = 2000.0;      // N m/rad, joint-limit stop
   double limit_dissipation = 1.0;       // s/rad, joint-limit stop (Hunt-Crossley)
