@@ -66,10 +66,11 @@ TEST(ToeOffPush, TheFrontRowKeepsAStiffToesTrailingFootPushing) {
       row.least_bw, row.at, row.switches, toe_only.least_bw, toe_only.at);
 }
 
-// The human-scaled default toe, bent ~0.035 rad at the switch, holds ~2 N m:
-// in the first few ticks of toe-off the trailing foot pulls a little (about
-// 0.04 BW at the first switch) before the toe has bent far enough to push
-// (docs/RESULTS.md).  The guard: the pull stays under 0.05 BW.
+// The human-scaled default toe, bent ~0.035 rad at the switch, holds ~2 N m
+// about its hinge, so the load the QP puts on the toe link in the switch's
+// tick comes with a backward force: the trailing foot pulls a little (about
+// 0.04 BW at the first switch, docs/RESULTS.md).  The guard: the pull stays
+// under 0.05 BW.
 TEST(ToeOffPush, TheDefaultToesSwitchPullsLessThanAGuard) {
   bool completed = false;
   const double release = controller::ControllerParameters{}.toe_off.front_row_release;
