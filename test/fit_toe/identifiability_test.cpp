@@ -34,8 +34,8 @@ TEST(Identifiability, AnInteriorMinimumWellBelowBothBoundsPinsK) {
 
 TEST(Identifiability, AFitOnABoundOrAShallowCurveDoesNot) {
   // The minimum at the stiff bound (the bound's ratio is 1).
-  EXPECT_FALSE(identifiability(fit_with({row(30, 0.0129), row(300, 0.0117), row(3000, 0.00975)}, 3000, 0.00975))
-                   ->identified);
+  EXPECT_FALSE(
+      identifiability(fit_with({row(30, 0.0129), row(300, 0.0117), row(3000, 0.00975)}, 3000, 0.00975))->identified);
   // Interior, but one bound only 1.2x the fit.
   EXPECT_FALSE(identifiability(fit_with({row(30, 0.03), row(300, 0.011), row(3000, 0.012)}, 300, 0.01))->identified);
 }
