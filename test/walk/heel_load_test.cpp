@@ -22,10 +22,10 @@ struct HeelWatch {
   double worst_time = -1.0;
   long long ticks = 0;  // single-support ticks with the least force asked
   Eigen::Vector2d last_cmp = Eigen::Vector2d::Zero();
-  // Each foot's pose where it last landed, as the layer latches it.
+  // Each foot's pose where it last landed, as the layer latches it (the
+  // first tick counts as a landing: the layer latches both feet there).
   Eigen::Isometry3d hold[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
-  bool held[2] = {false, false};
-  controller::FootMode last_mode[2] = {controller::FootMode::Support, controller::FootMode::Support};
+  controller::FootMode last_mode[2] = {controller::FootMode::Landing, controller::FootMode::Landing};
 };
 
 constexpr double kShare = 0.1;     // BW (load.heel_share)
@@ -47,8 +47,7 @@ HeelWatch watch_heels(double heel_share, bool& completed) {
       const controller::FootMode was = watch->last_mode[side], now = st.foot_mode[side];
       const bool landed = now == controller::FootMode::Support &&
                           (was == controller::FootMode::Swing || was == controller::FootMode::Landing);
-      if (landed || !watch->held[side]) watch->hold[side] = v.plant.link_pose(m.foot_link[side]);
-      watch->held[side] = true;
+      if (landed) watch->hold[side] = v.plant.link_pose(m.foot_link[side]);
       watch->last_mode[side] = now;
     }
     if (!st.walking) return;

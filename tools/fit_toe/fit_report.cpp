@@ -1,7 +1,5 @@
 #include "fit_report.hpp"
 
-#include "fit/identifiability.hpp"
-
 #include <fstream>
 #include <stdexcept>
 
@@ -18,7 +16,7 @@ std::ofstream open(const std::string& path) {
 }  // namespace
 
 void write_fit_report(const std::string& dir, const HumanReference& human, const FitResult& fit,
-                      const std::optional<Evaluated>& flat) {
+                      const std::optional<Identifiability>& id, const std::optional<Evaluated>& flat) {
   std::ofstream t = open(dir + "/fit.txt");
   t << "reference: " << human.description << "\n"
     << "start_stiffness: " << fit.start.stiffness << "\nstart_damping: " << fit.start.damping << "\n"
@@ -30,7 +28,7 @@ void write_fit_report(const std::string& dir, const HumanReference& human, const
     << "\nceres: " << fit.ceres_summary << "\ntermination: " << fit.termination << "\n";
   for (const Evaluated& e : fit.scan) t << "scan: k " << e.sim.spring.stiffness << " cost " << e.cost << "\n";
   if (fit.refined) t << "refined: k " << fit.refined->sim.spring.stiffness << " cost " << fit.refined->cost << "\n";
-  if (const std::optional<Identifiability> id = identifiability(fit)) {
+  if (id) {
     t << "bound_cost_ratio: k " << id->lower_k << " " << id->lower_ratio << " k " << id->upper_k << " "
       << id->upper_ratio << " (each must be >= " << kIdentifiedCostRatio << ")\n"
       << "identified: " << (id->identified ? "yes" : "no") << "\n";

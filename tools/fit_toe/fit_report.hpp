@@ -6,11 +6,12 @@
 
 #include "fit/fit.hpp"
 #include "fit/human_reference.hpp"
+#include "fit/identifiability.hpp"
 
 namespace hallux::fit_toe {
 
-// Throws std::runtime_error naming the file it cannot write.
+// `id`: identifiability(fit).  Throws std::runtime_error naming the file it cannot write.
 void write_fit_report(const std::string& dir, const HumanReference& human, const FitResult& fit,
-                      const std::optional<Evaluated>& flat);
+                      const std::optional<Identifiability>& id, const std::optional<Evaluated>& flat);
 
 }  // namespace hallux::fit_toe

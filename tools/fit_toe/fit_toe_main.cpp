@@ -136,12 +136,12 @@ int main(int argc, char** argv) {
       std::printf("flat feet: cost %.6g (%s)\n", flat_eval->cost, flat_eval->sim.message.c_str());
     }
 
+    const std::optional<ft::Identifiability> id = ft::identifiability(fit);
     std::filesystem::create_directories(out_dir);
-    ft::write_fit_report(out_dir, human, fit, flat_eval);
+    ft::write_fit_report(out_dir, human, fit, id, flat_eval);
     std::printf("\nfitted: k %.2f N m/rad, b %.3f N m s/rad; cost %.6g -> %.6g (%s)\n%s\n%d walks in %.0f s wall\n",
                 fit.fitted.stiffness, fit.fitted.damping, fit.at_start.cost, fit.at_fitted.cost,
                 fit.termination.c_str(), fit.ceres_summary.c_str(), fit.simulations, fit.wall_s);
-    const std::optional<ft::Identifiability> id = ft::identifiability(fit);
     if (id)
       std::printf("bounds: cost at k %.0f is %.2fx the fitted, at k %.0f %.2fx: %s (each must be >= %.2fx)\n",
                   id->lower_k, id->lower_ratio, id->upper_k, id->upper_ratio,

@@ -70,14 +70,18 @@ std::string plot_cost_png(const std::string& png, const FitResult& fit, const st
   for (const Evaluated& e : fit.scan)
     if (e.sim.walked) g << e.sim.spring.stiffness << ' ' << e.cost << '\n';
   g << "EOD\n$fit << EOD\n" << fit.fitted.stiffness << ' ' << fit.at_fitted.cost << "\nEOD\n";
-  const double fitted = fit.at_fitted.cost, need = kIdentifiedCostRatio * fitted;
+  const double need = kIdentifiedCostRatio * fit.at_fitted.cost;
+  std::ostringstream title;
+  if (!id)
+    title << "too few walks to judge the fit";
+  else if (id->identified)
+    title << "the data pin the toe stiffness";
+  else
+    title << "the data do not pin the toe stiffness: a bound's cost is below " << kIdentifiedCostRatio
+          << "x the fitted cost";
   g << "set terminal pngcairo size 900,520 font 'sans,11'\n"
     << "set output " << quoted(png) << "\n"
-    << "set title "
-    << quoted(id ? (id->identified ? "the data pin the toe stiffness"
-                                   : "the data do not pin the toe stiffness: a bound's cost is below " +
-                                         std::to_string(kIdentifiedCostRatio).substr(0, 4) + "x the fitted cost")
-                 : "too few walks to judge the fit")
+    << "set title " << quoted(title.str())
     << "\nset logscale x\nset grid\nset key top right\nset xlabel 'toe stiffness k [N m/rad]'\n"
     << "set ylabel 'cost (half the weighted mean squared error, BW^2)'\n"
     << "set object 1 rect from " << kHumanScaledStiffnessMin << ", graph 0 to " << kHumanScaledStiffnessMax

@@ -13,12 +13,9 @@ std::optional<Identifiability> identifiability(const FitResult& fit) {
   const double fitted = fit.at_fitted.cost;
   if (!lower || lower == upper || !(fitted > 0.0) || !fit.at_fitted.sim.walked) return std::nullopt;
   Identifiability id;
-  id.fitted_cost = fitted;
   id.lower_k = lower->sim.spring.stiffness;
-  id.lower_cost = lower->cost;
   id.lower_ratio = lower->cost / fitted;
   id.upper_k = upper->sim.spring.stiffness;
-  id.upper_cost = upper->cost;
   id.upper_ratio = upper->cost / fitted;
   id.identified = id.lower_ratio >= kIdentifiedCostRatio && id.upper_ratio >= kIdentifiedCostRatio;
   return id;

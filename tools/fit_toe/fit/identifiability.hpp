@@ -16,11 +16,11 @@ constexpr double kHumanScaledStiffnessMin = 22.0, kHumanScaledStiffnessMax = 56.
 // The cost at a bound must be at least this multiple of the fitted cost.
 constexpr double kIdentifiedCostRatio = 1.25;
 
+// Each end of the scan: its stiffness and its cost over the fitted cost.
 struct Identifiability {
-  double lower_k = 0.0, lower_cost = 0.0, lower_ratio = 0.0;  // the scan's softest row
-  double upper_k = 0.0, upper_cost = 0.0, upper_ratio = 0.0;  // ... and stiffest
-  double fitted_cost = 0.0;
-  bool identified = false;  // both ratios >= kIdentifiedCostRatio
+  double lower_k = 0.0, lower_ratio = 0.0;  // the scan's softest walked row
+  double upper_k = 0.0, upper_ratio = 0.0;  // ... and stiffest
+  bool identified = false;                  // both ratios >= kIdentifiedCostRatio
 };
 
 // From the scan's rows (walks that fell do not count); empty without two
