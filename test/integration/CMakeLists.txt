@@ -9,3 +9,5 @@ add_dependencies(bad_numbers_tests hallux-plant hallux-walk hallux-planner hallu
 if(TARGET hallux-render)
   add_dependencies(bad_numbers_tests hallux-render)
 endif()
+# tools/hallux --placement, read from stand-in programs.
+hallux_gtest(launcher_placement_tests SOURCES launcher_placement_test.cpp LABELS integration)

@@ -105,6 +105,7 @@ TEST(BadNumbers, LauncherRefusesThemBeforeStartingAnything) {
       {hallux + "plant --model", "hallux: --model needs a value"},
       {hallux + "--mode fast plant", "--mode is lockstep or realtime"},
       {hallux + "--run-id 0 plant", "--run-id needs a whole number"},
+      {hallux + "--placement pinned plant", "--placement is auto or off, not 'pinned'"},
   });
 }
 

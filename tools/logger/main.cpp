@@ -76,8 +76,12 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   while (!g_stop && !writer.failed()) lcm.handleTimeout(100);
-  // What arrived before the signal is still queued: write it too.
-  while (!writer.failed() && lcm.handleTimeout(0) > 0) {
+  // What was sent before the signal may still be queued, or still in the
+  // socket for LCM's receive thread to read (tools/hallux runs the logger at
+  // the lowest priority, so it can trail the run on a busy machine): write
+  // until the bus has been quiet for a while.
+  constexpr int kQuietMs = 100;
+  while (!writer.failed() && lcm.handleTimeout(kQuietMs) > 0) {
   }
   if (writer.failed()) {
     std::fprintf(stderr, "hallux-logger: writing '%s' failed (disk full?) after %lld messages\n", path.c_str(),

@@ -59,7 +59,7 @@ RunFigures in_process(const walk::WalkOptions& options) {
 
 // Runs tools/hallux with its output in `out_file`; samples its children's CPU.
 RunFigures three_processes(const walk::WalkOptions& o, double duration, const std::string& bin, bool log,
-                           const std::string& extra_plant_args) {
+                           const std::string& extra_plant_args, const std::string& placement) {
   const fs::path dir = fs::temp_directory_path() / ("hallux-bench-walk-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string out_file = (dir / "launcher.txt").string();
@@ -104,7 +104,9 @@ RunFigures three_processes(const walk::WalkOptions& o, double duration, const st
                                    "--controller-args",
                                    "--controller-config " + controller_path,
                                    "--planner-args",
-                                   "--config " + gait_path};
+                                   "--config " + gait_path,
+                                   "--placement",
+                                   placement};
   if (!log) args.push_back("--no-log");
   for (const char* p : {"plant", "planner", "controller"}) args.push_back(p);
 
@@ -144,7 +146,8 @@ RunFigures three_processes(const walk::WalkOptions& o, double duration, const st
   const std::regex end_line(
       R"(hallux-plant: (\w[\w ]*) at t=([0-9.]+) s after ([0-9.]+) s wall \(([0-9.]+)x real time; integrating ([0-9.]+) s, states ([0-9.]+) s, publishing ([0-9.]+) s\))");
   std::smatch m;
-  std::printf("three processes (udpm in a private namespace, lockstep%s): exit %d\n", log ? ", lcm-logger" : "", rc);
+  std::printf("three processes (udpm in a private namespace, lockstep%s, placement %s): exit %d\n",
+              log ? ", lcm-logger" : "", placement.c_str(), rc);
   if (!std::regex_search(output, m, end_line)) {
     std::printf("  no end line from hallux-plant; its output:\n%s\n", output.c_str());
     fs::remove_all(dir);
@@ -187,7 +190,8 @@ int main(int argc, char** argv) {
       "Prints figures, asserts nothing. CPU shares of the processes come from /proc (10 ms resolution)."};
   walk::WalkCli cli;
   std::string bin = std::string(HALLUX_BINARY_DIR) + "/bin", plant_args;
-  bool only_one = false, only_three = false, no_log = false, other_step = false;
+  std::string placement = "auto";
+  bool only_one = false, only_three = false, no_log = false, other_step = false, other_placement = false;
   int repeat = 1;
   walk::add_walk_options(app, cli);
   app.add_option("--bin", bin, "where hallux-plant, -planner, -controller are")->capture_default_str();
@@ -195,6 +199,11 @@ int main(int argc, char** argv) {
   app.add_flag("--three-processes", only_three, "only the three-process run");
   app.add_flag("--no-log", no_log, "three processes without lcm-logger");
   app.add_option("--plant-args", plant_args, "more hallux-plant options for the three-process run");
+  app.add_option("--placement", placement, "tools/hallux --placement for the three-process run")
+      ->check(CLI::IsMember({"auto", "off"}))
+      ->capture_default_str();
+  app.add_flag("--other-placement", other_placement,
+               "also run the three processes at the other --placement and print the ratio");
   app.add_flag("--other-step", other_step,
                "also run the one-process walk at the other plant step (the reference step beside the default "
                "one-tick step, or the one-tick step beside --explicit-stiffness) and print the ratio");
@@ -213,7 +222,8 @@ int main(int argc, char** argv) {
     walk::WalkOptions other = o;
     other.plant.implicit_stiffness = !o.plant.implicit_stiffness;
     other.plant.integrator_step = 0.0;
-    std::vector<double> one_us, three_us, one_rt, three_rt, other_rt;
+    const std::string other_placement_name = placement == "auto" ? "off" : "auto";
+    std::vector<double> one_us, three_us, one_rt, three_rt, other_rt, other_placement_rt;
     for (int k = 0; k < repeat; ++k) {
       if (repeat > 1) std::printf("run %d of %d\n", k + 1, repeat);
       if (!only_three) {
@@ -225,8 +235,12 @@ int main(int argc, char** argv) {
         if (f.ok) other_rt.push_back(f.real_time);
       }
       if (!only_one) {
-        const RunFigures f = three_processes(o, duration, bin, !no_log, plant_args);
+        const RunFigures f = three_processes(o, duration, bin, !no_log, plant_args, placement);
         if (f.ok) three_us.push_back(f.us_per_tick), three_rt.push_back(f.real_time);
+      }
+      if (other_placement && !only_one) {
+        const RunFigures f = three_processes(o, duration, bin, !no_log, plant_args, other_placement_name);
+        if (f.ok) other_placement_rt.push_back(f.real_time);
       }
     }
     if (!one_rt.empty() && !other_rt.empty()) {
@@ -236,6 +250,12 @@ int main(int argc, char** argv) {
       std::printf("one process, %s / %s: %.2fx the real-time factor (%.2fx against %.2fx)\n",
                   plant_step_name(asked_one_tick ? o : other), plant_step_name(asked_one_tick ? other : o),
                   one_tick_rt / std::max(reference_rt, 1e-9), one_tick_rt, reference_rt);
+    }
+    if (!three_rt.empty() && !other_placement_rt.empty()) {
+      const double asked = median(three_rt), other_one = median(other_placement_rt);
+      std::printf("three processes, placement %s / %s: %.2fx the real-time factor (%.2fx against %.2fx)\n",
+                  placement.c_str(), other_placement_name.c_str(), asked / std::max(other_one, 1e-9), asked,
+                  other_one);
     }
     if (repeat > 1) {
       std::printf("median of %d runs:", repeat);
