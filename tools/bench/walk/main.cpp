@@ -254,8 +254,7 @@ int main(int argc, char** argv) {
     if (!three_rt.empty() && !other_placement_rt.empty()) {
       const double asked = median(three_rt), other_one = median(other_placement_rt);
       std::printf("three processes, placement %s / %s: %.2fx the real-time factor (%.2fx against %.2fx)\n",
-                  placement.c_str(), other_placement_name.c_str(), asked / std::max(other_one, 1e-9), asked,
-                  other_one);
+                  placement.c_str(), other_placement_name.c_str(), asked / std::max(other_one, 1e-9), asked, other_one);
     }
     if (repeat > 1) {
       std::printf("median of %d runs:", repeat);
