@@ -311,6 +311,48 @@ TEST(QpSolver, UncoupledVariablesGiveTheDenseSolution) {
   }
 }
 
+// Blocks of variables that H does not couple to each other (the
+// accelerations, each foot's multipliers) are factorised apart; the solution
+// must be the one of the same problem with the blocks joined by a negligible
+// coupling, which factorises them as one.
+TEST(QpSolver, IndependentBlocksGiveTheJoinedSolution) {
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    synthetic::RandomSpec spec;
+    spec.n = 40 + static_cast<int>(seed % 4) * 20;
+    spec.mi = static_cast<int>(seed % 3) * 4;
+    spec.n_lower = spec.n / 2 + static_cast<int>(seed % 5) * 4;
+    spec.n_upper = seed % 2 ? 5 : 0;
+    spec.seed = seed;
+    Eigen::VectorXd x0;
+    QpProblem p = synthetic::random_feasible_problem(spec, &x0);
+    // Three interleaved blocks (variable j in block j % 3, so each block's
+    // positions are spread over the order) and a few uncoupled variables.
+    for (int j = 0; j < spec.n; ++j)
+      for (int k = 0; k < spec.n; ++k)
+        if (j != k && (j % 3 != k % 3 || (j % 7 == 0 || k % 7 == 0))) p.H(j, k) = 0.0;
+    QpProblem joined = p;
+    for (int j = 0; j + 1 < spec.n; ++j)
+      if (j % 7 != 0 && (j + 1) % 7 != 0)
+        joined.H(j, j + 1) = joined.H(j + 1, j) = 1e-14 * std::sqrt(p.H(j, j) * p.H(j + 1, j + 1));
+    QpSolver solver, one_block;
+    QpResult r, ref;
+    ASSERT_EQ(solver.solve(p, r), QpStatus::Optimal) << seed;
+    expect_kkt(p, r, ("blocks seed " + std::to_string(seed)).c_str());
+    EXPECT_LE(r.objective, objective(p, x0) + 1e-9 * std::abs(objective(p, x0)));
+    ASSERT_EQ(one_block.solve(joined, ref), QpStatus::Optimal);
+    EXPECT_LT((r.x - ref.x).lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + inf_norm(ref.x))) << seed;
+    // Warm: the previous active set's bounds reorder the variables, so the
+    // blocks' positions interleave differently.
+    p.g += 1e-2 * p.g.norm() / std::sqrt(static_cast<double>(spec.n)) * Eigen::VectorXd::Ones(spec.n);
+    joined.g = p.g;
+    QpResult warm, joined_warm;
+    ASSERT_EQ(solver.solve(p, warm), QpStatus::Optimal) << seed;
+    expect_kkt(p, warm, ("blocks warm seed " + std::to_string(seed)).c_str());
+    ASSERT_EQ(one_block.solve(joined, joined_warm), QpStatus::Optimal);
+    EXPECT_LT((warm.x - joined_warm.x).lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + inf_norm(joined_warm.x))) << seed;
+  }
+}
+
 TEST(QpSolver, WrongWarmStartStillOptimal) {
   synthetic::RandomSpec spec;
   spec.mi = 8;

@@ -231,20 +231,22 @@ bool QpSolver::add_structural(const QpProblem& p, int id, double sign) {
 }
 
 // out(:, 0:k) = J X(:, 0:k) (or J' X) for J as factorize() left it: diagonal
-// on the uncoupled variables, the compact Jc on the others.
+// on the uncoupled variables, a compact block of Jc on each block of the others.
 void QpSolver::initial_J_product(const Eigen::MatrixXd& X, int k, bool transpose, Eigen::MatrixXd& out) {
-  const int m = static_cast<int>(dense_.size());
   for (int c = 0; c < n_; ++c) out.row(c).head(k) = J_(c, c) * X.row(c).head(k);
-  if (m == 0) return;
-  auto Xs = Xs_.topLeftCorner(m, k);
-  auto Ys = Ys_.topLeftCorner(m, k);
-  for (int a = 0; a < m; ++a) Xs.row(a) = X.row(dense_[a]).head(k);
-  const auto Jc = Jc_.topLeftCorner(m, m);
-  if (transpose)
-    Ys.noalias() = Jc.transpose().triangularView<Eigen::Upper>() * Xs;
-  else
-    Ys.noalias() = Jc.triangularView<Eigen::Lower>() * Xs;
-  for (int a = 0; a < m; ++a) out.row(dense_[a]).head(k) = Ys.row(a);
+  for (const Block& block : blocks_) {
+    const int m = block.size;
+    const int* d = dense_.data() + block.start;
+    auto Xs = Xs_.topLeftCorner(m, k);
+    auto Ys = Ys_.topLeftCorner(m, k);
+    for (int a = 0; a < m; ++a) Xs.row(a) = X.row(d[a]).head(k);
+    const auto Jc = Jc_.block(block.start, block.start, m, m);
+    if (transpose)
+      Ys.noalias() = Jc.transpose().triangularView<Eigen::Upper>() * Xs;
+    else
+      Ys.noalias() = Jc.triangularView<Eigen::Lower>() * Xs;
+    for (int a = 0; a < m; ++a) out.row(d[a]).head(k) = Ys.row(a);
+  }
 }
 
 // All equalities at once, with the same reflections add_structural() would
@@ -369,6 +371,54 @@ void QpSolver::drop_active(int k) {
   ++iterations_;
 }
 
+// One block of H (positions dense_[block.start ..]): H_b = U U' into the
+// block's part of factor_, then J_b = U^-T into the same part of Jc_.
+bool QpSolver::factorize_block(const QpProblem& p, const Block& block, double max_diag, QpResult& result) {
+  const int m = block.size;
+  const int* d = dense_.data() + block.start;
+  auto F = factor_.block(block.start, block.start, m, m);
+  for (int b = 0; b < m; ++b)
+    for (int a = 0; a <= b; ++a) F(a, b) = p.H(perm_[d[a]], perm_[d[b]]);
+
+  // H = U U' from the last column backwards: column j of U is column j of H
+  // minus the already known columns to its right (one matrix-vector product
+  // per column; Eigen's blocked LLT is twice as slow at this size).
+  for (int j = m - 1; j >= 0; --j) {
+    const int t = m - 1 - j;
+    auto col = F.col(j).head(j + 1);
+    if (t > 0) {
+      tmp_.head(t) = F.row(j).tail(t).transpose();
+      col.noalias() -= F.block(0, j + 1, j + 1, t) * tmp_.head(t);
+    }
+    const double pivot = col[j];
+    if (!(pivot > 0.0)) {
+      fail(result, QpStatus::NotConvex, "H is not positive definite");
+      return false;
+    }
+    // A tiny pivot passes the factorisation but makes J explode.
+    if (!(pivot > 1e-14 * max_diag)) {
+      fail(result, QpStatus::NotConvex, "H is singular to working precision");
+      return false;
+    }
+    const double ujj = std::sqrt(pivot);
+    col.head(j) /= ujj;
+    col[j] = ujj;
+  }
+
+  // J = U^-T row by row: U' J = I gives J(i, 0:i) = -U(0:i, i)' J(0:i, 0:i)
+  // / U(i, i), a triangular matrix-vector product.
+  auto Jc = Jc_.block(block.start, block.start, m, m);
+  for (int i = 0; i < m; ++i) {
+    const double inv = 1.0 / F(i, i);
+    Jc(i, i) = inv;
+    if (i > 0) {
+      tmp_.head(i).noalias() = Jc.topLeftCorner(i, i).transpose().triangularView<Eigen::Upper>() * F.col(i).head(i);
+      Jc.row(i).head(i) = -inv * tmp_.head(i).transpose();
+    }
+  }
+  return true;
+}
+
 bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
   const int n = n_;
   const bool have_lower = p.lower.size() == n;
@@ -411,18 +461,60 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
     if (!bound_taken_[j]) perm_.push_back(j);
   for (int c = 0; c < n; ++c) pos_[perm_[c]] = c;
 
-  // A variable whose column of H has no off-diagonal entry (the controller's
-  // contact multipliers: only their regularisation touches them) has a
-  // diagonal column and row in U and in J, whatever the order; only the
-  // others are factorised, as one compact matrix.  Skips n^3 work on zeros.
-  dense_.clear();
+  // H's coupling graph splits the variables into blocks: a variable whose
+  // column of H has no off-diagonal entry (a contact multiplier that only its
+  // regularisation touches) is a block of its own, with a diagonal column and
+  // row in U and in J whatever the order; the others form blocks that H does
+  // not couple to each other (the accelerations; each foot's multipliers under
+  // its force task).  Each block is factorised apart, as one compact matrix
+  // on the diagonal of factor_ and Jc_: U and J = U^-T are block diagonal, so
+  // work on the zeros between blocks is skipped.  J stays lower triangular in
+  // the permuted order, since each block keeps its positions ascending.
   for (int c = 0; c < n; ++c) {
-    const int j = perm_[c];
-    bool diagonal = true;
-    for (int i = 0; i < n && diagonal; ++i) diagonal = i == j || (p.H(i, j) == 0.0 && p.H(j, i) == 0.0);
-    if (!diagonal) dense_.push_back(c);
+    union_find_[c] = c;
+    coupled_[c] = 0;
   }
-  const int m = static_cast<int>(dense_.size());
+  auto root = [this](int a) {
+    while (union_find_[a] != a) a = union_find_[a] = union_find_[union_find_[a]];
+    return a;
+  };
+  // Column j of H is contiguous; a pair coupled in either triangle is met in
+  // one of its two columns.
+  for (int j = 0; j < n; ++j) {
+    const double* column = p.H.col(j).data();
+    for (int i = 0; i < n; ++i) {
+      if (i == j || column[i] == 0.0) continue;
+      const int a = root(pos_[i]), b = root(pos_[j]);
+      coupled_[pos_[i]] = coupled_[pos_[j]] = 1;
+      if (a != b) union_find_[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  // Blocks in the order of their first position; dense_ lists each block's
+  // positions ascending, block after block.
+  blocks_.clear();
+  for (int c = 0; c < n; ++c) block_of_root_[c] = -1;
+  for (int c = 0; c < n; ++c) {
+    if (!coupled_[c]) continue;
+    const int r = root(c);
+    if (block_of_root_[r] < 0) {
+      block_of_root_[r] = static_cast<int>(blocks_.size());
+      blocks_.push_back({0, 0});
+    }
+    ++blocks_[block_of_root_[r]].size;
+  }
+  int start = 0;
+  for (Block& b : blocks_) {
+    b.start = start;
+    start += b.size;
+    b.size = 0;  // refilled below as the fill count
+  }
+  const int m = start;
+  dense_.resize(m);
+  for (int c = 0; c < n; ++c) {
+    if (!coupled_[c]) continue;
+    Block& b = blocks_[block_of_root_[root(c)]];
+    dense_[b.start + b.size++] = c;
+  }
   double max_diag = 0.0;
   for (int j = 0; j < n; ++j) max_diag = std::max(max_diag, p.H(j, j));
   for (int c = 0; c < n; ++c) {
@@ -432,46 +524,8 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
       return false;
     }
   }
-  auto F = factor_.topLeftCorner(m, m);
-  for (int b = 0; b < m; ++b)
-    for (int a = 0; a <= b; ++a) F(a, b) = p.H(perm_[dense_[a]], perm_[dense_[b]]);
-
-  // H = U U' from the last column backwards: column j of U is column j of H
-  // minus the already known columns to its right (one matrix-vector product
-  // per column; Eigen's blocked LLT is twice as slow at this size).
-  for (int j = m - 1; j >= 0; --j) {
-    const int t = m - 1 - j;
-    auto col = F.col(j).head(j + 1);
-    if (t > 0) {
-      tmp_.head(t) = F.row(j).tail(t).transpose();
-      col.noalias() -= F.block(0, j + 1, j + 1, t) * tmp_.head(t);
-    }
-    const double pivot = col[j];
-    if (!(pivot > 0.0)) {
-      fail(result, QpStatus::NotConvex, "H is not positive definite");
-      return false;
-    }
-    // A tiny pivot passes the factorisation but makes J explode.
-    if (!(pivot > 1e-14 * max_diag)) {
-      fail(result, QpStatus::NotConvex, "H is singular to working precision");
-      return false;
-    }
-    const double ujj = std::sqrt(pivot);
-    col.head(j) /= ujj;
-    col[j] = ujj;
-  }
-
-  // J = U^-T row by row: U' J = I gives J(i, 0:i) = -U(0:i, i)' J(0:i, 0:i)
-  // / U(i, i), a triangular matrix-vector product; first on the compact
-  // dense part (in Jc), then scattered into J with the diagonal variables.
-  auto Jc = Jc_.topLeftCorner(m, m);
-  for (int i = 0; i < m; ++i) {
-    const double inv = 1.0 / F(i, i);
-    Jc(i, i) = inv;
-    if (i > 0) {
-      tmp_.head(i).noalias() = Jc.topLeftCorner(i, i).transpose().triangularView<Eigen::Upper>() * F.col(i).head(i);
-      Jc.row(i).head(i) = -inv * tmp_.head(i).transpose();
-    }
+  for (const Block& block : blocks_) {
+    if (!factorize_block(p, block, max_diag, result)) return false;
   }
   J_.setZero();
   for (int c = 0; c < n; ++c) {
@@ -482,8 +536,11 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
     }
     J_(c, c) = 1.0 / std::sqrt(pivot);
   }
-  for (int b = 0; b < m; ++b)
-    for (int a = b; a < m; ++a) J_(dense_[a], dense_[b]) = Jc(a, b);
+  for (const Block& block : blocks_) {
+    const auto Jc = Jc_.block(block.start, block.start, block.size, block.size);
+    for (int b = 0; b < block.size; ++b)
+      for (int a = b; a < block.size; ++a) J_(dense_[block.start + a], dense_[block.start + b]) = Jc(a, b);
+  }
 
   active_.clear();
   std::fill(in_active_.begin(), in_active_.end(), 0);
@@ -576,6 +633,10 @@ QpStatus QpSolver::solve(const QpProblem& p, QpResult& result) {
   ineq_res_.resize(mi_);
   if (static_cast<int>(perm_.capacity()) < n) perm_.reserve(n);
   if (static_cast<int>(dense_.capacity()) < n) dense_.reserve(n);
+  if (static_cast<int>(blocks_.capacity()) < n) blocks_.reserve(n);
+  union_find_.resize(n);
+  block_of_root_.resize(n);
+  coupled_.resize(n);
   pos_.resize(n);
   if (static_cast<int>(active_.capacity()) < n) active_.reserve(n);
   if (static_cast<int>(warm_bounds_.capacity()) < n) warm_bounds_.reserve(n);

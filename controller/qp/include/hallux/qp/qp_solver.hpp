@@ -110,6 +110,10 @@ class QpSolver {
   void reset_warm_start();
 
  private:
+  struct Block {  // positions dense_[start .. start + size) of one block of H
+    int start;
+    int size;
+  };
   struct Active {
     int id;
     double sign;  // the constraint is sign * (row x - rhs) >= 0 (or = 0)
@@ -117,6 +121,7 @@ class QpSolver {
 
   bool validate(const QpProblem& p, QpResult& result);
   bool factorize(const QpProblem& p, QpResult& result);
+  bool factorize_block(const QpProblem& p, const Block& block, double max_diag, QpResult& result);
   bool add_structural(const QpProblem& p, int id, double sign);
   void add_equalities();
   void initial_J_product(const Eigen::MatrixXd& X, int k, bool transpose, Eigen::MatrixXd& out);
@@ -143,15 +148,18 @@ class QpSolver {
   // of the active set, and J' H J = I.
   Eigen::MatrixXd J_;
   Eigen::MatrixXd R_;                  // upper-left q_ x q_ block is used
-  Eigen::MatrixXd factor_;             // permuted H of the dense variables, then U in its upper triangle
-  Eigen::MatrixXd Jc_;                 // U^-T of the dense variables (compact)
+  Eigen::MatrixXd factor_;             // each block's permuted H on the diagonal, then its U in the upper triangle
+  Eigen::MatrixXd Jc_;                 // each block's U^-T on the diagonal (compact)
   Eigen::MatrixXd At_, Ct_;            // A_eq', C_ineq': constraint rows as columns
   Eigen::MatrixXd D_, V_, T_, W_, Y_;  // add_equalities(): J'A_eq', reflectors, WY factor, J V, J V T
   Eigen::MatrixXd Xs_, Ys_;            // initial_J_product() scratch
   Eigen::VectorXd x_, g_, u_, d_, r_, w_, v_, tmp_;
   Eigen::VectorXd ineq_norm_, eq_norm_, ineq_res_, eq_res_;
   std::vector<int> perm_, pos_;
-  std::vector<int> dense_;  // positions of the variables with off-diagonal H entries
+  std::vector<int> dense_;     // positions of the variables with off-diagonal H entries, block by block
+  std::vector<Block> blocks_;  // H's blocks of coupled variables
+  std::vector<int> union_find_, block_of_root_;
+  std::vector<char> coupled_;
   // Rows 0..row0_-1 of every J column from row0_ on are zero (J starts lower
   // triangular; reflections keep it; a removal at k lowers it to k), so the
   // null-space updates skip them.
