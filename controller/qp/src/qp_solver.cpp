@@ -482,11 +482,18 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
   // one of its two columns.
   for (int j = 0; j < n; ++j) {
     const double* column = p.H.col(j).data();
+    int rj = -1;  // the root of column j's block, once it has a coupling
     for (int i = 0; i < n; ++i) {
       if (i == j || column[i] == 0.0) continue;
-      const int a = root(pos_[i]), b = root(pos_[j]);
-      coupled_[pos_[i]] = coupled_[pos_[j]] = 1;
-      if (a != b) union_find_[std::max(a, b)] = std::min(a, b);
+      if (rj < 0) {
+        rj = root(pos_[j]);
+        coupled_[pos_[j]] = 1;
+      }
+      coupled_[pos_[i]] = 1;
+      const int a = root(pos_[i]);
+      if (a == rj) continue;
+      union_find_[std::max(a, rj)] = std::min(a, rj);
+      rj = std::min(a, rj);
     }
   }
   // Blocks in the order of their first position; dense_ lists each block's
