@@ -163,9 +163,10 @@ TEST(SweepRun, BadInputStopsBeforeAnyWalk) {
 TEST(SweepRun, InterruptedSweepLeavesNoHalfResults) {
   const fs::path out = root() / "stopped";
   // SIGINT to hallux-sweep 3 s in: it stops the walks under way, which write
-  // no result (a resume runs them again), and it ends with 130.
+  // no result (a resume runs them again), and it ends with 130.  Twenty steps
+  // take well over 3 s of wall time at any speed the plant and controller run.
   const Exit e = run("timeout --preserve-status -s INT 3 " + kBin +
-                     "hallux-sweep --model toe,flat --set steps=2 --out " + out.string());
+                     "hallux-sweep --model toe,flat --set steps=20 --out " + out.string());
   EXPECT_EQ(e.code, 130) << e.output;
   EXPECT_NE(e.output.find("stopped; run the same command again to resume"), std::string::npos) << e.output;
   int results = 0, logs = 0;

@@ -92,7 +92,10 @@ void stribeck(const ContactOptions& c, double s, double* mu, double* slope) {
 // the step's midpoint q0 + h N u1 / 2, linearised).  With W = M^-1 P and the
 // explicit increment du_ex = h M^-1 f, Woodbury gives
 //   du = du_ex - h W (I_r + h Q^T W)^-1 Q^T du_ex,
-// r M^-1 products and an r x r solve (r <= 2 + 6 per contact link).  The
+// r M^-1 products and an r x r solve (r <= 2 + 6 per contact link).  M, its
+// Cholesky factor and the contact links' J come from TreeInertia, which
+// solves all r columns at once (Simbody's operators take one column a call:
+// 3 us each, 26 columns a tick in double support).  The
 // correction vanishes in steady state (standing loads, spring laws and
 // weight unchanged) and is O(h^2) per step otherwise: the method stays
 // first-order consistent.  With PlantOptions::implicit_stiffness off the
@@ -121,16 +124,21 @@ void Plant::implicit_damping_correction(double h, SimTK::Vector& du, bool refres
   if (refresh) {
     implicit_.count = 0;
     const int n = state_.getNU();
-    if (implicit_.w.rows() != n) {
-      implicit_.w.resize(n, 0);
+    if (implicit_.q.rows() != n) {
+      implicit_.p.resize(n, 0);
       implicit_.q.resize(n, 0);
+      implicit_.w.resize(n, 0);
     }
+    tree_->update(state_);
     for (int i = 0; i < nt; ++i) {
       add_toe_column(toes_[i], slope[i]);
       toes_[i].stiffness = stiffness[i];
     }
     for (ContactBody& body : contact_bodies_) add_contact_body_columns(body, h);
     const int r = implicit_.count;
+    if (implicit_.w.cols() < r) implicit_.w.resize(n, r);
+    implicit_.w.leftCols(r) = implicit_.p.leftCols(r);
+    tree_->solve_in_place(implicit_.w.leftCols(r));  // W = M^-1 P, all columns at once
     implicit_.a.setIdentity(r, r);
     implicit_.a.noalias() += h * implicit_.q.leftCols(r).transpose() * implicit_.w.leftCols(r);
     if (r > 0) implicit_.lu.compute(implicit_.a);
@@ -178,18 +186,15 @@ void Plant::add_stiffness_prediction(double h, SimTK::Vector& du) {
   du += h * w_col_;
 }
 
-// Stores Q's and W's next column (q_col_, and M^-1 of p_col_); the storage
-// grows to the largest r seen, then is reused.
-void Plant::store_implicit_column() {
+// The index of the next column of P and Q, which the caller fills; the
+// storage grows to the largest r seen, then is reused.
+int Plant::next_implicit_column() {
   const int c = implicit_.count++;
-  if (implicit_.w.cols() < implicit_.count) {
-    implicit_.w.conservativeResize(Eigen::NoChange, implicit_.count);
+  if (implicit_.q.cols() < implicit_.count) {
+    implicit_.p.conservativeResize(Eigen::NoChange, implicit_.count);
     implicit_.q.conservativeResize(Eigen::NoChange, implicit_.count);
   }
-  robot_.matter().multiplyByMInv(state_, p_col_, w_col_);
-  const int n = static_cast<int>(implicit_.w.rows());
-  implicit_.q.col(c) = Eigen::Map<const Eigen::VectorXd>(q_col_.getContiguousScalarData(), n);
-  implicit_.w.col(c) = Eigen::Map<const Eigen::VectorXd>(w_col_.getContiguousScalarData(), n);
+  return c;
 }
 
 void Plant::add_toe_column(ToeJoint& toe, double slope) {
@@ -238,17 +243,16 @@ void Plant::add_toe_column(ToeJoint& toe, double slope) {
     body_force_[toe.body] += SimTK::SpatialVec(r % f, f);
     touching = true;
   }
-  q_col_.resize(n);
-  q_col_ = 0.0;
-  q_col_[toe.u] = 1.0;
+  const int col = next_implicit_column(), u = toe.u;
+  implicit_.q.col(col).setZero();
+  implicit_.q(u, col) = 1.0;
   if (touching) {
     matter.multiplyBySystemJacobianTranspose(s, body_force_, p_col_);
+    implicit_.p.col(col) = Eigen::Map<const Eigen::VectorXd>(p_col_.getContiguousScalarData(), n);
   } else {
-    p_col_.resize(n);
-    p_col_ = 0.0;
+    implicit_.p.col(col).setZero();
   }
-  p_col_[toe.u] += slope;
-  store_implicit_column();
+  implicit_.p(u, col) += slope;
 }
 
 void Plant::add_contact_body_columns(ContactBody& body, double h) {
@@ -266,17 +270,12 @@ void Plant::add_contact_body_columns(ContactBody& body, double h) {
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(D);
   const double largest = eig.eigenvalues().maxCoeff();
-  body_force_.resize(matter.getNumBodies());
-  body_force_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));  // only `body`'s entry is set below
   for (int k = 0; k < 6; ++k) {
     const double l = eig.eigenvalues()[k];
     if (!(l > 1e-9 * largest)) continue;  // fewer than three touching spheres: rank below 6
-    const Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(k);
-    body_force_[body.body] = SimTK::SpatialVec(SimTK::Vec3(v[0], v[1], v[2]), SimTK::Vec3(v[3], v[4], v[5]));
-    matter.multiplyBySystemJacobianTranspose(s, body_force_, q_col_);
-    p_col_ = q_col_;
-    p_col_ *= l;
-    store_implicit_column();
+    const int c = next_implicit_column();
+    tree_->jacobian_transpose(body.body, eig.eigenvectors().col(k), implicit_.q.col(c));
+    implicit_.p.col(c) = l * implicit_.q.col(c);
   }
 }
 

@@ -57,6 +57,7 @@ void validate(const PlantOptions& o) {
 Plant::Plant(const model::RobotModel& model, const PlantOptions& options)
     : robot_(model, validated(options)), applied_tau_(Eigen::VectorXd::Zero(model.num_joints())) {
   default_state_ = robot_.initial_state();
+  tree_ = std::make_unique<TreeInertia>(robot_.matter(), default_state_);
   // Fixed-step semi-explicit Euler (43 us/step and steady with compliant
   // contact at 0.5 ms; error-controlled integrators were 1.5-2.5x slower), a
   // whole number of substeps per tick so every tick ends exactly on its boundary.

@@ -9,6 +9,7 @@
 
 #include "hallux/model/robot_pose.hpp"
 #include "hallux/plant/simbody_robot.hpp"
+#include "hallux/plant/tree_inertia.hpp"
 
 namespace hallux {
 class robot_state_t;
@@ -68,7 +69,7 @@ class Plant {
   void add_toe_column(ToeJoint& toe, double slope);
   void add_contact_body_columns(ContactBody& body, double h);
   void add_stiffness_prediction(double h, SimTK::Vector& du);
-  void store_implicit_column();
+  int next_implicit_column();
   double default_step() const;                                                   // see PlantOptions::integrator_step
   void mass_centre(Eigen::Vector3d* position, Eigen::Vector3d* velocity) const;  // either may be null
 
@@ -104,11 +105,12 @@ class Plant {
   bool implicit_stiffness_ = false;  // the option, with stiction contact
   struct ImplicitColumns {           // C ~ P Q^T, W = M^-1 P (n x count); storage reused across ticks
     int count = 0;
-    Eigen::MatrixXd w, q;
+    Eigen::MatrixXd p, q, w;
     Eigen::MatrixXd a;  // I + h Q^T W
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
     Eigen::VectorXd b, y;
   } implicit_;
+  std::unique_ptr<TreeInertia> tree_;             // M and the bodies' J for the implicit columns
   SimTK::Vector_<SimTK::SpatialVec> body_force_;  // scratch, one per body
   SimTK::Vector p_col_, q_col_, w_col_;           // scratch columns, one entry per mobility
   SimTK::State default_state_;
