@@ -89,7 +89,7 @@ std::map<std::string, Placement> run_launcher(const std::string& placement) {
   return found;
 }
 
-TEST(LauncherPlacement, PlantAndControllerShareACpuOfTheirOwnAndTheLoggerRunsLower) {
+TEST(LauncherPlacement, ControllerGetsACpuOfItsOwnAndTheLoggerALowerPriority) {
   const std::set<int> mine = own_cpus();
   if (mine.size() < 2) GTEST_SKIP() << "one CPU: nothing to place";
   const std::map<std::string, Placement> p = run_launcher("auto");
@@ -100,10 +100,10 @@ TEST(LauncherPlacement, PlantAndControllerShareACpuOfTheirOwnAndTheLoggerRunsLow
   ASSERT_EQ(controller.cpus.size(), 1u);
   const int own = *controller.cpus.begin();
   EXPECT_EQ(own, *mine.rbegin()) << "the controller takes the last allowed CPU";
-  EXPECT_EQ(plant.cpus, controller.cpus) << "the plant takes turns with the controller on it";
   std::set<int> rest = mine;
   rest.erase(own);
-  EXPECT_EQ(logger.cpus, rest) << "the logger runs on the others";
+  EXPECT_EQ(plant.cpus, rest) << "the plant shares the other CPUs";
+  EXPECT_EQ(logger.cpus, rest);
   const int nice = ::getpriority(PRIO_PROCESS, 0);  // the test's own: the launcher inherits it
   EXPECT_EQ(plant.nice, nice);
   EXPECT_EQ(controller.nice, nice);
