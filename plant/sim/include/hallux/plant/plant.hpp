@@ -112,7 +112,7 @@ class Plant {
   } implicit_;
   std::unique_ptr<TreeInertia> tree_;             // M and the bodies' J for the implicit columns
   SimTK::Vector_<SimTK::SpatialVec> body_force_;  // scratch, one per body
-  SimTK::Vector p_col_, q_col_, w_col_;           // scratch columns, one entry per mobility
+  SimTK::Vector p_col_, w_col_;                   // scratch columns, one entry per mobility
   SimTK::State default_state_;
   long long tick_ = 0;
   Eigen::VectorXd applied_tau_;
