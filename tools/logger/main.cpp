@@ -8,6 +8,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -78,10 +79,12 @@ int main(int argc, char** argv) {
   while (!g_stop && !writer.failed()) lcm.handleTimeout(100);
   // What was sent before the signal may still be queued, or still in the
   // socket for LCM's receive thread to read (tools/hallux runs the logger at
-  // the lowest priority, so it can trail the run on a busy machine): write
-  // until the bus has been quiet for a while.
+  // a lower priority, so it can trail the run on a busy machine): write until
+  // the bus has been quiet for 100 ms, for at most 5 s (a shared bus that
+  // never goes quiet must not keep the logger from stopping).
   constexpr int kQuietMs = 100;
-  while (!writer.failed() && lcm.handleTimeout(kQuietMs) > 0) {
+  const auto drain_end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!writer.failed() && std::chrono::steady_clock::now() < drain_end && lcm.handleTimeout(kQuietMs) > 0) {
   }
   if (writer.failed()) {
     std::fprintf(stderr, "hallux-logger: writing '%s' failed (disk full?) after %lld messages\n", path.c_str(),
