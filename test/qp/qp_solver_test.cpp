@@ -265,17 +265,24 @@ TEST(QpSolver, WarmStartOnPerturbedRandomProblem) {
   }
 }
 
+// The random problems the structured-H tests (uncoupled variables, blocks)
+// start from: 40-100 variables, some rows and bounds, by seed.
+synthetic::RandomSpec structured_spec(unsigned seed) {
+  synthetic::RandomSpec spec;
+  spec.n = 40 + static_cast<int>(seed % 4) * 20;
+  spec.mi = static_cast<int>(seed % 3) * 4;
+  spec.n_lower = spec.n / 2 + static_cast<int>(seed % 5) * 4;
+  spec.n_upper = seed % 2 ? 5 : 0;
+  spec.seed = seed;
+  return spec;
+}
+
 // Variables that H couples to nothing (the controller's contact multipliers,
 // only regularised) are factorised apart; the solution must be the one of
 // the same problem with a negligible coupling, which takes the dense path.
 TEST(QpSolver, UncoupledVariablesGiveTheDenseSolution) {
   for (unsigned seed = 1; seed <= 30; ++seed) {
-    synthetic::RandomSpec spec;
-    spec.n = 40 + static_cast<int>(seed % 4) * 20;
-    spec.mi = static_cast<int>(seed % 3) * 4;
-    spec.n_lower = spec.n / 2 + static_cast<int>(seed % 5) * 4;
-    spec.n_upper = seed % 2 ? 5 : 0;
-    spec.seed = seed;
+    const synthetic::RandomSpec spec = structured_spec(seed);
     Eigen::VectorXd x0;
     QpProblem p = synthetic::random_feasible_problem(spec, &x0);
     // Every other variable from a seed-dependent offset loses its couplings
@@ -317,12 +324,7 @@ TEST(QpSolver, UncoupledVariablesGiveTheDenseSolution) {
 // coupling, which factorises them as one.
 TEST(QpSolver, IndependentBlocksGiveTheJoinedSolution) {
   for (unsigned seed = 1; seed <= 30; ++seed) {
-    synthetic::RandomSpec spec;
-    spec.n = 40 + static_cast<int>(seed % 4) * 20;
-    spec.mi = static_cast<int>(seed % 3) * 4;
-    spec.n_lower = spec.n / 2 + static_cast<int>(seed % 5) * 4;
-    spec.n_upper = seed % 2 ? 5 : 0;
-    spec.seed = seed;
+    const synthetic::RandomSpec spec = structured_spec(seed);
     Eigen::VectorXd x0;
     QpProblem p = synthetic::random_feasible_problem(spec, &x0);
     // Three interleaved blocks (variable j in block j % 3, so each block's
