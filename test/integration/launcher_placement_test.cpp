@@ -92,6 +92,8 @@ std::map<std::string, Placement> run_launcher(const std::string& placement) {
 TEST(LauncherPlacement, ControllerGetsACpuOfItsOwnAndTheLoggerALowerPriority) {
   const std::set<int> mine = own_cpus();
   if (mine.size() < 2) GTEST_SKIP() << "one CPU: nothing to place";
+  const std::string pin = "taskset -c " + std::to_string(*mine.rbegin()) + " true 2>/dev/null";
+  if (std::system(pin.c_str()) != 0) GTEST_SKIP() << "taskset cannot pin here: the launcher leaves placement off";
   const std::map<std::string, Placement> p = run_launcher("auto");
   ASSERT_EQ(p.size(), 3u);
   const Placement& controller = p.at("controller");
