@@ -1,4 +1,4 @@
-// The acceptance test: on a reference made by the simulator itself at
+// The fit's acceptance test: on a reference made by the simulator itself at
 // a known stiffness, the fit finds that stiffness within 10 % from a start 2x
 // away, with the tool's default pipeline (log-grid scan, then Ceres).  Long
 // (~30 walks, label fit_long).  The same fit shows identifiability: the

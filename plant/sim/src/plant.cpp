@@ -5,13 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "eigen_simbody.hpp"
 #include "hallux/robot_state_t.hpp"
 
 namespace hallux::plant {
 namespace {
-
-SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 const PlantOptions& validated(const PlantOptions& o) {
   validate(o);

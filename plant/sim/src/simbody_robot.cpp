@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "eigen_simbody.hpp"
 #include "hallux/plant/sphere_ground_contact.hpp"
 #include "joint_forces.hpp"
 
 namespace hallux::plant {
 namespace {
-
-SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 
 SimTK::Transform to_transform(const Eigen::Isometry3d& T) {
   const Eigen::Matrix3d& R = T.linear();

@@ -16,6 +16,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "eigen_simbody.hpp"
+
 namespace hallux::plant {
 namespace {
 
@@ -25,7 +27,13 @@ Eigen::Matrix3d cross_matrix(const SimTK::Vec3& v) {
   return x;
 }
 
-Eigen::Vector3d eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+bool is_identity(const SimTK::Transform& X) {
+  const SimTK::Mat33& R = X.R().asMat33();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (R(r, c) != (r == c ? 1.0 : 0.0)) return false;
+  return X.p().norm() == 0.0;
+}
 
 }  // namespace
 
@@ -49,8 +57,7 @@ TreeInertia::TreeInertia(const SimTK::SimbodyMatterSubsystem& matter, const SimT
       body.point_B = X_BM.p();
     } else if (SimTK::MobilizedBody::Free::isInstanceOf(mb)) {
       const SimTK::Transform& X_PF = mb.getInboardFrame(state);
-      if (body.parent != -1 || X_PF.p().norm() != 0.0 || X_BM.p().norm() != 0.0 || !(X_PF.R() == SimTK::Rotation()) ||
-          !(X_BM.R() == SimTK::Rotation()))
+      if (body.parent != -1 || !is_identity(X_PF) || !is_identity(X_BM))
         throw std::invalid_argument("TreeInertia: body " + std::to_string(b) +
                                     "'s free mobilizer is not on ground with identity frames");
     } else {
@@ -88,13 +95,13 @@ void TreeInertia::update(const SimTK::State& state) {
     // The mobilities' axes about O.
     if (body.nu == 1) {
       const SimTK::Vec3 a = R * body.axis_B, p = X_GB * body.point_B;
-      axes_.col(body.first_u) << eigen(a), eigen(p % a);
+      axes_.col(body.first_u) << to_eigen(a), to_eigen(p % a);
     } else {  // free: angular velocity, then the body origin's velocity, ground axes
       for (int k = 0; k < 3; ++k) {
         SimTK::Vec3 e(0.0);
         e[k] = 1.0;
-        axes_.col(body.first_u + k) << eigen(e), eigen(origin_[b] % e);
-        axes_.col(body.first_u + 3 + k) << Eigen::Vector3d::Zero(), eigen(e);
+        axes_.col(body.first_u + k) << to_eigen(e), to_eigen(origin_[b] % e);
+        axes_.col(body.first_u + 3 + k) << Eigen::Vector3d::Zero(), to_eigen(e);
       }
     }
   }
@@ -120,7 +127,7 @@ void TreeInertia::jacobian_transpose(SimTK::MobilizedBodyIndex body, const Vecto
   out.setZero();
   const SimTK::Vec3& p = origin_[body];
   Vector6 at_origin;
-  at_origin.head<3>() = f.head<3>() + eigen(p).cross(f.tail<3>());
+  at_origin.head<3>() = f.head<3>() + to_eigen(p).cross(f.tail<3>());
   at_origin.tail<3>() = f.tail<3>();
   for (int a = body; a > 0; a = bodies_[a].parent)
     for (int j = bodies_[a].first_u; j < bodies_[a].first_u + bodies_[a].nu; ++j) out[j] = axes_.col(j).dot(at_origin);

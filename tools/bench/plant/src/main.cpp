@@ -1,5 +1,5 @@
 // hallux-bench-plant: real-time factor and per-tick cost of the Simbody plant
-// standing under the joint hold (the target: >= 10x real time).
+// standing under the joint hold (aimed at >= 10x real time).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
