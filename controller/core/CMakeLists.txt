@@ -2,6 +2,7 @@
 # tasks, formulation, QP, inverse dynamics).  Knows nothing of walking.
 add_library(hallux_controller_core STATIC
   src/robot_dynamics.cpp
+  src/dynamics_model.cpp
   src/contacts.cpp
   src/tasks.cpp
   src/formulation.cpp

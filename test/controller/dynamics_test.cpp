@@ -95,7 +95,92 @@ TEST_P(Dynamics, FrameBiasIsTheDerivativeOfJv) {
   }
 }
 
-TEST_P(Dynamics, MassMatrixRowsEqualCalcM) {
+Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+
+Eigen::VectorXd to_eigen(const SimTK::Vector& v) {
+  Eigen::VectorXd out(v.size());
+  for (int i = 0; i < v.size(); ++i) out[i] = v[i];
+  return out;
+}
+
+// Simbody's residual M udot + C u - f for gravity and `forces` on the bodies.
+Eigen::VectorXd simbody_residual(const RobotDynamics& d, const Eigen::VectorXd& vdot,
+                                 const std::vector<controller::PointForce>& forces) {
+  const SimTK::State& s = d.state();
+  SimTK::Vector_<SimTK::SpatialVec> body_forces(d.matter().getNumBodies(),
+                                                SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  for (size_t l = 0; l < d.model().links.size(); ++l) {
+    const SimTK::MobilizedBody& b = d.body(static_cast<int>(l));
+    const model::Inertial& in = d.model().links[l].inertial;
+    const SimTK::Vec3 weight(0, 0, -in.mass * d.gravity());
+    body_forces[b.getMobilizedBodyIndex()] +=
+        SimTK::SpatialVec(b.getBodyRotation(s) * to_vec3(in.com) % weight, weight);
+  }
+  for (const controller::PointForce& f : forces) {
+    const SimTK::MobilizedBody& b = d.body(f.link);
+    const SimTK::Vec3 r = to_vec3(f.point) - b.getBodyOriginLocation(s);
+    body_forces[b.getMobilizedBodyIndex()] += SimTK::SpatialVec(r % to_vec3(f.force), to_vec3(f.force));
+  }
+  SimTK::Vector mobility(d.nv(), 0.0), udot(d.nv()), residual;
+  for (int i = 0; i < d.nv(); ++i) udot[i] = vdot[i];
+  d.matter().calcResidualForceIgnoringConstraints(s, mobility, body_forces, udot, residual);
+  return to_eigen(residual);
+}
+
+// The tree recursions the tick uses against Simbody's own calls on the same
+// state: poses, velocities, M, the bias forces, inverse dynamics with contact
+// forces, frame biases and the mass centre.
+TEST_P(Dynamics, RecursionsEqualSimbodys) {
+  std::uniform_real_distribution<double> u(-3, 3);
+  for (int trial = 0; trial < 4; ++trial) {
+    apply(dyn_, test::random_state(model_, rng_));
+    const SimTK::State& s = dyn_.state();
+    for (size_t l = 0; l < model_.links.size(); ++l) {
+      const int link = static_cast<int>(l);
+      const SimTK::Transform& X = dyn_.body(link).getBodyTransform(s);
+      const Eigen::Isometry3d T = dyn_.link_pose(link);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(T.linear()(r, c), X.R()[r][c], 1e-12) << model_.links[l].name;
+      EXPECT_LT((T.translation() - to_eigen(X.p())).norm(), 1e-12) << model_.links[l].name;
+      const SimTK::SpatialVec& V = dyn_.body(link).getBodyVelocity(s);
+      const Vector6 twist = dyn_.link_twist(link);
+      EXPECT_LT((twist.head<3>() - to_eigen(V[0])).norm(), 1e-10) << model_.links[l].name;
+      EXPECT_LT((twist.tail<3>() - to_eigen(V[1])).norm(), 1e-10) << model_.links[l].name;
+      const Eigen::Vector3d p(0.05, -0.02, 0.1 * trial);
+      const SimTK::SpatialVec b =
+          dyn_.matter().calcBiasForFrameJacobian(s, dyn_.body(link).getMobilizedBodyIndex(), to_vec3(p));
+      const Vector6 bias = dyn_.frame_bias(link, p);
+      EXPECT_LT((bias.head<3>() - to_eigen(b[0])).norm(), 1e-9 * (1 + bias.norm())) << model_.links[l].name;
+      EXPECT_LT((bias.tail<3>() - to_eigen(b[1])).norm(), 1e-9 * (1 + bias.norm())) << model_.links[l].name;
+    }
+    SimTK::Matrix Ms;
+    dyn_.matter().calcM(s, Ms);
+    Eigen::MatrixXd M;
+    dyn_.mass_matrix(M);
+    double worst = 0.0;
+    for (int r = 0; r < dyn_.nv(); ++r)
+      for (int c = 0; c < dyn_.nv(); ++c) worst = std::max(worst, std::abs(M(r, c) - Ms(r, c)));
+    EXPECT_LT(worst, 1e-10 * (1 + M.cwiseAbs().maxCoeff()));
+
+    Eigen::VectorXd h, tau, vdot(dyn_.nv());
+    dyn_.bias_forces(h);
+    const Eigen::VectorXd h_simbody = simbody_residual(dyn_, Eigen::VectorXd::Zero(dyn_.nv()), {});
+    EXPECT_LT((h - h_simbody).cwiseAbs().maxCoeff(), 1e-9 * (1 + h_simbody.cwiseAbs().maxCoeff()));
+    for (int i = 0; i < dyn_.nv(); ++i) vdot[i] = u(rng_);
+    const std::vector<controller::PointForce> forces = {
+        {model_.foot_link[0], dyn_.link_pose(model_.foot_link[0]) * Eigen::Vector3d(0.1, 0, -0.08), {30, -20, 700}},
+        {model_.foot_link[1], dyn_.link_pose(model_.foot_link[1]) * Eigen::Vector3d(-0.05, 0.02, -0.08), {-5, 8, 300}}};
+    dyn_.inverse_dynamics(vdot, forces, tau);
+    const Eigen::VectorXd tau_simbody = simbody_residual(dyn_, vdot, forces);
+    EXPECT_LT((tau - tau_simbody).cwiseAbs().maxCoeff(), 1e-9 * (1 + tau_simbody.cwiseAbs().maxCoeff()));
+
+    EXPECT_LT((dyn_.com() - to_eigen(dyn_.matter().calcSystemMassCenterLocationInGround(s))).norm(), 1e-12);
+    EXPECT_LT((dyn_.com_velocity() - to_eigen(dyn_.matter().calcSystemMassCenterVelocityInGround(s))).norm(), 1e-10);
+  }
+}
+
+TEST_P(Dynamics, MassMatrixRowsEqualTheFullMatrix) {
   apply(dyn_, test::random_state(model_, rng_));
   Eigen::MatrixXd M, rows;
   dyn_.mass_matrix(M);

@@ -1,8 +1,7 @@
-// The controller's tick allocates no heap memory of its own: the walk's
-// states and plans are recorded in hallux-walk's loop, then replayed into a
-// fresh controller with malloc counted around each WalkingController::update.
-// Simbody's dynamics calls allocate their own temporaries (each call makes
-// its helper vectors); those are counted apart and printed.  The replay also
+// The controller's tick allocates no heap memory: the walk's states and plans
+// are recorded in hallux-walk's loop, then replayed into a fresh controller
+// with malloc counted around each WalkingController::update (no library
+// exempt: the tick's dynamics are the controller's own).  The replay also
 // shows the tick is a function of its inputs: its torques match the walk's
 // to the last bit.
 #include <gtest/gtest.h>
@@ -51,29 +50,26 @@ TEST_P(TickAllocation, WalkingTicksAllocateNothing) {
   const model::RobotModel robot = model::load_urdf(model::resolve_model(GetParam()));
   controller::WalkingController controller(robot, controller::ControllerParameters{});
   constexpr size_t kWarmUp = 2;  // the first solve sizes the QP solver's buffers
-  long allocations = 0, simbody = 0, allocating_ticks = 0, walking_ticks = 0, toe_off_ticks = 0;
+  long allocations = 0, allocating_ticks = 0, walking_ticks = 0, toe_off_ticks = 0;
   size_t first_allocating = 0;
   for (size_t i = 0; i < ticks.size(); ++i) {
     const RecordedTick& t = ticks[i];
     if (t.plan) controller.set_walking_command(*t.plan);
-    long n = 0, in_simbody = 0;
+    long n = 0;
     {
-      test::AllocationCounter counter("libSimTK");
+      test::AllocationCounter counter;
       controller.update(t.state);
       n = counter.count();
-      in_simbody = counter.exempt_count();
     }
     ASSERT_TRUE(controller.output().tau.cwiseEqual(t.tau).all()) << "tick " << t.state.tick << " differs";
     if (i < kWarmUp) continue;
     if (n > 0 && allocating_ticks++ == 0) first_allocating = i;
     allocations += n;
-    simbody += in_simbody;
     walking_ticks += controller.walking().walking;
     for (int s = 0; s < 2; ++s) toe_off_ticks += controller.walking().foot_mode[s] == controller::FootMode::ToeOff;
   }
   const double ticks_counted = static_cast<double>(ticks.size() - kWarmUp);
-  std::printf("%s: %.1f allocations a tick inside Simbody's calls, %.2f outside\n", GetParam().c_str(),
-              simbody / ticks_counted, allocations / ticks_counted);
+  std::printf("%s: %.2f allocations a tick\n", GetParam().c_str(), allocations / ticks_counted);
   EXPECT_GT(walking_ticks, 3000);
   EXPECT_GT(toe_off_ticks, 100);  // the walk reached the feet's every mode
   EXPECT_EQ(allocations, 0) << allocating_ticks << " ticks allocated, the first tick "

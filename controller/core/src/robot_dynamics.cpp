@@ -1,28 +1,22 @@
-#include "hallux/controller/robot_dynamics.hpp"
-
+// RobotDynamics: the tree's recursions in spatial algebra, world axes, every
+// spatial vector taken at the world origin O.  A velocity is (w, velocity of
+// the body point at O), a force (moment about O, force); a pin's axis is
+// (a, c x a) for a point c on it, the Free base's six are (e_k, p0 x e_k)
+// for its angular and (0, e_k) for its linear speeds, p0 its origin.  Then
+// a body's velocity is its parent's plus its joint's axis times the rate,
+// and M(i, j) = S_j' C_b S_i with C_b the spatial inertia of the subtree of
+// i's body b when j moves b (Featherstone, Rigid Body Dynamics Algorithms,
+// ch. 6: the composite-rigid-body method; ch. 5: recursive Newton-Euler).
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "hallux/controller/robot_dynamics.hpp"
+
 namespace hallux::controller {
 namespace {
 
-SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-
-SimTK::Transform to_transform(const Eigen::Isometry3d& T) {
-  SimTK::Mat33 m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = T.linear()(r, c);
-  return SimTK::Transform(SimTK::Rotation(m, true), to_vec3(T.translation()));
-}
-
-Eigen::Matrix3d to_eigen(const SimTK::Rotation& R) {
-  Eigen::Matrix3d m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = R[r][c];
-  return m;
-}
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   Eigen::Matrix3d S;
@@ -30,48 +24,23 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   return S;
 }
 
-// Same mass properties as the plant: Simbody wants the inertia about the body
-// origin, the URDF gives it about the CoM.
-SimTK::MassProperties to_mass_properties(const model::Inertial& in) {
-  SimTK::Mat33 I;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) I(r, c) = in.inertia(r, c);
-  const SimTK::Vec3 com = to_vec3(in.com);
-  return SimTK::MassProperties(in.mass, com, SimTK::Inertia(I).shiftFromMassCenter(-com, in.mass));
+// The rate of change of a motion vector s fixed in a body moving at V.
+Vector6 motion_cross(const Vector6& V, const Vector6& s) {
+  Vector6 out;
+  out.head<3>() = V.head<3>().cross(s.head<3>());
+  out.tail<3>() = V.tail<3>().cross(s.head<3>()) + V.head<3>().cross(s.tail<3>());
+  return out;
+}
+
+// The same for a force vector f.
+Vector6 force_cross(const Vector6& V, const Vector6& f) {
+  Vector6 out;
+  out.head<3>() = V.head<3>().cross(f.head<3>()) + V.tail<3>().cross(f.tail<3>());
+  out.tail<3>() = V.head<3>().cross(f.tail<3>());
+  return out;
 }
 
 }  // namespace
-
-DynamicsModel::DynamicsModel(const model::RobotModel& model, double gravity)
-    : model_(model), gravity_(gravity), matter_(system_) {
-  using namespace SimTK;
-  bodies_.resize(model_.links.size());
-  bodies_[0] = MobilizedBody::Free(matter_.Ground(), Transform(),
-                                   Body::Rigid(to_mass_properties(model_.links[0].inertial)), Transform());
-  // Exactly the plant's mobilizers (plant/sim/src/simbody_robot.cpp): a Pin
-  // turns about z of its frames, R carries z onto the URDF axis, so q agrees.
-  for (const model::Joint& j : model_.joints) {
-    const Rotation R(UnitVec3(to_vec3(j.axis)), ZAxis);
-    bodies_[j.child_link] =
-        MobilizedBody::Pin(bodies_[j.parent_link], to_transform(j.origin) * Transform(R),
-                           Body::Rigid(to_mass_properties(model_.links[j.child_link].inertial)), Transform(R));
-  }
-  default_state_ = system_.realizeTopology();
-  system_.realizeModel(default_state_);
-  nv_ = default_state_.getNU();
-  joint_v_.resize(model_.joints.size());
-  for (int j = 0; j < model_.num_joints(); ++j)
-    joint_v_[j] = bodies_[model_.joints[j].child_link].getFirstUIndex(default_state_);
-  chain_.assign(model_.links.size(), {});
-  for (size_t l = 1; l < model_.links.size(); ++l) {
-    std::vector<int> c;
-    for (int link = static_cast<int>(l); model_.links[link].parent_joint >= 0;
-         link = model_.joints[model_.links[link].parent_joint].parent_link)
-      c.insert(c.begin(), model_.links[link].parent_joint);
-    chain_[l] = c;
-  }
-  mass_ = model_.total_mass();
-}
 
 RobotDynamics::RobotDynamics(const model::RobotModel& model, double gravity)
     : RobotDynamics(std::make_shared<const DynamicsModel>(model, gravity)) {}
@@ -79,21 +48,25 @@ RobotDynamics::RobotDynamics(const model::RobotModel& model, double gravity)
 RobotDynamics::RobotDynamics(std::shared_ptr<const DynamicsModel> model)
     : dm_(std::move(model)), nv_(dm_->nv()), state_(dm_->default_state()) {
   const model::RobotModel& m = dm_->model();
+  const size_t links = m.links.size();
   v_ = Eigen::VectorXd::Zero(nv_);
   q_ = Eigen::VectorXd::Zero(m.num_joints());
   qd_ = q_;
-  zero_mobility_.resize(nv_);
-  zero_mobility_ = 0;
-  udot_.resize(nv_);
-  residual_.resize(nv_);
-  unit_.resize(nv_);
-  column_.resize(nv_);
-  body_forces_.resize(dm_->matter().getNumBodies());
+  rotation_.assign(links, Eigen::Matrix3d::Identity());
+  inertia_.assign(links, Eigen::Matrix3d::Zero());
+  origin_.assign(links, Eigen::Vector3d::Zero());
+  mass_centre_.assign(links, Eigen::Vector3d::Zero());
+  velocity_.assign(links, Vector6::Zero());
+  axes_.setZero(6, nv_);
+  composite_.assign(links, Matrix6::Zero());
+  composite_axes_.setZero(6, nv_);
+  velocity_acceleration_.assign(links, Vector6::Zero());
+  body_force_.assign(links, Vector6::Zero());
   m_rows_.setZero(nv_, nv_);
   m_row_valid_.assign(nv_, 0);
-  link_jacobian_.assign(m.links.size(), Matrix6X::Zero(6, nv_));
-  link_bias_.assign(m.links.size(), Vector6::Zero());
-  link_valid_.assign(m.links.size(), 0);
+  link_jacobian_.assign(links, Matrix6X::Zero(6, nv_));
+  link_bias_.assign(links, Vector6::Zero());
+  link_valid_.assign(links, 0);
   bias_.setZero(nv_);
   set_state(Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
             Eigen::VectorXd::Zero(m.num_joints()), Eigen::VectorXd::Zero(m.num_joints()));
@@ -106,48 +79,91 @@ void RobotDynamics::set_state(const Eigen::Isometry3d& base, const Eigen::Vector
     throw std::invalid_argument("RobotDynamics::set_state: " + std::to_string(q.size()) + " angles, " +
                                 std::to_string(qd.size()) + " rates for " + std::to_string(model().num_joints()) +
                                 " joints");
-  const Eigen::Quaterniond qb(base.linear());
-  dm_->body(0).setQToFitTransform(state_,
-                                  SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
-                                                   to_vec3(base.translation())));
-  for (int j = 0; j < model().num_joints(); ++j) dm_->body(model().joints[j].child_link).setOneQ(state_, 0, q[j]);
-  SimTK::Vector& u = state_.updU();
-  for (int k = 0; k < 3; ++k) {
-    u[k] = base_omega[k];
-    u[3 + k] = base_velocity[k];
-  }
-  for (int j = 0; j < model().num_joints(); ++j) u[dm_->joint_v(j)] = qd[j];
-  for (int i = 0; i < nv_; ++i) v_[i] = u[i];
+  base_ = base;
   q_ = q;
   qd_ = qd;
-  dm_->system().realize(state_, SimTK::Stage::Velocity);
+  v_.head<3>() = base_omega;
+  v_.segment<3>(3) = base_velocity;
+  for (int j = 0; j < model().num_joints(); ++j) v_[dm_->joint_v(j)] = qd[j];
+  // The rotation as Simbody's Free mobilizer holds it: a unit quaternion.
+  forward_kinematics(Eigen::Quaterniond(base.linear()).normalized(), base.translation(), base_omega, base_velocity);
   std::fill(m_row_valid_.begin(), m_row_valid_.end(), 0);
   std::fill(link_valid_.begin(), link_valid_.end(), 0);
   have_bias_ = false;
   have_centroidal_ = false;
+  have_composites_ = false;
+  have_velocity_accelerations_ = false;
+  state_current_ = false;
+}
+
+void RobotDynamics::forward_kinematics(const Eigen::Quaterniond& base_rotation, const Eigen::Vector3d& base_origin,
+                                       const Eigen::Vector3d& base_omega, const Eigen::Vector3d& base_velocity) {
+  const model::RobotModel& m = model();
+  auto place_mass = [&](int l) {
+    const model::Inertial& in = m.links[l].inertial;
+    mass_centre_[l] = origin_[l] + rotation_[l] * in.com;
+    inertia_[l] = rotation_[l] * in.inertia * rotation_[l].transpose();
+  };
+  rotation_[0] = base_rotation.toRotationMatrix();
+  origin_[0] = base_origin;
+  velocity_[0] << base_omega, base_velocity + base_origin.cross(base_omega);
+  for (int k = 0; k < 3; ++k) {
+    axes_.col(k) << Eigen::Vector3d::Unit(k), base_origin.cross(Eigen::Vector3d::Unit(k));
+    axes_.col(3 + k) << Eigen::Vector3d::Zero(), Eigen::Vector3d::Unit(k);
+  }
+  place_mass(0);
+  for (int l : dm_->link_order()) {
+    const int j = m.links[l].parent_joint;
+    const model::Joint& joint = m.joints[j];
+    const int parent = joint.parent_link;
+    rotation_[l] = rotation_[parent] * joint.origin.linear() * Eigen::AngleAxisd(q_[j], joint.axis).toRotationMatrix();
+    origin_[l] = origin_[parent] + rotation_[parent] * joint.origin.translation();
+    const Eigen::Vector3d axis = rotation_[l] * joint.axis;  // the pin's axis passes through the child origin
+    const int col = dm_->joint_v(j);
+    axes_.col(col) << axis, origin_[l].cross(axis);
+    velocity_[l] = velocity_[parent] + axes_.col(col) * qd_[j];
+    place_mass(l);
+  }
 }
 
 Eigen::Isometry3d RobotDynamics::link_pose(int link) const {
-  const SimTK::Transform& X = dm_->body(link).getBodyTransform(state_);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = to_eigen(X.R());
-  T.translation() = to_eigen(X.p());
+  T.linear() = rotation_[link];
+  T.translation() = origin_[link];
   return T;
 }
 
 Vector6 RobotDynamics::link_twist(int link) const {
-  const SimTK::SpatialVec& V = dm_->body(link).getBodyVelocity(state_);
+  const Vector6& V = velocity_[link];
   Vector6 t;
-  t << to_eigen(V[0]), to_eigen(V[1]);
+  t << V.head<3>(), V.tail<3>() + V.head<3>().cross(origin_[link]);
   return t;
 }
 
+// Each body's spatial inertia at O, [I_c - m [c]x [c]x, m [c]x; -m [c]x, m],
+// summed over its subtree (children before parents).
+void RobotDynamics::ensure_composites() const {
+  if (have_composites_) return;
+  const model::RobotModel& m = model();
+  for (size_t l = 0; l < m.links.size(); ++l) {
+    const double mass = m.links[l].inertial.mass;
+    const Eigen::Matrix3d C = skew(mass_centre_[l]);
+    Matrix6& I = composite_[l];
+    I.topLeftCorner<3, 3>() = inertia_[l] - mass * C * C;
+    I.topRightCorner<3, 3>() = mass * C;
+    I.bottomLeftCorner<3, 3>() = -mass * C;
+    I.bottomRightCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+  }
+  const std::vector<int>& order = dm_->link_order();
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+    composite_[m.joints[m.links[*it].parent_joint].parent_link] += composite_[*it];
+  for (int i = 0; i < nv_; ++i) composite_axes_.col(i) = composite_[dm_->mobility_link(i)] * axes_.col(i);
+  have_composites_ = true;
+}
+
 void RobotDynamics::mass_matrix(Eigen::MatrixXd& M) const {
-  SimTK::Matrix m;
-  dm_->matter().calcM(state_, m);
   M.resize(nv_, nv_);
-  for (int r = 0; r < nv_; ++r)
-    for (int c = 0; c < nv_; ++c) M(r, c) = m(r, c);
+  for (int i = 0; i < nv_; ++i) M.row(i) = mass_matrix_row(i);
 }
 
 void RobotDynamics::mass_matrix_rows(const std::vector<int>& rows, Eigen::MatrixXd& out) const {
@@ -155,48 +171,93 @@ void RobotDynamics::mass_matrix_rows(const std::vector<int>& rows, Eigen::Matrix
   for (size_t k = 0; k < rows.size(); ++k) out.row(static_cast<int>(k)) = mass_matrix_row(rows[k]);
 }
 
-// Row i of M (= column i: M is symmetric), one O(n) multiplyByM; kept until
-// the next set_state (the equations of motion and the centroidal momentum
-// matrix both want the base rows).
+// Row i: S_j' C_b S_i where j moves i's body b, S_i' C_b' S_j where i moves
+// j's body b', zero where neither moves the other.
 Eigen::MatrixXd::ConstRowXpr RobotDynamics::mass_matrix_row(int i) const {
   if (!m_row_valid_[i]) {
-    unit_ = 0;
-    unit_[i] = 1.0;
-    dm_->matter().multiplyByM(state_, unit_, column_);
-    for (int c = 0; c < nv_; ++c) m_rows_(i, c) = column_[c];
+    ensure_composites();
+    for (int j = 0; j < nv_; ++j) {
+      if (dm_->ancestor(i, j))
+        m_rows_(i, j) = axes_.col(j).dot(composite_axes_.col(i));
+      else if (dm_->ancestor(j, i))
+        m_rows_(i, j) = axes_.col(i).dot(composite_axes_.col(j));
+      else
+        m_rows_(i, j) = 0.0;
+    }
     m_row_valid_[i] = 1;
   }
   return static_cast<const Eigen::MatrixXd&>(m_rows_).row(i);
 }
 
-void RobotDynamics::add_gravity(SimTK::Vector_<SimTK::SpatialVec>& forces) const {
-  const SimTK::Vec3 g(0, 0, -gravity());
-  for (size_t l = 0; l < model().links.size(); ++l) {
-    const SimTK::MobilizedBody& b = dm_->body(l);
-    const double m = model().links[l].inertial.mass;
-    const SimTK::Vec3 r = b.getBodyRotation(state_) * to_vec3(model().links[l].inertial.com);
-    forces[b.getMobilizedBodyIndex()] += SimTK::SpatialVec(r % (m * g), m * g);
+// Each body's spatial acceleration at vdot = 0, no gravity: the base's axes
+// move with its origin, a pin's axis with its body.
+void RobotDynamics::ensure_velocity_accelerations() const {
+  if (have_velocity_accelerations_) return;
+  const model::RobotModel& m = model();
+  velocity_acceleration_[0] << Eigen::Vector3d::Zero(), v_.segment<3>(3).cross(v_.head<3>());
+  for (int l : dm_->link_order()) {
+    const int j = m.links[l].parent_joint;
+    velocity_acceleration_[l] = velocity_acceleration_[m.joints[j].parent_link] +
+                                motion_cross(velocity_[l], axes_.col(dm_->joint_v(j))) * qd_[j];
   }
+  have_velocity_accelerations_ = true;
 }
 
-void RobotDynamics::coriolis_forces(Eigen::VectorXd& c) const {
-  body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-  udot_ = 0;
-  dm_->matter().calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
-  c.resize(nv_);
-  for (int i = 0; i < nv_; ++i) c[i] = residual_[i];
+void RobotDynamics::newton_euler(const Eigen::VectorXd* vdot, const Eigen::Vector3d& uniform,
+                                 const std::vector<PointForce>& forces, Eigen::VectorXd& tau) const {
+  ensure_velocity_accelerations();
+  const model::RobotModel& m = model();
+  // Forward: accelerations, parked in body_force_ until the force replaces them.
+  std::vector<Vector6>& a = body_force_;
+  a[0] = velocity_acceleration_[0];
+  a[0].tail<3>() += uniform;
+  if (vdot) a[0] += axes_.leftCols<6>() * vdot->head<6>();
+  for (int l : dm_->link_order()) {
+    const int j = m.links[l].parent_joint, parent = m.joints[j].parent_link;
+    a[l] = a[parent] + (velocity_acceleration_[l] - velocity_acceleration_[parent]);
+    if (vdot) a[l] += axes_.col(dm_->joint_v(j)) * (*vdot)[dm_->joint_v(j)];
+  }
+  // Each body's f = I a + V x* I V (I X: force m (x_lin + x_ang x c) at the
+  // mass centre c, moment I_c x_ang about it).
+  auto inertia_times = [&](size_t l, const Vector6& x) {
+    const double mass = m.links[l].inertial.mass;
+    Vector6 f;
+    f.tail<3>() = mass * (x.tail<3>() + x.head<3>().cross(mass_centre_[l]));
+    f.head<3>() = inertia_[l] * x.head<3>() + mass_centre_[l].cross(f.tail<3>());
+    return f;
+  };
+  for (size_t l = 0; l < m.links.size(); ++l)
+    a[l] = inertia_times(l, a[l]) + force_cross(velocity_[l], inertia_times(l, velocity_[l]));
+  std::vector<Vector6>& f = body_force_;
+  for (const PointForce& p : forces) {
+    f[p.link].head<3>() -= p.point.cross(p.force);
+    f[p.link].tail<3>() -= p.force;
+  }
+  // Backward: each subtree's force onto its parent, its joint's share.
+  tau.resize(nv_);
+  const std::vector<int>& order = dm_->link_order();
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int j = m.links[*it].parent_joint;
+    tau[dm_->joint_v(j)] = axes_.col(dm_->joint_v(j)).dot(f[*it]);
+    f[m.joints[j].parent_link] += f[*it];
+  }
+  tau.head<6>() = axes_.leftCols<6>().transpose() * f[0];
 }
 
+void RobotDynamics::coriolis_forces(Eigen::VectorXd& c) const { newton_euler(nullptr, Eigen::Vector3d::Zero(), {}, c); }
+
+// Gravity as the world accelerating upwards at g.
 void RobotDynamics::bias_forces(Eigen::VectorXd& h) const {
   if (!have_bias_) {
-    body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-    add_gravity(body_forces_);
-    udot_ = 0;
-    dm_->matter().calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
-    for (int i = 0; i < nv_; ++i) bias_[i] = residual_[i];
+    newton_euler(nullptr, Eigen::Vector3d(0.0, 0.0, gravity()), {}, bias_);
     have_bias_ = true;
   }
   h = bias_;
+}
+
+void RobotDynamics::inverse_dynamics(const Eigen::VectorXd& vdot, const std::vector<PointForce>& forces,
+                                     Eigen::VectorXd& tau) const {
+  newton_euler(&vdot, Eigen::Vector3d(0.0, 0.0, gravity()), forces, tau);
 }
 
 void RobotDynamics::frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const {
@@ -215,39 +276,30 @@ const Matrix6X& RobotDynamics::origin_jacobian(int link) const {
   return link_jacobian_[link];
 }
 
+// Column i: the axis, and the velocity it gives the point p, a_lin + a x p.
 void RobotDynamics::build_frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const {
   J.setZero(6, nv_);
-  const Eigen::Isometry3d X = link_pose(link);
-  const Eigen::Vector3d p = X * point;
-  // Free base: omega and origin velocity in world; v_p = v_o + omega x (p - o).
-  J.block<3, 3>(0, 0).setIdentity();
-  J.block<3, 3>(3, 0) = -skew(p - link_pose(0).translation());
-  J.block<3, 3>(3, 3).setIdentity();
-  for (int j : dm_->chain(link)) {
-    const model::Joint& joint = model().joints[j];
-    const Eigen::Isometry3d C = link_pose(joint.child_link);  // the pin's axis passes through the child origin
-    const Eigen::Vector3d axis = C.linear() * joint.axis;
-    const int col = dm_->joint_v(j);
-    J.block<3, 1>(0, col) = axis;
-    J.block<3, 1>(3, col) = axis.cross(p - C.translation());
-  }
+  const Eigen::Vector3d p = origin_[link] + rotation_[link] * point;
+  auto place = [&](int col) {
+    J.col(col).head<3>() = axes_.col(col).head<3>();
+    J.col(col).tail<3>() = axes_.col(col).tail<3>() + axes_.col(col).head<3>().cross(p);
+  };
+  for (int k = 0; k < 6; ++k) place(k);
+  for (int j : dm_->chain(link)) place(dm_->joint_v(j));
 }
 
-void RobotDynamics::simbody_frame_jacobian(int link, const Eigen::Vector3d& point, Matrix6X& J) const {
-  SimTK::Matrix m;
-  dm_->matter().calcFrameJacobian(state_, dm_->body(link).getMobilizedBodyIndex(), to_vec3(point), m);
-  J.resize(6, nv_);
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < nv_; ++c) J(r, c) = m(r, c);
-}
-
+// The point's classical acceleration from the body's spatial one: a_O + alpha
+// x p + w x v_p.
 Vector6 RobotDynamics::frame_bias(int link, const Eigen::Vector3d& point) const {
   const bool origin = point.isZero(0.0);
   if (origin && (link_valid_[link] & 2)) return link_bias_[link];
-  const SimTK::SpatialVec b =
-      dm_->matter().calcBiasForFrameJacobian(state_, dm_->body(link).getMobilizedBodyIndex(), to_vec3(point));
+  ensure_velocity_accelerations();
+  const Vector6& A = velocity_acceleration_[link];
+  const Vector6& V = velocity_[link];
+  const Eigen::Vector3d p = origin_[link] + rotation_[link] * point;
+  const Eigen::Vector3d w = V.head<3>(), v_p = V.tail<3>() + w.cross(p);
   Vector6 out;
-  out << to_eigen(b[0]), to_eigen(b[1]);
+  out << A.head<3>(), A.tail<3>() + A.head<3>().cross(p) + w.cross(v_p);
   if (origin) {
     link_bias_[link] = out;
     link_valid_[link] |= 2;
@@ -256,11 +308,18 @@ Vector6 RobotDynamics::frame_bias(int link, const Eigen::Vector3d& point) const 
 }
 
 Eigen::Vector3d RobotDynamics::com() const {
-  return to_eigen(dm_->matter().calcSystemMassCenterLocationInGround(state_));
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (size_t l = 0; l < model().links.size(); ++l) sum += model().links[l].inertial.mass * mass_centre_[l];
+  return sum / mass();
 }
 
 Eigen::Vector3d RobotDynamics::com_velocity() const {
-  return to_eigen(dm_->matter().calcSystemMassCenterVelocityInGround(state_));
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (size_t l = 0; l < model().links.size(); ++l) {
+    const Vector6& V = velocity_[l];
+    sum += model().links[l].inertial.mass * (V.tail<3>() + V.head<3>().cross(mass_centre_[l]));
+  }
+  return sum / mass();
 }
 
 void RobotDynamics::centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) const {
@@ -270,7 +329,7 @@ void RobotDynamics::centroidal_momentum_matrix(Matrix6X& A, Vector6& Adot_v) con
   // the base rows of C v (the momentum rate at vdot = 0) to Adot v.  C v's
   // base rows are those of the bias h = C v - (generalised gravity) plus
   // gravity's base force, (c - o) x m g and m g: no second dynamics pass.
-  const Eigen::Vector3d r = com() - link_pose(0).translation();
+  const Eigen::Vector3d r = com() - origin_[0];
   const Eigen::Matrix3d S = skew(r);
   A.resize(6, nv_);
   for (int i = 0; i < 6; ++i) A.row(i) = mass_matrix_row(i);
@@ -290,29 +349,6 @@ const Centroidal& RobotDynamics::centroidal() const {
     have_centroidal_ = true;
   }
   return centroidal_;
-}
-
-Vector6 RobotDynamics::centroidal_momentum() const {
-  const SimTK::SpatialVec h = dm_->matter().calcSystemCentralMomentum(state_);
-  Vector6 out;
-  out << to_eigen(h[0]), to_eigen(h[1]);
-  return out;
-}
-
-void RobotDynamics::inverse_dynamics(const Eigen::VectorXd& vdot, const std::vector<PointForce>& forces,
-                                     Eigen::VectorXd& tau) const {
-  body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-  add_gravity(body_forces_);
-  for (const PointForce& f : forces) {
-    const SimTK::MobilizedBody& b = dm_->body(f.link);
-    const SimTK::Vec3 r = to_vec3(f.point) - b.getBodyOriginLocation(state_);
-    const SimTK::Vec3 F = to_vec3(f.force);
-    body_forces_[b.getMobilizedBodyIndex()] += SimTK::SpatialVec(r % F, F);
-  }
-  for (int i = 0; i < nv_; ++i) udot_[i] = vdot[i];
-  dm_->matter().calcResidualForceIgnoringConstraints(state_, zero_mobility_, body_forces_, udot_, residual_);
-  tau.resize(nv_);
-  for (int i = 0; i < nv_; ++i) tau[i] = residual_[i];
 }
 
 }  // namespace hallux::controller
