@@ -80,18 +80,28 @@ void WireCursor::strings(int64_t count, const char* field) {
     if (count < 0) fail(std::string(field) + ": " + std::to_string(count) + " strings");
     return;
   }
+  // The element's name is only spelled out for an error (the walk runs on
+  // every message received: 30 joint names a state).
+  auto name = [&](int64_t i) {
+    return count == 1 ? std::string(field) : std::string(field) + "[" + std::to_string(i) + "]";
+  };
   for (int64_t i = 0; i < count; ++i) {
-    const std::string name = count == 1 ? std::string(field) : std::string(field) + "[" + std::to_string(i) + "]";
-    if (!need(4, name.c_str())) return;
+    if (size_ - pos_ < 4) {
+      need(4, name(i).c_str());
+      return;
+    }
     const auto length = static_cast<int32_t>(static_cast<uint32_t>(big_endian(data_ + pos_, 4)));
     pos_ += 4;
     if (length < 1) {
-      fail(name + ": string length " + std::to_string(length) + " (at least 1: the length counts the closing NUL)");
+      fail(name(i) + ": string length " + std::to_string(length) + " (at least 1: the length counts the closing NUL)");
       return;
     }
-    if (!need(static_cast<uint64_t>(length), name.c_str())) return;
+    if (static_cast<uint64_t>(length) > size_ - pos_) {
+      need(static_cast<uint64_t>(length), name(i).c_str());
+      return;
+    }
     if (data_[pos_ + length - 1] != 0) {
-      fail(name + ": the string does not end in a NUL");
+      fail(name(i) + ": the string does not end in a NUL");
       return;
     }
     pos_ += length;

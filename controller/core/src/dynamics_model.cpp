@@ -79,9 +79,9 @@ DynamicsModel::DynamicsModel(const model::RobotModel& model, double gravity)
 const SimTK::State& RobotDynamics::state() const {
   if (!state_current_) {
     const Eigen::Quaterniond qb(base_.linear());
-    dm_->body(0).setQToFitTransform(
-        state_, SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
-                                 to_vec3(base_.translation())));
+    dm_->body(0).setQToFitTransform(state_,
+                                    SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(qb.w(), qb.x(), qb.y(), qb.z())),
+                                                     to_vec3(base_.translation())));
     for (int j = 0; j < model().num_joints(); ++j) dm_->body(model().joints[j].child_link).setOneQ(state_, 0, q_[j]);
     SimTK::Vector& u = state_.updU();
     for (int i = 0; i < nv_; ++i) u[i] = v_[i];
