@@ -59,12 +59,13 @@ DynamicsModel::DynamicsModel(const model::RobotModel& model, double gravity)
     chain_[l] = c;
   }
   // Parent before child: by the length of the chain from the root.
-  for (size_t depth = 1, placed = 0; placed + 1 < model_.links.size(); ++depth)
+  for (size_t depth = 1; depth < model_.links.size(); ++depth)
     for (size_t l = 1; l < model_.links.size(); ++l)
-      if (chain_[l].size() == depth) {
-        link_order_.push_back(static_cast<int>(l));
-        ++placed;
-      }
+      if (chain_[l].size() == depth) link_order_.push_back(static_cast<int>(l));
+  for (size_t l = 1; l < model_.links.size(); ++l)
+    if (chain_[l].empty())
+      throw std::invalid_argument("DynamicsModel: link '" + model_.links[l].name +
+                                  "' hangs from no joint; every link but the root needs a parent joint");
   mobility_link_.assign(nv_, 0);
   for (int j = 0; j < model_.num_joints(); ++j) mobility_link_[joint_v_[j]] = model_.joints[j].child_link;
   ancestor_.assign(static_cast<size_t>(nv_) * nv_, 0);

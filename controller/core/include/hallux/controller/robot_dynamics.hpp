@@ -1,7 +1,7 @@
 #pragma once
 // The controller's own rigid-body model, built from the same RobotModel as the
 // plant: poses, velocities, Jacobians, rows of M, the bias forces and inverse
-// dynamics come from recursions over the tree (rigid_body_recursions.cpp,
+// dynamics come from recursions over the tree (robot_dynamics.cpp,
 // Featherstone's spatial algebra in world axes at the world origin).  A
 // Simbody matter subsystem with the plant's mobilizers (so the same q and u)
 // stays beside it as the reference the tests compare against; the tick never
