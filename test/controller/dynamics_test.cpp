@@ -5,6 +5,7 @@
 #include "controller_test_support.hpp"
 #include "hallux/controller/contacts.hpp"
 #include "hallux/controller/robot_dynamics.hpp"
+#include "hallux/model/simbody_frames.hpp"
 #include "hallux/plant/plant.hpp"
 #include "hallux/robot_state_t.hpp"
 
@@ -95,8 +96,8 @@ TEST_P(Dynamics, FrameBiasIsTheDerivativeOfJv) {
   }
 }
 
-Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+using model::to_eigen;
+using model::to_vec3;
 
 Eigen::VectorXd to_eigen(const SimTK::Vector& v) {
   Eigen::VectorXd out(v.size());

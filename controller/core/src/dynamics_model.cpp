@@ -4,31 +4,12 @@
 #include <string>
 
 #include "hallux/controller/robot_dynamics.hpp"
+#include "hallux/model/simbody_frames.hpp"
 
 namespace hallux::controller {
-namespace {
-
-SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-
-SimTK::Transform to_transform(const Eigen::Isometry3d& T) {
-  SimTK::Mat33 m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = T.linear()(r, c);
-  return SimTK::Transform(SimTK::Rotation(m, true), to_vec3(T.translation()));
-}
-
-// Same mass properties as the plant: Simbody wants the inertia about the body
-// origin, the URDF gives it about the CoM.
-SimTK::MassProperties to_mass_properties(const model::Inertial& in) {
-  SimTK::Mat33 I;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) I(r, c) = in.inertia(r, c);
-  const SimTK::Vec3 com = to_vec3(in.com);
-  return SimTK::MassProperties(in.mass, com, SimTK::Inertia(I).shiftFromMassCenter(-com, in.mass));
-}
-
-}  // namespace
+using model::to_eigen;
+using model::to_mass_properties;
+using model::to_vec3;
 
 DynamicsModel::DynamicsModel(const model::RobotModel& model, double gravity)
     : model_(model), gravity_(gravity), matter_(system_) {
@@ -36,13 +17,12 @@ DynamicsModel::DynamicsModel(const model::RobotModel& model, double gravity)
   bodies_.resize(model_.links.size());
   bodies_[0] = MobilizedBody::Free(matter_.Ground(), Transform(),
                                    Body::Rigid(to_mass_properties(model_.links[0].inertial)), Transform());
-  // Exactly the plant's mobilizers (plant/sim/src/simbody_robot.cpp): a Pin
-  // turns about z of its frames, R carries z onto the URDF axis, so q agrees.
+  // Exactly the plant's mobilizers (model::pin_frames), so q and u agree.
   for (const model::Joint& j : model_.joints) {
-    const Rotation R(UnitVec3(to_vec3(j.axis)), ZAxis);
+    const model::PinFrames frames = model::pin_frames(j);
     bodies_[j.child_link] =
-        MobilizedBody::Pin(bodies_[j.parent_link], to_transform(j.origin) * Transform(R),
-                           Body::Rigid(to_mass_properties(model_.links[j.child_link].inertial)), Transform(R));
+        MobilizedBody::Pin(bodies_[j.parent_link], frames.inboard,
+                           Body::Rigid(to_mass_properties(model_.links[j.child_link].inertial)), frames.outboard);
   }
   default_state_ = system_.realizeTopology();
   system_.realizeModel(default_state_);

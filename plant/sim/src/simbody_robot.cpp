@@ -10,24 +10,6 @@
 namespace hallux::plant {
 namespace {
 
-SimTK::Transform to_transform(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d& R = T.linear();
-  SimTK::Mat33 m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = R(r, c);
-  return SimTK::Transform(SimTK::Rotation(m, true), to_vec3(T.translation()));
-}
-
-SimTK::MassProperties to_mass_properties(const model::Inertial& in) {
-  SimTK::Mat33 I;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) I(r, c) = in.inertia(r, c);
-  // Simbody wants the inertia about the body origin; the URDF gives it about the CoM.
-  const SimTK::Vec3 com = to_vec3(in.com);
-  const SimTK::Inertia about_origin = SimTK::Inertia(I).shiftFromMassCenter(-com, in.mass);
-  return SimTK::MassProperties(in.mass, com, about_origin);
-}
-
 SimTK::ContactMaterial to_material(const ContactOptions& c) {
   return SimTK::ContactMaterial(c.stiffness, c.dissipation, c.static_friction, c.dynamic_friction, c.viscous_friction);
 }
@@ -70,7 +52,7 @@ void SimbodyRobot::add_bodies() {
   const ContactCliqueId robot_clique = ContactSurface::createNewContactClique();
   bodies_.resize(model_.links.size());
   auto make_body = [&](int link_index) {
-    Body::Rigid body(to_mass_properties(model_.links[link_index].inertial));
+    Body::Rigid body(model::to_mass_properties(model_.links[link_index].inertial));
     for (const model::ContactPoint& c : model_.contacts) {
       if (c.link != link_index) continue;
       int ordinal = -1;
@@ -92,11 +74,10 @@ void SimbodyRobot::add_bodies() {
   bodies_[0] = MobilizedBody::Free(matter_.Ground(), Transform(), make_body(0), Transform());
   claim_surfaces(first, bodies_[0].getMobilizedBodyIndex());
   for (const model::Joint& j : model_.joints) {
-    // A Pin turns about its frames' z axes; R carries z onto the URDF axis.
-    const Rotation R(UnitVec3(to_vec3(j.axis)), ZAxis);
+    const model::PinFrames frames = model::pin_frames(j);
     first = contact_surfaces_.size();
-    bodies_[j.child_link] = MobilizedBody::Pin(bodies_[j.parent_link], to_transform(j.origin) * Transform(R),
-                                               make_body(j.child_link), Transform(R));
+    bodies_[j.child_link] =
+        MobilizedBody::Pin(bodies_[j.parent_link], frames.inboard, make_body(j.child_link), frames.outboard);
     claim_surfaces(first, bodies_[j.child_link].getMobilizedBodyIndex());
   }
 }
