@@ -343,6 +343,16 @@ TEST(QpSolver, IndependentBlocksGiveTheJoinedSolution) {
     EXPECT_LE(r.objective, objective(p, x0) + 1e-9 * std::abs(objective(p, x0)));
     ASSERT_EQ(one_block.solve(joined, ref), QpStatus::Optimal);
     EXPECT_LT((r.x - ref.x).lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + inf_norm(ref.x))) << seed;
+    // The couplings in the upper triangle only (an asymmetry within the
+    // tolerance, so H's zeros are not symmetric: the coupling scan reads both
+    // triangles then).
+    QpProblem one_sided = joined;
+    for (int j = 0; j + 1 < spec.n; ++j)
+      if (j % 7 != 0 && (j + 1) % 7 != 0) one_sided.H(j + 1, j) = 0.0;
+    QpSolver one_sided_solver;
+    QpResult os;
+    ASSERT_EQ(one_sided_solver.solve(one_sided, os), QpStatus::Optimal) << seed;
+    EXPECT_LT((os.x - ref.x).lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + inf_norm(ref.x))) << seed;
     // Warm: the previous active set's bounds reorder the variables, so the
     // blocks' positions interleave differently.
     p.g += 1e-2 * p.g.norm() / std::sqrt(static_cast<double>(spec.n)) * Eigen::VectorXd::Ones(spec.n);

@@ -128,8 +128,13 @@ bool QpSolver::validate(const QpProblem& p, QpResult& result) {
   double scale = 1.0;
   for (int j = 0; j < n_; ++j) scale = std::max(scale, std::abs(p.H(j, j)));
   double asymmetry = 0.0;
+  bool one_sided = false;  // a pair zero in one triangle only
   for (int c = 0; c < n_; ++c)
-    for (int r = c + 1; r < n_; ++r) asymmetry = std::max(asymmetry, std::abs(p.H(r, c) - p.H(c, r)));
+    for (int r = c + 1; r < n_; ++r) {
+      asymmetry = std::max(asymmetry, std::abs(p.H(r, c) - p.H(c, r)));
+      one_sided |= (p.H(r, c) == 0.0) != (p.H(c, r) == 0.0);
+    }
+  zero_pattern_symmetric_ = !one_sided;
   if (!(asymmetry <= 1e-10 * scale)) {
     fail(result, QpStatus::InvalidInput, "H is not symmetric");
     return false;
@@ -479,18 +484,22 @@ bool QpSolver::factorize(const QpProblem& p, QpResult& result) {
     return a;
   };
   // Column j of H is contiguous; a pair coupled in either triangle is met in
-  // one of its two columns.
+  // one of its two columns, and in the strictly lower one when H's zeros are
+  // symmetric (validate() checked).  A variable whose parent is already the
+  // column's root needs no find.
   for (int j = 0; j < n; ++j) {
     const double* column = p.H.col(j).data();
     int rj = -1;  // the root of column j's block, once it has a coupling
-    for (int i = 0; i < n; ++i) {
+    for (int i = zero_pattern_symmetric_ ? j + 1 : 0; i < n; ++i) {
       if (i == j || column[i] == 0.0) continue;
       if (rj < 0) {
         rj = root(pos_[j]);
         coupled_[pos_[j]] = 1;
       }
-      coupled_[pos_[i]] = 1;
-      const int a = root(pos_[i]);
+      const int pi = pos_[i];
+      coupled_[pi] = 1;
+      if (union_find_[pi] == rj) continue;
+      const int a = root(pi);
       if (a == rj) continue;
       union_find_[std::max(a, rj)] = std::min(a, rj);
       rj = std::min(a, rj);

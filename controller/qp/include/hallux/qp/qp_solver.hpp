@@ -164,6 +164,7 @@ class QpSolver {
   // triangular; reflections keep it; a removal at k lowers it to k), so the
   // null-space updates skip them.
   int row0_ = 0;
+  bool zero_pattern_symmetric_ = true;  // H(i, j) == 0 exactly when H(j, i) == 0 (validate())
   std::vector<Active> active_;
   std::vector<char> in_active_;
   std::vector<char> bound_taken_;
