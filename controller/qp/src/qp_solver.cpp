@@ -131,8 +131,10 @@ bool QpSolver::validate(const QpProblem& p, QpResult& result) {
   bool one_sided = false;  // a pair zero in one triangle only
   for (int c = 0; c < n_; ++c)
     for (int r = c + 1; r < n_; ++r) {
-      asymmetry = std::max(asymmetry, std::abs(p.H(r, c) - p.H(c, r)));
-      one_sided |= (p.H(r, c) == 0.0) != (p.H(c, r) == 0.0);
+      const double lower = p.H(r, c), upper = p.H(c, r);
+      if (lower == upper) continue;  // H is finite here: equal entries add nothing
+      asymmetry = std::max(asymmetry, std::abs(lower - upper));
+      one_sided |= (lower == 0.0) != (upper == 0.0);
     }
   zero_pattern_symmetric_ = !one_sided;
   if (!(asymmetry <= 1e-10 * scale)) {
