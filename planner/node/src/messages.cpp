@@ -110,6 +110,24 @@ std::string check_reach(const footstep_plan_t& m, const std::vector<Foothold>& b
   return "";
 }
 
+namespace {
+
+bool in_model_order(const robot_state_t& m, const model::RobotModel& model) {
+  if (m.joint_name.size() != model.joints.size()) return false;
+  for (size_t i = 0; i < model.joints.size(); ++i)
+    if (m.joint_name[i] != model.joints[i].name) return false;
+  return true;
+}
+
+// The model's index of the state's joint i, -1 if the model lacks it.
+int model_joint(const robot_state_t& m, const model::RobotModel& model, int i) {
+  const auto k = static_cast<size_t>(i);
+  if (k < model.joints.size() && m.joint_name[k] == model.joints[k].name) return i;
+  return model.find_joint(m.joint_name[k]);
+}
+
+}  // namespace
+
 std::string check_state(const robot_state_t& m, const model::RobotModel& model) {
   const auto n = static_cast<size_t>(m.num_joints);
   if (m.num_joints < 0 || m.joint_name.size() != n || m.q.size() != n)
@@ -117,6 +135,9 @@ std::string check_state(const robot_state_t& m, const model::RobotModel& model) 
   if (!finite(m.com, 3) || !finite(m.com_velocity, 3) || !finite(m.base_position, 3) ||
       !finite(m.base_orientation, 4) || !finite(m.q.data(), m.num_joints))
     return "ROBOT_STATE tick " + std::to_string(m.tick) + ": NaN or infinite values";
+  // The plant sends the model's joints in the model's order: then every one
+  // is known and present, without the searches below.
+  if (in_model_order(m, model)) return "";
   for (const std::string& name : m.joint_name)
     if (model.find_joint(name) < 0)
       return "ROBOT_STATE has joint '" + name + "' that model '" + model.name +
@@ -140,7 +161,7 @@ model::RobotPose pose_from_state(const robot_state_t& m, const model::RobotModel
   model::RobotPose pose;
   pose.q = Eigen::VectorXd::Zero(model.num_joints());
   for (int i = 0; i < m.num_joints; ++i) {
-    const int j = model.find_joint(m.joint_name[i]);
+    const int j = model_joint(m, model, i);
     if (j >= 0) pose.q[j] = m.q[i];
   }
   const Eigen::Quaterniond qb(m.base_orientation[0], m.base_orientation[1], m.base_orientation[2],
