@@ -18,6 +18,10 @@ std::string hex(int64_t v) {
   return buf;
 }
 
+std::string element_name(const char* field, int64_t index) {
+  return index < 0 ? std::string(field) : std::string(field) + "[" + std::to_string(index) + "]";
+}
+
 }  // namespace
 
 WireCursor::WireCursor(const void* data, size_t size) : data_(static_cast<const unsigned char*>(data)), size_(size) {
@@ -29,11 +33,11 @@ void WireCursor::fail(const std::string& problem) {
   if (error_.empty()) error_ = problem;
 }
 
-bool WireCursor::need(uint64_t bytes, const char* field) {
+bool WireCursor::need(uint64_t bytes, const char* field, int64_t index) {
   if (failed()) return false;
   if (bytes > size_ - pos_) {
-    fail("the message ends inside " + std::string(field) + " (" + std::to_string(bytes) + " bytes needed at byte " +
-         std::to_string(pos_) + ", " + std::to_string(size_ - pos_) + " left)");
+    fail("the message ends inside " + element_name(field, index) + " (" + std::to_string(bytes) +
+         " bytes needed at byte " + std::to_string(pos_) + ", " + std::to_string(size_ - pos_) + " left)");
     return false;
   }
   return true;
@@ -80,28 +84,19 @@ void WireCursor::strings(int64_t count, const char* field) {
     if (count < 0) fail(std::string(field) + ": " + std::to_string(count) + " strings");
     return;
   }
-  // The element's name is only spelled out for an error (the walk runs on
-  // every message received: 30 joint names a state).
-  auto name = [&](int64_t i) {
-    return count == 1 ? std::string(field) : std::string(field) + "[" + std::to_string(i) + "]";
-  };
   for (int64_t i = 0; i < count; ++i) {
-    if (size_ - pos_ < 4) {
-      need(4, name(i).c_str());
-      return;
-    }
+    const int64_t index = count == 1 ? -1 : i;  // a lone string is named by its field
+    if (!need(4, field, index)) return;
     const auto length = static_cast<int32_t>(static_cast<uint32_t>(big_endian(data_ + pos_, 4)));
     pos_ += 4;
     if (length < 1) {
-      fail(name(i) + ": string length " + std::to_string(length) + " (at least 1: the length counts the closing NUL)");
+      fail(element_name(field, index) + ": string length " + std::to_string(length) +
+           " (at least 1: the length counts the closing NUL)");
       return;
     }
-    if (static_cast<uint64_t>(length) > size_ - pos_) {
-      need(static_cast<uint64_t>(length), name(i).c_str());
-      return;
-    }
+    if (!need(static_cast<uint64_t>(length), field, index)) return;
     if (data_[pos_ + length - 1] != 0) {
-      fail(name(i) + ": the string does not end in a NUL");
+      fail(element_name(field, index) + ": the string does not end in a NUL");
       return;
     }
     pos_ += length;

@@ -34,7 +34,8 @@ class WireCursor {
   std::string finish();
 
  private:
-  bool need(uint64_t bytes, const char* field);
+  // `index` >= 0: element `index` of the array `field` (named only in the error).
+  bool need(uint64_t bytes, const char* field, int64_t index = -1);
   void fail(const std::string& problem);
 
   const unsigned char* data_;
